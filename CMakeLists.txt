@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(rowsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# rowsim: co-simulation testbed for automatic row guidance of tractor-mounted
+# implements. See README.md and docs/architecture.md.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROWSIM_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(ROWSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Debian 12 packages, listed in .ci/debian-packages.txt. Bullet and OSMesa
+# have only pkg-config files that build (see docs/architecture.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+# The controller is its own CMake project (it builds alone with the standard
+# library only); here it is built as part of the whole.
+add_subdirectory(controller)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(tests)
