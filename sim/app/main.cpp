@@ -1,0 +1,32 @@
+// rowsim: co-simulation testbed for automatic row guidance of
+// tractor-mounted implements. Subcommands: run, sweep, validate, bench, keys.
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/app/run_command.hpp"
+#include "sim/scenario/load.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app("rowsim: physics-based co-simulation of automatic row guidance "
+               "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");
+  app.require_subcommand(0, 1);
+
+  rowsim::app::RunRequest run;
+  rowsim::app::addRunCommand(app, run);
+  CLI::App* keys = app.add_subcommand("keys", "Print every scenario key as a Markdown table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (keys->parsed()) {
+    std::cout << rowsim::scenario::keysMarkdown();
+    return 0;
+  }
+  // `rowsim` alone, like `rowsim run`, runs the built-in default scenario.
+  return rowsim::app::runCommand(run);
+}

@@ -1,0 +1,12 @@
+#pragma once
+// The metrics of a run as a short text table for the terminal.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace rowsim::app {
+
+std::string metricsTable(const nlohmann::json& summary);
+
+}  // namespace rowsim::app

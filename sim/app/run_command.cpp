@@ -1,0 +1,70 @@
+#include "sim/app/run_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "render/outputs/run_outputs.hpp"
+#include "sim/app/metrics_table.hpp"
+#include "sim/app/run_pipeline.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/scenario/load.hpp"
+
+namespace rowsim::app {
+
+scenario::Scenario prepareScenario(const RunRequest& request) {
+  scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
+                                                       : scenario::loadScenario(request.scenario_file);
+  if (request.seed) s.sim.seed = *request.seed;
+  if (!request.controller_library.empty()) {
+    s.controller.library = std::filesystem::absolute(request.controller_library).string();
+  }
+  if (request.render) s.render.enabled = true;
+  for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
+  scenario::validateScenario(s);
+  return s;
+}
+
+void addRunCommand(CLI::App& app, RunRequest& request) {
+  CLI::App* run = app.add_subcommand("run", "Run one scenario headless and write its results");
+  run->add_option("scenario", request.scenario_file,
+                  "scenario file (YAML); without one, the built-in soybean run at 1.0 m/s");
+  run->add_option("--out", request.out_dir, "output folder (default out/<scenario name>)");
+  run->add_option("--seed", request.seed, "master seed (overrides sim.seed)");
+  run->add_option("--controller", request.controller_library,
+                  "controller plugin library implementing rowguide.h (default: built-in rowguide)");
+  run->add_option("--set", request.sets, "override a scenario key, e.g. --set tractor.speed_m_s=1.5");
+  run->add_flag("--render", request.render, "also render video.mp4 and PNG stills (OSMesa)");
+  run->add_flag("--quiet", request.quiet, "no progress or summary on the terminal");
+}
+
+int runCommand(const RunRequest& request) {
+  try {
+    const scenario::Scenario s = prepareScenario(request);
+    if (s.render.enabled) render::checkRenderSettings(s);
+    const std::filesystem::path out = request.out_dir.empty()
+                                          ? std::filesystem::path("out") / s.name
+                                          : std::filesystem::path(request.out_dir);
+    RunOptions options;
+    options.quiet = request.quiet;
+    options.write_report = render::writeRunReport;
+    if (s.render.enabled) options.observers = render::makeRenderObservers;
+    const RunOutcome outcome = executeRun(s, out, options);
+    if (!request.quiet) {
+      std::cout << metricsTable(outcome.summary) << "wrote " << outcome.folder.string() << "\n";
+    }
+    for (const std::string& failure : outcome.failed) {
+      std::cerr << "expectation failed: " << failure << "\n";
+    }
+    return outcome.failed.empty() ? 0 : 1;
+  } catch (const InputError& e) {
+    std::cerr << "rowsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rowsim: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace rowsim::app

@@ -1,0 +1,37 @@
+#pragma once
+// `rowsim run [SCENARIO.yaml] [--out DIR] [--seed N] [--controller LIB.so]
+//             [--set key=value ...] [--render] [--quiet]`
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace rowsim::app {
+
+struct RunRequest {
+  std::string scenario_file;           // empty: the built-in default
+  std::string out_dir;                 // empty: out/<scenario name>
+  std::optional<std::uint64_t> seed;
+  std::string controller_library;
+  std::vector<std::string> sets;       // key=value overrides
+  bool render = false;
+  bool quiet = false;
+};
+
+// The scenario a request asks for: file (or default), then --seed,
+// --controller, --render and every --set, then validated. Throws InputError.
+scenario::Scenario prepareScenario(const RunRequest& request);
+
+void addRunCommand(CLI::App& app, RunRequest& request);
+// Exit code: 0 ran and every expectation held; 1 an expectation failed;
+// 2 bad input or a runtime error (message on stderr).
+int runCommand(const RunRequest& request);
+
+}  // namespace rowsim::app

@@ -1,0 +1,92 @@
+#include "sim/app/run_pipeline.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "sim/app/output_folder.hpp"
+#include "sim/app/progress.hpp"
+#include "sim/run/outputs.hpp"
+#include "sim/scenario/load.hpp"
+
+#ifndef ROWSIM_VERSION
+#error "ROWSIM_VERSION must be defined by the build"
+#endif
+
+namespace rowsim::app {
+
+std::string rowsimVersion() { return ROWSIM_VERSION; }
+
+std::vector<std::string> checkExpectations(const scenario::Scenario& s, const nlohmann::json& metrics) {
+  std::vector<std::string> failed;
+  for (const auto& [name, bound] : s.expect) {
+    std::ostringstream what;
+    if (!metrics.contains(name) || !metrics[name].is_number()) {
+      what << name << " was not measured";
+      failed.push_back(what.str());
+      continue;
+    }
+    const double value = metrics[name].get<double>();
+    if (bound.min && value < *bound.min) {
+      what << name << " = " << value << " is below its minimum " << *bound.min;
+      failed.push_back(what.str());
+    } else if (bound.max && value > *bound.max) {
+      what << name << " = " << value << " is above its maximum " << *bound.max;
+      failed.push_back(what.str());
+    }
+  }
+  return failed;
+}
+
+RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
+                      const RunOptions& options) {
+  OutputFolder folder(out_dir);
+  run::Simulation sim(s);
+  std::vector<std::unique_ptr<RunObserver>> observers;
+  if (options.observers) observers = options.observers(sim, folder.staging());
+
+  Progress progress(s.name, !options.quiet);
+  const auto start = std::chrono::steady_clock::now();
+  double observed_s = 0;  // wall time spent in observers (rendering), not in the simulation
+  while (!sim.finished()) {
+    sim.step();
+    if (!observers.empty()) {
+      const auto before = std::chrono::steady_clock::now();
+      for (auto& o : observers) o->afterStep(sim);
+      observed_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+    }
+    progress.update(sim.progress(), sim.time_s());
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - observed_s;
+  progress.finish();
+  for (auto& o : observers) o->finish(sim);
+
+  nlohmann::json metrics = sim.metrics();
+  metrics["wall_time_s"] = wall_s;
+  metrics["real_time_factor"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
+
+  RunOutcome outcome;
+  outcome.failed = checkExpectations(s, metrics);
+  nlohmann::json& summary = outcome.summary;
+  summary["rowsim_version"] = rowsimVersion();
+  summary["scenario"] = scenario::scenarioToJson(s);
+  summary["scenario_file"] = s.source.empty() ? std::string("(built-in default)") : s.source.string();
+  summary["seed"] = s.sim.seed;
+  summary["controller"] = {{"library", s.controller.library.empty() ? "built-in rowguide"
+                                                                     : s.controller.library},
+                           {"config", sim.controllerConfig()}};
+  summary["metrics"] = metrics;
+  summary["expectations"] = {{"passed", outcome.failed.empty()}, {"failed", outcome.failed}};
+
+  const std::filesystem::path& dir = folder.staging();
+  run::writeTraceCsv(sim, dir / "trace.csv");
+  run::writeFacesCsv(sim, dir / "faces.csv");
+  if (s.sim.type == "field") run::writeStationsCsv(sim, dir / "stations.csv");
+  if (options.report && options.write_report) options.write_report(sim, summary, dir);
+  run::writeJson(summary, dir / "summary.json");
+  folder.commit();
+  outcome.folder = folder.target();
+  return outcome;
+}
+
+}  // namespace rowsim::app

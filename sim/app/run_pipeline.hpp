@@ -1,0 +1,55 @@
+#pragma once
+// One run from a scenario to a complete output folder: simulate, measure,
+// check the expectations, write the files (and, when asked, the renders and
+// the report), then move the folder into place.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace rowsim::app {
+
+// Something that watches a run step by step (a video recorder) and writes
+// its files into the staging folder. It reads the simulation, never changes it.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void afterStep(const run::Simulation& sim) = 0;
+  virtual void finish(const run::Simulation& sim) = 0;
+};
+
+struct RunOptions {
+  bool quiet = false;    // no progress line, no summary table
+  bool report = true;    // plots and report.html
+  // Makes the observers for a run writing into the staging folder
+  // (rendering); empty when not rendering.
+  std::function<std::vector<std::unique_ptr<RunObserver>>(const run::Simulation&,
+                                                          const std::filesystem::path&)>
+      observers;
+  // Writes the plots and report.html into the staging folder.
+  std::function<void(const run::Simulation&, const nlohmann::json& summary,
+                     const std::filesystem::path&)>
+      write_report;
+};
+
+struct RunOutcome {
+  nlohmann::json summary;                  // what summary.json holds
+  std::vector<std::string> failed;         // expectations that did not hold, as sentences
+  std::filesystem::path folder;            // the complete output folder
+};
+
+RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
+                      const RunOptions& options);
+
+// Checks the scenario's expect block against metrics.
+std::vector<std::string> checkExpectations(const scenario::Scenario& s, const nlohmann::json& metrics);
+
+std::string rowsimVersion();
+
+}  // namespace rowsim::app

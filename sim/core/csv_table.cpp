@@ -1,0 +1,67 @@
+#include "sim/core/csv_table.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "sim/core/input_error.hpp"
+
+namespace rowsim {
+namespace {
+
+bool parseNumber(const std::string& text, double& value) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  value = std::strtod(begin, &end);
+  if (end == begin) return false;
+  while (*end != '\0' && std::isspace(static_cast<unsigned char>(*end))) ++end;
+  return *end == '\0' && std::isfinite(value);
+}
+
+}  // namespace
+
+double Table2::at(double x_value) const {
+  if (x_value <= x.front()) return y.front();
+  if (x_value >= x.back()) return y.back();
+  const auto hi = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), x_value) - x.begin());
+  const std::size_t lo = hi - 1;
+  const double f = (x_value - x[lo]) / (x[hi] - x[lo]);
+  return (1.0 - f) * y[lo] + f * y[hi];
+}
+
+Table2 readTable2(const std::filesystem::path& file, const std::string& columns) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "cannot open the CSV file (expected columns: " + columns + ")");
+  Table2 table;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto comma = line.find(',');
+    const std::string where = file.string() + ":" + std::to_string(line_number);
+    if (comma == std::string::npos) {
+      throw InputError(where, "expected two comma-separated columns: " + columns);
+    }
+    double a = 0;
+    double b = 0;
+    const bool ok = parseNumber(line.substr(0, comma), a) && parseNumber(line.substr(comma + 1), b);
+    if (!ok) {
+      if (table.x.empty() && line_number == 1) continue;  // a header line
+      throw InputError(where, "'" + line + "' is not two numbers (" + columns + ")");
+    }
+    if (!table.x.empty() && a <= table.x.back()) {
+      throw InputError(where, "the first column must increase strictly");
+    }
+    table.x.push_back(a);
+    table.y.push_back(b);
+  }
+  if (table.x.size() < 2) throw InputError(file, "needs at least two rows of " + columns);
+  return table;
+}
+
+}  // namespace rowsim

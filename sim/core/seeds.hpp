@@ -1,0 +1,25 @@
+#pragma once
+// Independent random streams from one master seed. Each part of the world
+// draws from its own stream, so adding draws to one part (more plants, a
+// longer field) never changes another part's randomness.
+
+#include <cstdint>
+
+namespace rowsim {
+
+enum class Stream : std::uint64_t {
+  kTerrain = 1,
+  kPlants = 2,
+  kWeave = 3,
+  kRangeNoise = 4,
+};
+
+// SplitMix64 of the master seed and the stream id: well-mixed, portable.
+constexpr std::uint64_t streamSeed(std::uint64_t master, Stream stream) {
+  std::uint64_t z = master + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(stream) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace rowsim

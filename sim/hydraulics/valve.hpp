@@ -1,0 +1,41 @@
+#pragma once
+// The side-shift's solenoid valve and cylinder: control voltage in, cylinder
+// speed out. Parameters apart from state; one explicit step.
+//
+// Signs: positive voltage and positive speed move the implement left (+y of
+// the tractor frame), which extends the cylinder.
+
+#include <deque>
+
+namespace rowsim::hydraulics {
+
+struct ValveParams {
+  double dead_time_s = 0.07;            // command -> flow dead time (hose compliance, spool travel) [s]
+  double spool_time_constant_s = 0.0;   // first-order spool lag after the dead time [s]; 0: none
+  double speed_per_volt_m_s = 0.030;    // cylinder speed per volt in the linear region [m/s/V]
+  double v_min_v = 1.0;                 // below this |voltage| the spool passes no flow [V]
+  double v_max_v = 8.0;                 // above this |voltage| the speed saturates [V]
+  double extend_force_limit_n = 17600;  // relief pressure x piston area (moving left) [N]
+  double retract_force_limit_n = 12300; // relief pressure x annulus area (moving right) [N]
+};
+
+struct ValveState {
+  struct Command { double t_s; double voltage_v; };
+  std::deque<Command> pending;  // commands not yet through the dead time, oldest first
+  double delayed_v = 0.0;       // command that has passed the dead time [V]
+  double spool_v = 0.0;         // spool position as an equivalent voltage [V]
+};
+
+// Records a new control voltage issued at t_s (the computer's output changes
+// then; it holds until the next command).
+void commandVoltage(ValveState& state, double t_s, double voltage_v);
+
+// Advances the valve to t_s + dt_s and returns the cylinder speed it asks for
+// over that step [m/s, +left].
+double stepValve(const ValveParams& params, ValveState& state, double t_s, double dt_s);
+
+// Steady-state cylinder speed for a spool voltage: zero inside +-v_min_v,
+// proportional up to +-v_max_v, saturated beyond [m/s, +left].
+double cylinderSpeed(const ValveParams& params, double spool_v);
+
+}  // namespace rowsim::hydraulics

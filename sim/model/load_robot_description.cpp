@@ -1,0 +1,76 @@
+// loadRobotDescription(): file -> XML check -> urdfdom -> RobotDescription.
+
+#include <fstream>
+#include <sstream>
+
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "sim/core/input_error.hpp"
+#include "sim/model/console_log_capture.hpp"
+#include "sim/model/robot_description.hpp"
+#include "sim/model/urdf_conversion.hpp"
+
+namespace rowsim::model {
+namespace {
+
+std::string readUrdfText(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) {
+    throw InputError(file, "no such file (expected a URDF robot model)");
+  }
+  if (!std::filesystem::is_regular_file(file)) {
+    throw InputError(file, "is not a regular file (expected a URDF robot model)");
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(file, "cannot be read");
+  return text.str();
+}
+
+// urdfdom reports malformed XML without a line number; TinyXML (the parser
+// urdfdom itself uses) gives one.
+void requireWellFormedXml(const std::string& xml, const std::filesystem::path& file) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  if (document.Error()) {
+    throw InputError(file.string() + ":" + std::to_string(document.ErrorRow()),
+                     "malformed XML at column " + std::to_string(document.ErrorCol()) + ": " +
+                         document.ErrorDesc());
+  }
+}
+
+std::string joinLines(const std::vector<std::string>& lines) {
+  std::string joined;
+  for (const std::string& line : lines) joined += (joined.empty() ? "" : "; ") + line;
+  return joined;
+}
+
+}  // namespace
+
+RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file) {
+  if (urdf_file.empty()) {
+    throw InputError(std::string("<empty file name>"), "expected the path of a URDF robot model");
+  }
+  const std::filesystem::path source = std::filesystem::absolute(urdf_file).lexically_normal();
+  const std::string xml = readUrdfText(source);
+  requireWellFormedXml(xml, source);
+
+  urdf::ModelInterfaceSharedPtr model;
+  std::vector<std::string> errors;
+  {
+    ConsoleLogCapture capture;
+    model = urdf::parseURDF(xml);
+    errors = capture.errors();
+  }
+  // urdfdom drops some faulty elements with only an error in its log, so a
+  // logged error fails the load even when a model came back.
+  if (!model || !errors.empty()) {
+    throw InputError(source, "not a valid URDF robot model: " +
+                                 (errors.empty() ? std::string("urdfdom gave no reason")
+                                                 : joinLines(errors)));
+  }
+  return toRobotDescription(*model, source);
+}
+
+}  // namespace rowsim::model

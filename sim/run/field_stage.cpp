@@ -1,0 +1,263 @@
+// A field run: the tractor drives the row at the scenario's speed, weaving
+// as its driver does; the implement on its slide follows the groove or the
+// soybean row. Stations every station_spacing_m of travel give the thesis's
+// RMS and largest offsets.
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "sim/core/csv_table.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/core/seeds.hpp"
+#include "sim/driver/driver.hpp"
+#include "sim/driver/weave.hpp"
+#include "sim/field/plant_field.hpp"
+#include "sim/field/terrain.hpp"
+#include "sim/model/robot_description.hpp"
+#include "sim/run/field_scene.hpp"
+#include "sim/run/stage.hpp"
+#include "sim/world/collision_groups.hpp"
+#include "sim/world/tractor.hpp"
+
+namespace rowsim::run {
+namespace {
+
+constexpr double kStartX_m = 2.0;          // rear axle at the start: leaves room for the implement behind
+constexpr double kAcceleration_m_s2 = 0.5; // the driver pulls away gently
+constexpr double kPlantChunk_m = 1.0;      // plants merged into one static mesh per row and metre
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+class FieldStage : public Stage {
+ public:
+  FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world) : s_(s), world_(world) {
+    const bool groove = s.field.target == "groove";
+    scene_.line.meander_amplitude_m = s.field.meander_amplitude_mm * 1e-3;
+    scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
+    sensor_offset_m_ = s.sensorLateralOffset_m();
+
+    field::TerrainSpec terrain;
+    terrain.x_min_m = 0;
+    terrain.x_max_m = s.field.length_m;
+    terrain.y_min_m = -0.5 * s.field.width_m;
+    terrain.y_max_m = 0.5 * s.field.width_m;
+    terrain.spacing_m = s.field.grid_mm * 1e-3;
+    terrain.roughness_rms_m = s.field.roughness_rms_mm * 1e-3;
+    terrain.roughness_correlation_m = s.field.roughness_correlation_mm * 1e-3;
+    terrain.groove = groove;
+    terrain.groove_width_m = s.field.groove_width_mm * 1e-3;
+    terrain.groove_depth_m = s.field.groove_depth_mm * 1e-3;
+    terrain.line = scene_.line;
+    try {
+      scene_.terrain = field::generateTerrain(terrain, streamSeed(s.sim.seed, Stream::kTerrain));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.source.empty() ? "scenario" : s.source.string(),
+                       std::string("field: ") + e.what());
+    }
+    world.addTerrain(scene_.terrain);
+
+    if (!groove) plantRows();
+
+    run_start_x_m_ = kStartX_m + s.tractor.run_up_m;
+    run_end_x_m_ = run_start_x_m_ + s.tractor.run_length_m;
+    makeDriverPath();
+
+    const model::RobotDescription urdf = model::loadRobotDescription(s.resolve(s.tractor.urdf));
+    const double y0 = pathY_m(kStartX_m);
+    Eigen::Isometry3d X_W_C = Eigen::Isometry3d::Identity();
+    X_W_C.translation() = Eigen::Vector3d(kStartX_m, y0, 0.0);
+    // Rear axle height: the rear wheel's radius, dropped onto the ground.
+    const model::Link& rear = urdf.link("wheel_rear_left");
+    double rear_radius_m = 0.5;
+    for (const auto& shape : rear.collisions) {
+      if (shape.kind == model::Shape::Kind::Cylinder) rear_radius_m = shape.radius_m;
+    }
+    X_W_C.translation().z() = rear_radius_m + 0.01;
+    tractor_.emplace(world, urdf, X_W_C);
+
+    driver_params_.lookahead_m = s.driver.lookahead_m;
+    driver_params_.reaction_time_s = s.driver.reaction_time_s;
+    driver_params_.wheelbase_m = tractor_->geometry().wheelbase_m;
+    driver_params_.max_steer_rad = s.tractor.max_steer_deg * kDeg;
+    driver_params_.steer_rate_rad_s = s.tractor.steer_rate_deg_s * kDeg;
+  }
+
+  world::ImplementMount mount() override {
+    world::ImplementMount m;
+    m.carrier = tractor_->body();
+    Eigen::Isometry3d X_C_F = Eigen::Isometry3d::Identity();
+    X_C_F.translation() = tractor_->geometry().p_C_hitch_m;
+    m.X_CarrierCom_F = tractor_->X_Com_C() * X_C_F;
+    m.X_W_F = tractor_->X_W_C() * X_C_F;
+    m.stroke_m = s_.implement.stroke_mm * 1e-3;
+    m.sensor_lateral_offset_m = sensor_offset_m_;
+    return m;
+  }
+
+  void attach(world::Implement& implement) override { implement_ = &implement; }
+
+  double soilHeight_m(double, double) const override { return 0.0; }  // mean soil level
+
+  void beforeStep(double t_s, double dt_s) override {
+    const Eigen::Isometry3d X_W_C = tractor_->X_W_C();
+    const driver::DriverView view{X_W_C.translation().x(), X_W_C.translation().y(),
+                                  tractor_->heading_rad()};
+    const double steer_rad = driver::stepDriver(driver_params_, driver_state_, t_s, dt_s, view,
+                                                [this](double x) { return pathY_m(x); });
+    // Speed: the driver holds the throttle for the set speed (a PI loop
+    // stands in for the engine governor).
+    const double wanted_m_s = std::min(s_.tractor.speed_m_s, kAcceleration_m_s2 * t_s);
+    const double error_m_s = wanted_m_s - tractor_->forwardSpeed_m_s();
+    const double mass_kg = tractor_->geometry().mass_kg + implement_->mass_kg();
+    speed_integral_n_ += mass_kg * 1.0 * error_m_s * dt_s;
+    const double force_n = mass_kg * 2.0 * error_m_s + speed_integral_n_;
+    tractor_->drive(steer_rad, force_n);
+  }
+
+  void afterStep(double, double) override {
+    const Eigen::Isometry3d X_W_C = tractor_->X_W_C();
+    const Eigen::Isometry3d X_WS = implement_->X_W_S();
+    const double x = X_W_C.translation().x();
+    const double tractor_offset = X_W_C.translation().y() - nominalY_m(x);
+    const double implement_offset = X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
+    // A station is read where the rear axle crosses it, interpolated
+    // between the two steps around the crossing.
+    while (previous_ && next_station_ < stationCount() && stationX_m(next_station_) <= x) {
+      const double xs = stationX_m(next_station_);
+      const double f = (xs - previous_->x) / std::max(x - previous_->x, 1e-12);
+      stations_.push_back({xs - run_start_x_m_,
+                           previous_->tractor + f * (tractor_offset - previous_->tractor),
+                           previous_->implement + f * (implement_offset - previous_->implement)});
+      ++next_station_;
+    }
+    previous_ = Sample{x, tractor_offset, implement_offset};
+    distance_m_ = x - run_start_x_m_;
+    tractor_y_m_ = X_W_C.translation().y();
+    tractor_nominal_y_m_ = nominalY_m(x);
+  }
+
+  bool finished(double t_s) const override {
+    // Ends after the last station, or if the tractor has plainly stalled.
+    return next_station_ >= stationCount() || t_s > 3.0 * expectedDuration_s() + 10.0;
+  }
+  double progress(double) const override {
+    return std::clamp((distance_m_ + s_.tractor.run_up_m) /
+                          (s_.tractor.run_length_m + s_.tractor.run_up_m), 0.0, 1.0);
+  }
+
+  double targetRelative_m(double, const Eigen::Isometry3d& X_WS) const override {
+    const Eigen::Vector3d p = X_WS.translation();
+    const Eigen::Vector3d on_line(p.x(), scene_.line.y_m(p.x()), p.z());
+    return (on_line - p).dot(X_WS.linear().col(1));
+  }
+  double targetY_m(double, const Eigen::Isometry3d& X_WS) const override {
+    return scene_.line.y_m(X_WS.translation().x());
+  }
+
+  double distance_m() const override { return distance_m_; }
+  double tractorY_m() const override { return tractor_y_m_; }
+  double tractorNominalY_m() const override { return tractor_nominal_y_m_; }
+  bool measuring(double) const override { return distance_m_ >= 0 && distance_m_ <= s_.tractor.run_length_m; }
+  double soilDrag_n_s_per_m() const override { return s_.implement.soil_drag_n_s_per_m; }
+  const std::vector<StationRow>& stations() const override { return stations_; }
+  const FieldScene* fieldScene() const override { return &scene_; }
+  const world::Tractor* tractor() const override { return &*tractor_; }
+
+ private:
+  struct Sample { double x, tractor, implement; };
+
+  double nominalY_m(double x) const { return scene_.line.y_m(x) - sensor_offset_m_; }
+  double pathY_m(double x) const {
+    if (replay_) return nominalY_m(x) + replay_->at(x - run_start_x_m_);
+    return nominalY_m(x) + weave_->y_m(x);
+  }
+  std::size_t stationCount() const {
+    return static_cast<std::size_t>(std::floor(s_.tractor.run_length_m / s_.sim.station_spacing_m + 1e-9)) + 1;
+  }
+  double stationX_m(std::size_t i) const {
+    return run_start_x_m_ + static_cast<double>(i) * s_.sim.station_spacing_m;
+  }
+  double expectedDuration_s() const {
+    return (s_.tractor.run_up_m + s_.tractor.run_length_m) / s_.tractor.speed_m_s;
+  }
+
+  void makeDriverPath() {
+    if (s_.driver.mode == "replay") {
+      replay_ = readTable2(s_.resolve(s_.driver.track_csv), "distance_m, lateral_offset_m");
+      return;
+    }
+    driver::WeaveParams weave;
+    weave.rms_m = s_.driver.weave_rms_mm * 1e-3;
+    weave.correlation_m = s_.driver.weave_correlation_m;
+    weave.drift_fraction = s_.driver.drift_fraction;
+    weave_ = driver::makeWeave(weave, 0.0, s_.field.length_m + s_.driver.lookahead_m, run_start_x_m_,
+                               run_end_x_m_, streamSeed(s_.sim.seed, Stream::kWeave));
+  }
+
+  void plantRows() {
+    field::PlantFieldSpec spec;
+    spec.line = scene_.line;
+    spec.row_offsets_m.clear();
+    const int n = s_.field.row_count;
+    for (int i = 0; i < n; ++i) {
+      spec.row_offsets_m.push_back((i - (n - 1) / 2) * s_.field.row_spacing_mm * 1e-3);
+    }
+    spec.x_begin_m = 0.3;
+    spec.x_end_m = s_.field.length_m - 0.3;
+    spec.spacing_m = s_.field.plant_spacing_mm * 1e-3;
+    spec.scatter_along_m = s_.field.plant_scatter_along_mm * 1e-3;
+    spec.scatter_across_m = s_.field.plant_scatter_across_mm * 1e-3;
+    spec.gap_probability = s_.field.gap_probability;
+    spec.height_m = s_.field.plant_height_mm * 1e-3;
+    spec.leaf_width_m = s_.field.leaf_width_mm * 1e-3;
+    spec.size_variation = s_.field.plant_size_variation;
+    spec.weeds_per_m2 = s_.field.weeds_per_m2;
+    spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
+    const field::HeightGrid& grid = scene_.terrain;
+    try {
+      scene_.plants = field::generatePlants(
+          spec, [&grid](double x, double y) { return grid.heightAt(x, y); },
+          streamSeed(s_.sim.seed, Stream::kPlants));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s_.source.empty() ? "scenario" : s_.source.string(),
+                       std::string("field: ") + e.what());
+    }
+    // One static mesh per row and metre keeps the broadphase small while
+    // each mesh's own BVH stays shallow.
+    std::map<std::pair<long, long>, geometry::TriangleMesh> chunks;
+    for (const field::Plant& plant : scene_.plants) {
+      const long cx = static_cast<long>(std::floor(plant.base_W.x() / kPlantChunk_m));
+      const long cy = static_cast<long>(std::lround(plant.row_offset_m * 10.0));
+      geometry::appendMesh(chunks[{cx, plant.weed ? 1000 + cy : cy}], plant.mesh_W);
+    }
+    for (const auto& [key, mesh] : chunks) world_.addStaticMesh(mesh, world::kPlantGroup);
+  }
+
+  const scenario::Scenario& s_;
+  world::PhysicsWorld& world_;
+  FieldScene scene_;
+  double sensor_offset_m_ = 0;
+  double run_start_x_m_ = 0;
+  double run_end_x_m_ = 0;
+  std::optional<driver::LateralProfile> weave_;
+  std::optional<Table2> replay_;
+  std::optional<world::Tractor> tractor_;
+  world::Implement* implement_ = nullptr;
+  driver::DriverParams driver_params_;
+  driver::DriverState driver_state_;
+  double speed_integral_n_ = 0;
+  std::optional<Sample> previous_;
+  std::size_t next_station_ = 0;
+  std::vector<StationRow> stations_;
+  double distance_m_ = 0;
+  double tractor_y_m_ = 0;
+  double tractor_nominal_y_m_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeFieldStage(const scenario::Scenario& s, world::PhysicsWorld& world) {
+  return std::make_unique<FieldStage>(s, world);
+}
+
+}  // namespace rowsim::run

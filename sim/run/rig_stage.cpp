@@ -1,0 +1,181 @@
+// The indoor test rig (thesis 6.2.2.1): the implement model hangs on its
+// slide from a fixed frame; a cardboard V-model lies under the sensor and
+// moves instead of the tractor.
+//   step:       two V-models side by side, the step distance apart, under a
+//               plate with two windows. Pulling the plate along the travel
+//               direction closes the first window over the first V-model and
+//               opens the second over the second one: the target jumps by the
+//               step distance, and in between the sensor sees flat plate.
+//   crank:      one V-model moved sideways sinusoidally by a crank.
+//   trajectory: one V-model moved sideways along a CSV trajectory.
+
+#include <cmath>
+#include <limits>
+
+#include "sim/core/csv_table.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/run/stage.hpp"
+#include "sim/world/collision_groups.hpp"
+#include "sim/world/rig_models.hpp"
+
+namespace rowsim::run {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kFrameHeight_m = 0.6;        // slide frame above the board; the sensor is then set to its height
+constexpr double kBoardHalfWidth_m = 0.40;    // V-model board: covers the +-180 mm window plus the crank stroke
+constexpr double kBoardHalfLength_m = 0.20;
+// Sliding plate (its drawing is not in the thesis; sizes chosen so that
+// one window shows one V-model whole and nothing of its neighbour):
+constexpr double kWindowLength_m = 0.040;     // window along travel
+constexpr double kWindowGap_m = 0.040;        // solid plate between the two windows along travel
+constexpr double kWindowMargin_m = 0.010;     // window wider than the V-model on each side
+constexpr double kPlateHeight_m = 0.003;      // plate thickness over the board
+
+class RigStage : public Stage {
+ public:
+  RigStage(const scenario::Scenario& s, world::PhysicsWorld& world) : s_(s), world_(world) {
+    if (s.rig.motion == "step" && std::abs(s.rig.step_mm) < s.rig.v_model_width_mm) {
+      throw InputError(s.source.empty() ? "scenario" : s.source.string(),
+                       "rig.step_mm: |step| must be at least rig.v_model_width_mm (" +
+                           std::to_string(s.rig.v_model_width_mm) +
+                           " mm): the two V-models lie side by side");
+    }
+    if (s.rig.motion == "trajectory") {
+      trajectory_ = readTable2(s.resolve(s.rig.trajectory_csv), "t_s, target_y_m");
+    }
+    Eigen::Isometry3d X_W_F = Eigen::Isometry3d::Identity();
+    X_W_F.translation() = Eigen::Vector3d(0, 0, kFrameHeight_m);
+    frame_ = world.addFixedMachineBody(X_W_F);
+    X_W_F_ = X_W_F;
+  }
+
+  world::ImplementMount mount() override {
+    world::ImplementMount m;
+    m.carrier = frame_;
+    m.X_CarrierCom_F = Eigen::Isometry3d::Identity();
+    m.X_W_F = X_W_F_;
+    m.stroke_m = s_.implement.stroke_mm * 1e-3;
+    m.sensor_lateral_offset_m = s_.sensorLateralOffset_m();
+    return m;
+  }
+
+  void attach(world::Implement& implement) override {
+    implement_ = &implement;
+    const Eigen::Vector3d p_S = implement.X_W_S().translation();
+    scan_x_m_ = p_S.x();
+    sensor_y0_m_ = p_S.y();
+    const double v_width_m = s_.rig.v_model_width_mm * 1e-3;
+    const double v_depth_m = s_.rig.v_model_depth_mm * 1e-3;
+    const world::Rect board{-kBoardHalfLength_m, kBoardHalfLength_m, -kBoardHalfWidth_m, kBoardHalfWidth_m};
+    if (s_.rig.motion == "step") {
+      step_m_ = s_.rig.step_mm * 1e-3;
+      const auto board_mesh = world::vModelBoard({0.0, step_m_}, v_width_m, v_depth_m, board);
+      board_ = world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(0.0));
+      scene_.props.push_back({board_mesh, board_, false});
+      const double half_open_y = 0.5 * v_width_m + kWindowMargin_m;
+      plate_travel_m_ = kWindowLength_m + kWindowGap_m;
+      const world::Rect first{-0.5 * kWindowLength_m, 0.5 * kWindowLength_m, -half_open_y, half_open_y};
+      const world::Rect second{first.x_min_m - plate_travel_m_, first.x_max_m - plate_travel_m_,
+                               step_m_ - half_open_y, step_m_ + half_open_y};
+      const world::Rect outline{-kBoardHalfLength_m - plate_travel_m_, kBoardHalfLength_m,
+                                -kBoardHalfWidth_m, kBoardHalfWidth_m};
+      const auto plate_mesh = world::plateWithWindows(outline, {first, second}, kPlateHeight_m);
+      plate_ = world_.addKinematicMesh(plate_mesh, world::kRigTargetGroup, atBoard(0.0));
+      scene_.props.push_back({plate_mesh, plate_, true});
+    } else {
+      const auto board_mesh = world::vModelBoard({0.0}, v_width_m, v_depth_m, board);
+      board_ = world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(targetMotion_m(0.0)));
+      scene_.props.push_back({board_mesh, board_, false});
+    }
+  }
+
+  double soilHeight_m(double, double) const override { return 0.0; }  // the board's top
+
+  void beforeStep(double t_s, double dt_s) override {
+    // Kinematic props take the pose of the step's end, which is when the
+    // laser's rays of this step are cast.
+    const double t_end = t_s + dt_s;
+    if (plate_) {
+      world::PhysicsWorld::setKinematicPose(plate_, atBoard(0.0, platePosition_m(t_end)));
+    } else {
+      world::PhysicsWorld::setKinematicPose(board_, atBoard(targetMotion_m(t_end)));
+    }
+  }
+  void afterStep(double, double) override {}
+
+  bool finished(double t_s) const override { return t_s >= duration_s(); }
+  double progress(double t_s) const override { return std::clamp(t_s / duration_s(), 0.0, 1.0); }
+
+  double targetRelative_m(double t_s, const Eigen::Isometry3d& X_WS) const override {
+    const double visible_y = visibleTarget_m(t_s);
+    if (std::isnan(visible_y)) return visible_y;
+    return visible_y - X_WS.translation().y();
+  }
+  double targetY_m(double t_s, const Eigen::Isometry3d&) const override {
+    if (plate_) return t_s >= s_.rig.step_time_s ? sensor_y0_m_ + step_m_ : sensor_y0_m_;
+    return sensor_y0_m_ + targetMotion_m(t_s);
+  }
+
+  double distance_m() const override { return 0.0; }
+  double tractorY_m() const override { return X_W_F_.translation().y(); }
+  double tractorNominalY_m() const override { return X_W_F_.translation().y(); }
+  bool measuring(double t_s) const override {
+    if (s_.rig.motion == "crank") return t_s >= s_.rig.settle_cycles / s_.rig.frequency_hz;
+    return true;
+  }
+  double soilDrag_n_s_per_m() const override { return 0.0; }  // the rig's model runs in the air
+  const std::vector<StationRow>& stations() const override { return no_stations_; }
+  const RigScene* rigScene() const override { return &scene_; }
+
+ private:
+  Eigen::Isometry3d atBoard(double y_m, double x_m = 0.0) const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(scan_x_m_ + x_m, sensor_y0_m_ + y_m, 0.0);
+    return X;
+  }
+  double platePosition_m(double t_s) const {
+    return std::clamp((t_s - s_.rig.step_time_s) * s_.rig.plate_speed_m_s, 0.0, plate_travel_m_);
+  }
+  // The V-model's lateral position for crank and trajectory [m, from the sensor's start].
+  double targetMotion_m(double t_s) const {
+    if (trajectory_) return trajectory_->at(t_s);
+    return s_.rig.crank_amplitude_mm * 1e-3 * std::sin(2.0 * kPi * s_.rig.frequency_hz * t_s);
+  }
+  // The V-model the sensor can see [m, world y], NaN when the plate covers both.
+  double visibleTarget_m(double t_s) const {
+    if (!plate_) return sensor_y0_m_ + targetMotion_m(t_s);
+    const double p = platePosition_m(t_s);
+    if (std::abs(p) < 0.5 * kWindowLength_m) return sensor_y0_m_;
+    if (std::abs(p - plate_travel_m_) < 0.5 * kWindowLength_m) return sensor_y0_m_ + step_m_;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  double duration_s() const {
+    if (s_.rig.motion == "crank") return (s_.rig.settle_cycles + s_.rig.cycles) / s_.rig.frequency_hz;
+    if (trajectory_) return std::min(s_.rig.duration_s, trajectory_->x.back());
+    return s_.rig.duration_s;
+  }
+
+  const scenario::Scenario& s_;
+  world::PhysicsWorld& world_;
+  btRigidBody* frame_ = nullptr;
+  btRigidBody* board_ = nullptr;
+  btRigidBody* plate_ = nullptr;
+  Eigen::Isometry3d X_W_F_;
+  world::Implement* implement_ = nullptr;
+  std::optional<Table2> trajectory_;
+  RigScene scene_;
+  double scan_x_m_ = 0;
+  double sensor_y0_m_ = 0;
+  double step_m_ = 0;
+  double plate_travel_m_ = 0;
+  std::vector<StationRow> no_stations_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeRigStage(const scenario::Scenario& s, world::PhysicsWorld& world) {
+  return std::make_unique<RigStage>(s, world);
+}
+
+}  // namespace rowsim::run

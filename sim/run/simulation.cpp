@@ -1,0 +1,197 @@
+#include "sim/run/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "sim/core/input_error.hpp"
+#include "sim/core/seeds.hpp"
+#include "sim/model/robot_description.hpp"
+#include "sim/run/metrics.hpp"
+#include "sim/world/collision_groups.hpp"
+
+namespace rowsim::run {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kSettleSteps = 500;  // the machine settles on its tyres / slide before t = 0
+
+hydraulics::ValveParams valveParams(const scenario::HydraulicsParams& h) {
+  hydraulics::ValveParams p;
+  p.dead_time_s = h.dead_time_s;
+  p.spool_time_constant_s = h.spool_time_constant_s;
+  p.speed_per_volt_m_s = h.speed_per_volt_mm_s * 1e-3;
+  p.v_min_v = h.v_min_v;
+  p.v_max_v = h.v_max_v;
+  const double bore_area_m2 = 0.25 * kPi * std::pow(h.bore_mm * 1e-3, 2);
+  const double rod_area_m2 = 0.25 * kPi * std::pow(h.rod_mm * 1e-3, 2);
+  p.extend_force_limit_n = h.relief_pressure_mpa * 1e6 * bore_area_m2;
+  p.retract_force_limit_n = h.relief_pressure_mpa * 1e6 * (bore_area_m2 - rod_area_m2);
+  return p;
+}
+
+sensor::LaserParams laserParams(const scenario::SensorParams& p) {
+  sensor::LaserParams l;
+  l.mirror.faces = p.mirror_faces;
+  l.mirror.inradius_m = p.mirror_inradius_mm * 1e-3;
+  l.mirror.speed_rad_s = p.mirror_rpm * 2.0 * kPi / 60.0;
+  l.sample_rate_hz = p.sample_rate_hz;
+  l.half_angle_rad = p.scan_half_angle_deg * kPi / 180.0;
+  l.range_min_m = p.range_min_mm * 1e-3;
+  l.range_max_m = p.range_max_mm * 1e-3;
+  l.range_noise_m = p.range_noise_mm * 1e-3;
+  return l;
+}
+
+}  // namespace
+
+std::string controllerConfig(const scenario::Scenario& s) {
+  std::ostringstream config;
+  config.precision(17);
+  config << "mode=" << (s.field.target == "groove" || s.sim.type == "rig" ? "groove" : "row")
+         << ";mount_height_m=" << s.sensor.mount_height_mm * 1e-3
+         << ";deadband_mm=" << s.controller.deadband_mm
+         << ";moving_average=" << s.controller.moving_average
+         << ";gain_v_per_mm=" << s.controller.gain_v_per_mm << ";v_min_v=" << s.hydraulics.v_min_v
+         << ";v_max_v=" << s.hydraulics.v_max_v;
+  if (!s.controller.extra.empty()) config << ";" << s.controller.extra;
+  return config.str();
+}
+
+Simulation::Simulation(const scenario::Scenario& scenario)
+    : scenario_(scenario), dt_s_(1.0 / scenario.sim.physics_rate_hz), detected_world_y_m_(kNaN) {
+  stage_ = scenario_.sim.type == "rig" ? makeRigStage(scenario_, world_)
+                                       : makeFieldStage(scenario_, world_);
+  const model::RobotDescription urdf =
+      model::loadRobotDescription(scenario_.resolve(scenario_.implement.urdf));
+  implement_ = std::make_unique<world::Implement>(world_, urdf, stage_->mount());
+  stage_->attach(*implement_);
+  valve_params_ = valveParams(scenario_.hydraulics);
+
+  // Let the machine settle on its tyres (or its slide), then set the sensor
+  // to its mounting height above the soil, as the operator does.
+  for (int i = 0; i < kSettleSteps; ++i) {
+    implement_->driveCylinder(0.0, valve_params_.extend_force_limit_n);
+    world_.step(dt_s_);
+  }
+  const Eigen::Vector3d p_S = implement_->X_W_S().translation();
+  implement_->raiseSensor(scenario_.sensor.mount_height_mm * 1e-3 -
+                          (p_S.z() - stage_->soilHeight_m(p_S.x(), p_S.y())));
+
+  scanner_ = std::make_unique<sensor::LaserScanner>(
+      laserParams(scenario_.sensor), streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
+  controller_config_ = run::controllerConfig(scenario_);
+  controller_ = std::make_unique<control::ControllerPlugin>(
+      scenario_.controller.library.empty() ? std::filesystem::path()
+                                           : scenario_.resolve(scenario_.controller.library),
+      controller_config_);
+  recordTrace();
+}
+
+Simulation::~Simulation() = default;
+
+bool Simulation::finished() const { return stage_->finished(time_s()); }
+
+double Simulation::progress() const { return stage_->progress(time_s()); }
+
+void Simulation::step() {
+  const double t0 = time_s();
+  const Eigen::Isometry3d X_WS0 = implement_->X_W_S();
+
+  stage_->beforeStep(t0, dt_s_);
+  cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0, dt_s_);
+  implement_->driveCylinder(cylinder_speed_m_s_, cylinder_speed_m_s_ >= 0
+                                                     ? valve_params_.extend_force_limit_n
+                                                     : valve_params_.retract_force_limit_n);
+  implement_->applySoilDrag(stage_->soilDrag_n_s_per_m());
+  world_.step(dt_s_);
+  ++steps_;
+  const double t1 = time_s();
+
+  const Eigen::Isometry3d X_WS1 = implement_->X_W_S();
+  const auto cast = [this](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_m) {
+    ++rays_;
+    return world_.castRay(origin, direction, max_m, world::kLaserSees);
+  };
+  const auto truth = [this](double t, const Eigen::Isometry3d& X_WS) {
+    return stage_->targetRelative_m(t, X_WS);
+  };
+  for (const sensor::Scan& scan : scanner_->advance(t0, t1, X_WS0, X_WS1, cast, truth)) {
+    handleScan(scan);
+  }
+  stage_->afterStep(t0, t1);
+
+  if (scenario_.sim.type == "rig") {
+    rig_series_.t_s.push_back(t1);
+    rig_series_.target_y_m.push_back(stage_->targetY_m(t1, X_WS1));
+    rig_series_.implement_y_m.push_back(X_WS1.translation().y());
+    rig_series_.voltage_v.push_back(voltage_v_);
+  }
+  recordTrace();
+}
+
+void Simulation::handleScan(const sensor::Scan& scan) {
+  rg_samples_.clear();
+  int valid = 0;
+  for (const auto& s : scan.samples) {
+    rg_samples_.push_back({s.t_s, s.angle_rad, s.range_m, s.valid ? 1 : 0});
+    valid += s.valid ? 1 : 0;
+  }
+  const rg_scan rg{rg_samples_.data(), static_cast<uint32_t>(rg_samples_.size()),
+                   static_cast<uint32_t>(scan.face), scan.t_end_s};
+  const rg_command command = controller_->step(rg);
+  hydraulics::commandVoltage(valve_state_, scan.t_end_s, command.voltage_v);
+  voltage_v_ = command.voltage_v;
+
+  FaceRow row{};
+  row.face = scan.face;
+  row.t_s = scan.t_end_s;
+  row.samples = static_cast<int>(scan.samples.size());
+  row.valid = valid;
+  row.found = command.target_found != 0;
+  row.detected_y_m = row.found ? command.target_y_m : 0.0;
+  row.voltage_v = command.voltage_v;
+  row.in_run = stage_->measuring(scan.t_end_s);
+  row.truth_y_m = kNaN;
+  if (row.found) {
+    // Truth where the beam crossed the detected position: the sample whose
+    // lateral reach y = L sin(alpha) lies nearest to it (scans are skewed).
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : scan.samples) {
+      if (!s.valid) continue;
+      const double gap = std::abs(s.range_m * std::sin(s.angle_rad) - row.detected_y_m);
+      if (gap < best) {
+        best = gap;
+        row.truth_y_m = s.truth_y_m;
+      }
+    }
+    detected_world_y_m_ = implement_->X_W_S().translation().y() + row.detected_y_m;
+  } else {
+    detected_world_y_m_ = kNaN;
+  }
+  faces_.push_back(row);
+}
+
+void Simulation::recordTrace() {
+  const double t = time_s();
+  if (std::floor(t * scenario_.sim.trace_rate_hz + 1e-9) < static_cast<double>(next_trace_)) return;
+  ++next_trace_;
+  const Eigen::Isometry3d X_WS = implement_->X_W_S();
+  TraceRow row{};
+  row.t_s = t;
+  row.distance_m = stage_->distance_m();
+  row.tractor_y_m = stage_->tractorY_m();
+  row.tractor_nominal_y_m = stage_->tractorNominalY_m();
+  row.implement_y_m = X_WS.translation().y();
+  row.target_y_m = stage_->targetY_m(t, X_WS);
+  row.detected_y_m = detected_world_y_m_;
+  row.voltage_v = voltage_v_;
+  row.slide_m = implement_->slidePosition_m();
+  row.cylinder_speed_m_s = cylinder_speed_m_s_;
+  trace_.push_back(row);
+}
+
+nlohmann::json Simulation::metrics() const { return computeMetrics(*this); }
+
+}  // namespace rowsim::run

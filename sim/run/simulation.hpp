@@ -1,0 +1,92 @@
+#pragma once
+// One rowsim run: the Bullet world, the stage (field or rig), the implement
+// on its slide, the valve, the laser scanner and the controller behind its
+// plugin ABI. The simulator owns time: every step is a fixed physics step
+// and nothing reads a clock, so the same scenario and seed give the same
+// results bit for bit.
+//
+// Order inside step() (one physics step dt from t to t + dt):
+//   1. stage.beforeStep: the driver steers and throttles / the rig moves its target
+//   2. valve: commands older than the dead time reach the spool -> cylinder speed
+//   3. the slide's motor is set to that speed within the relief force; soil drag
+//   4. Bullet steps by dt (one substep, passed explicitly)
+//   5. the laser casts the samples of (t, t + dt], each at its own time
+//   6. each face that ended is handed to the controller; its voltage is
+//      commanded at the face's end time (the valve's dead time runs from then)
+//   7. stage.afterStep (stations), trace rows at the trace rate
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/control/controller_plugin.hpp"
+#include "sim/hydraulics/valve.hpp"
+#include "sim/run/records.hpp"
+#include "sim/run/stage.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/sensor/laser_scanner.hpp"
+#include "sim/world/implement.hpp"
+#include "sim/world/physics_world.hpp"
+
+namespace rowsim::run {
+
+class Simulation {
+ public:
+  explicit Simulation(const scenario::Scenario& scenario);
+  ~Simulation();
+
+  void step();
+  bool finished() const;
+  double time_s() const { return static_cast<double>(steps_) * dt_s_; }
+  double progress() const;
+  std::int64_t steps() const { return steps_; }
+  std::int64_t raysCast() const { return rays_; }
+
+  // The metrics of the run so far (complete once finished()).
+  nlohmann::json metrics() const;
+
+  const std::vector<TraceRow>& trace() const { return trace_; }
+  const std::vector<FaceRow>& faces() const { return faces_; }
+  const std::vector<StationRow>& stations() const { return stage_->stations(); }
+  const RigSeries& rigSeries() const { return rig_series_; }
+
+  // For renderers (read only).
+  const scenario::Scenario& scenario() const { return scenario_; }
+  const Stage& stage() const { return *stage_; }
+  const world::Implement& implement() const { return *implement_; }
+  const sensor::LaserScanner& scanner() const { return *scanner_; }
+  double voltage_v() const { return voltage_v_; }
+  const std::string& controllerConfig() const { return controller_config_; }
+
+ private:
+  void handleScan(const sensor::Scan& scan);
+  void recordTrace();
+
+  scenario::Scenario scenario_;
+  double dt_s_;
+  std::int64_t steps_ = 0;
+  std::int64_t rays_ = 0;
+  world::PhysicsWorld world_;
+  std::unique_ptr<Stage> stage_;
+  std::unique_ptr<world::Implement> implement_;
+  std::unique_ptr<sensor::LaserScanner> scanner_;
+  std::string controller_config_;
+  std::unique_ptr<control::ControllerPlugin> controller_;
+  hydraulics::ValveParams valve_params_;
+  hydraulics::ValveState valve_state_;
+  double cylinder_speed_m_s_ = 0;
+  double voltage_v_ = 0;
+  double detected_world_y_m_;
+  std::int64_t next_trace_ = 0;
+  std::vector<TraceRow> trace_;
+  std::vector<FaceRow> faces_;
+  std::vector<rg_sample> rg_samples_;  // reused buffer for the controller's scan
+  RigSeries rig_series_;
+};
+
+// The controller configuration string the scenario asks for (rowguide.h keys).
+std::string controllerConfig(const scenario::Scenario& s);
+
+}  // namespace rowsim::run

@@ -1,0 +1,63 @@
+#pragma once
+// What differs between a field run and a rig run: the scenery, what carries
+// the implement, how the target or the tractor moves, where the truth is and
+// when the run ends. The simulation's step calls a stage at fixed points:
+//   beforeStep (drive the tractor / move the rig's target)
+//   -> valve, cylinder, soil drag -> Bullet step -> laser, controller
+//   -> afterStep (stations).
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/run/field_scene.hpp"
+#include "sim/run/records.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/world/implement.hpp"
+#include "sim/world/physics_world.hpp"
+#include "sim/world/tractor.hpp"
+
+namespace rowsim::run {
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  // The carrier of the implement's slide and the slide frame's pose.
+  virtual world::ImplementMount mount() = 0;
+  // Called once the implement exists, before the first step.
+  virtual void attach(world::Implement& implement) = 0;
+  // Soil height under a world point [m], to set the sensor's height.
+  virtual double soilHeight_m(double x_m, double y_m) const = 0;
+
+  virtual void beforeStep(double t_s, double dt_s) = 0;
+  virtual void afterStep(double t0_s, double t1_s) = 0;
+  virtual bool finished(double t_s) const = 0;
+  virtual double progress(double t_s) const = 0;  // 0..1
+
+  // True target position relative to the sensor along its lateral axis
+  // [m, +left]; NaN when no target is visible (the rig's plate covers both).
+  virtual double targetRelative_m(double t_s, const Eigen::Isometry3d& X_WS) const = 0;
+  // Target line (or V-model) lateral position at the sensor [m, world y].
+  virtual double targetY_m(double t_s, const Eigen::Isometry3d& X_WS) const = 0;
+
+  // Tractor state for the trace (the rig reports its fixed frame).
+  virtual double distance_m() const = 0;
+  virtual double tractorY_m() const = 0;
+  virtual double tractorNominalY_m() const = 0;
+  // Inside the measured part of the run (field) or the analysis window (rig).
+  virtual bool measuring(double t_s) const = 0;
+  virtual double soilDrag_n_s_per_m() const = 0;
+
+  virtual const std::vector<StationRow>& stations() const = 0;
+
+  // Scenery for a renderer (null where a stage has none).
+  virtual const FieldScene* fieldScene() const { return nullptr; }
+  virtual const RigScene* rigScene() const { return nullptr; }
+  virtual const world::Tractor* tractor() const { return nullptr; }
+};
+
+std::unique_ptr<Stage> makeFieldStage(const scenario::Scenario& s, world::PhysicsWorld& world);
+std::unique_ptr<Stage> makeRigStage(const scenario::Scenario& s, world::PhysicsWorld& world);
+
+}  // namespace rowsim::run

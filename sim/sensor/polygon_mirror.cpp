@@ -1,0 +1,49 @@
+#include "sim/sensor/polygon_mirror.hpp"
+
+#include <cmath>
+
+namespace rowsim::sensor {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double faceDuration_s(const PolygonMirrorParams& params) {
+  return 2.0 * kPi / params.faces / params.speed_rad_s;
+}
+
+std::int64_t faceAt(const PolygonMirrorParams& params, double t_s) {
+  return static_cast<std::int64_t>(std::floor(t_s / faceDuration_s(params)));
+}
+
+double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face) {
+  return static_cast<double>(face + 1) * faceDuration_s(params);
+}
+
+Beam beamAt(const PolygonMirrorParams& params, double t_s) {
+  const double face_span_rad = 2.0 * kPi / params.faces;
+  Beam beam;
+  beam.face = faceAt(params, t_s);
+  const double turned_rad = params.speed_rad_s * t_s - static_cast<double>(beam.face) * face_span_rad;
+  beam.face_angle_rad = turned_rad - 0.5 * face_span_rad;
+  beam.alpha_rad = 2.0 * beam.face_angle_rad;
+
+  // Face normal: square (theta = 0) it points up-left at 45 deg, (0, 1, -1)/sqrt2
+  // ... towards the incoming beam and the ground, and turns with the mirror
+  // about +x.
+  const double c = std::cos(beam.face_angle_rad);
+  const double s = std::sin(beam.face_angle_rad);
+  const Eigen::Vector3d n0(0.0, std::sqrt(0.5), -std::sqrt(0.5));
+  const Eigen::Vector3d normal(0.0, c * n0.y() - s * n0.z(), s * n0.y() + c * n0.z());
+
+  // Mirror axis A sits where the square face's centre is the optical centre:
+  // A = -inradius * n0 in S. The incident beam runs along -y through z = 0.
+  const Eigen::Vector3d axis_S = -params.inradius_m * n0;
+  const Eigen::Vector3d incident(0.0, -1.0, 0.0);
+  // Face plane: normal . (p - axis) = inradius; incident line p = (0, y, 0).
+  const double y_hit = axis_S.y() + (params.inradius_m - normal.z() * (0.0 - axis_S.z())) / normal.y();
+  beam.origin_S = Eigen::Vector3d(0.0, y_hit, 0.0);
+  beam.direction_S = incident - 2.0 * incident.dot(normal) * normal;
+  return beam;
+}
+
+}  // namespace rowsim::sensor

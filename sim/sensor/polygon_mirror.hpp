@@ -1,0 +1,45 @@
+#pragma once
+// Geometry and timing of the polygon-mirror scanner.
+//
+// Sensor frame S: origin at the optical centre (the reflection point when a
+// face sits square, beam straight down), x forward along travel, y left,
+// z up. The mirror turns about an axis parallel to x. The displacement
+// sensor's beam arrives horizontally along -y; a face turned by theta from
+// square reflects it to a beam at angle alpha = 2 theta from straight down,
+// positive to the left (+y). As the mirror turns the reflection point slides
+// over the face, so beams do not all start at the origin: that offset is
+// real and the controller, which assumes one origin, sees it as a small
+// error.
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace rowsim::sensor {
+
+struct PolygonMirrorParams {
+  int faces = 6;               // faces of the polygon [-]
+  double inradius_m = 0.025;   // axis-to-face distance [m]
+  double speed_rad_s = 14.66;  // mirror angular speed [rad/s] (140 rpm)
+};
+
+struct Beam {
+  std::int64_t face = 0;        // index of the face in use since t = 0 [-]
+  double face_angle_rad = 0.0;  // face rotation from square, in [-pi/faces, pi/faces) [rad]
+  double alpha_rad = 0.0;       // beam angle from straight down, +left: what the encoder reports [rad]
+  Eigen::Vector3d origin_S;     // reflection point, sensor frame [m]
+  Eigen::Vector3d direction_S;  // unit beam direction, sensor frame
+};
+
+// Time one face takes to pass [s]: 60 / rpm / faces.
+double faceDuration_s(const PolygonMirrorParams& params);
+
+// The face in use at t_s and the time its sweep ends [s].
+std::int64_t faceAt(const PolygonMirrorParams& params, double t_s);
+double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face);
+
+// The beam leaving the mirror at t_s (mirror angle zero at t = 0 is the
+// start of face 0, so each face sweeps alpha from -2 pi/faces to +2 pi/faces).
+Beam beamAt(const PolygonMirrorParams& params, double t_s);
+
+}  // namespace rowsim::sensor

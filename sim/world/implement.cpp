@@ -1,0 +1,88 @@
+#include "sim/world/implement.hpp"
+
+#include <cmath>
+
+#include "sim/core/input_error.hpp"
+#include "sim/world/bullet_eigen.hpp"
+
+namespace rowsim::world {
+namespace {
+
+// Bullet's slider moves along its frames' x axis: turn x onto the joint axis.
+Eigen::Isometry3d alongAxis(const Eigen::Vector3d& axis) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), axis.normalized())
+                   .toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
+                     const ImplementMount& mount) {
+  const model::Joint& slide = urdf.joint("side_shift");
+  if (slide.type != model::Joint::Type::Prismatic || slide.child != "implement_frame") {
+    throw InputError(urdf.source, "joint 'side_shift' must be prismatic with child 'implement_frame'");
+  }
+  const model::Link& frame = urdf.link("implement_frame");
+  if (!frame.inertial) throw InputError(urdf.source, "link 'implement_frame' needs an <inertial>");
+  mass_kg_ = frame.inertial->mass_kg;
+
+  const Eigen::Isometry3d X_F_I = urdf.X_RootLink("implement_frame");
+  X_I_S_ = X_F_I.inverse() * urdf.X_RootLink("laser_sensor");
+  X_I_S_.translation().y() += mount.sensor_lateral_offset_m;
+  X_Com_I_ = Eigen::Isometry3d::Identity();
+  X_Com_I_.translation() = -frame.inertial->com_L_m;
+
+  const Eigen::Isometry3d X_W_com = mount.X_W_F * X_F_I * X_Com_I_.inverse();
+  body_ = world.addMachineBody(mass_kg_, frame.inertial->inertia_kg_m2.diagonal(),
+                               Eigen::Vector3d(0.3, 0.8, 0.2), X_W_com);
+
+  const Eigen::Vector3d axis_F = slide.X_PJ.linear() * slide.axis_J;
+  const Eigen::Isometry3d X_F_slider = alongAxis(axis_F);
+  const Eigen::Isometry3d in_carrier = mount.X_CarrierCom_F * X_F_slider;
+  const Eigen::Isometry3d in_implement = X_Com_I_ * X_F_I.inverse() * X_F_slider;
+  auto slider = std::make_unique<btSliderConstraint>(*mount.carrier, *body_, toBt(in_carrier),
+                                                     toBt(in_implement), true);
+  slider->setLowerLinLimit(static_cast<btScalar>(-mount.stroke_m));
+  slider->setUpperLinLimit(static_cast<btScalar>(mount.stroke_m));
+  slider->setLowerAngLimit(0);
+  slider->setUpperAngLimit(0);
+  // End stops are steel on steel: no bounce.
+  slider->setRestitutionLimLin(0);
+  slider->setPoweredLinMotor(true);
+  slider->setTargetLinMotorVelocity(0);
+  slider->setMaxLinMotorForce(0);
+  slider_ = slider.get();
+  world.addConstraint(std::move(slider));
+}
+
+void Implement::driveCylinder(double speed_m_s, double force_limit_n) {
+  slider_->setTargetLinMotorVelocity(static_cast<btScalar>(speed_m_s));
+  slider_->setMaxLinMotorForce(static_cast<btScalar>(force_limit_n));
+}
+
+void Implement::applySoilDrag(double drag_n_s_per_m) {
+  if (drag_n_s_per_m <= 0) return;
+  const Eigen::Vector3d lateral_W = X_W_I().linear().col(1);
+  const double v_lateral = toEigen(body_->getLinearVelocity()).dot(lateral_W);
+  body_->applyCentralForce(toBt(Eigen::Vector3d(-drag_n_s_per_m * v_lateral * lateral_W)));
+}
+
+double Implement::slidePosition_m() const { return slider_->getLinearPos(); }
+
+double Implement::slideVelocity_m_s() const {
+  const btRigidBody& carrier = slider_->getRigidBodyA();
+  const Eigen::Vector3d axis_W = toEigen(slider_->getCalculatedTransformA().getBasis().getColumn(0));
+  return toEigen(body_->getLinearVelocity() - carrier.getLinearVelocity()).dot(axis_W);
+}
+
+Eigen::Isometry3d Implement::X_W_I() const {
+  return toEigen(body_->getCenterOfMassTransform()) * X_Com_I_;
+}
+
+Eigen::Isometry3d Implement::X_W_S() const { return X_W_I() * X_I_S_; }
+
+void Implement::raiseSensor(double dz_m) { X_I_S_.translation().z() += dz_m; }
+
+}  // namespace rowsim::world

@@ -1,0 +1,57 @@
+#pragma once
+// The implement on the hydraulic side-shift slide, built from its URDF: the
+// `implement_frame` link becomes a Bullet body hung from a carrier (the
+// tractor's chassis, or the rig's fixed frame) by a slider constraint along
+// the `side_shift` joint's axis, with the joint's limits as end stops. The
+// cylinder drives the slider's motor at the valve's speed, up to the force
+// the relief valve allows; inertia, the end stops and the soil's drag all
+// act through Bullet.
+//
+// Frames: F slide frame (= the URDF root `hitch_frame`, at the tractor's
+// hitch point), I implement frame, S laser sensor (optical centre).
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+
+#include "sim/model/robot_description.hpp"
+#include "sim/world/physics_world.hpp"
+
+namespace rowsim::world {
+
+struct ImplementMount {
+  btRigidBody* carrier = nullptr;        // body the slide frame is fixed to
+  Eigen::Isometry3d X_CarrierCom_F;      // slide frame in the carrier's body (COM) frame
+  Eigen::Isometry3d X_W_F;               // slide frame in the world at the start
+  double stroke_m = 0.15;                // end stops at +-stroke [m]
+  double sensor_lateral_offset_m = 0;    // sensor left of the frame centre [m]
+};
+
+class Implement {
+ public:
+  Implement(PhysicsWorld& world, const model::RobotDescription& urdf, const ImplementMount& mount);
+
+  // Cylinder speed the valve asks for [m/s, +left] and the force available
+  // in that direction [N].
+  void driveCylinder(double speed_m_s, double force_limit_n);
+  // Lateral drag of tines in soil: a force against the implement's lateral
+  // velocity over the ground [N s/m].
+  void applySoilDrag(double drag_n_s_per_m);
+
+  double slidePosition_m() const;   // implement offset along the slide from centre [m, +left]
+  double slideVelocity_m_s() const;
+  Eigen::Isometry3d X_W_I() const;  // implement frame, world
+  Eigen::Isometry3d X_W_S() const;  // sensor frame, world
+  // Moves the sensor on its mount by dz_m (the operator sets its height).
+  void raiseSensor(double dz_m);
+  double mass_kg() const { return mass_kg_; }
+
+ private:
+  btRigidBody* body_ = nullptr;
+  btSliderConstraint* slider_ = nullptr;  // owned by the world
+  Eigen::Isometry3d X_Com_I_;             // implement frame in its body (COM) frame
+  Eigen::Isometry3d X_I_S_;               // sensor in the implement frame
+  double mass_kg_ = 0;
+};
+
+}  // namespace rowsim::world

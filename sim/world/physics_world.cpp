@@ -1,0 +1,147 @@
+#include "sim/world/physics_world.hpp"
+
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+
+#include "sim/world/bullet_eigen.hpp"
+#include "sim/world/collision_groups.hpp"
+
+namespace rowsim::world {
+
+PhysicsWorld::PhysicsWorld()
+    : config_(std::make_unique<btDefaultCollisionConfiguration>()),
+      dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
+      broadphase_(std::make_unique<btDbvtBroadphase>()),
+      solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
+      dynamics_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                          solver_.get(), config_.get())) {
+  dynamics_->setGravity(btVector3(0, 0, -9.81f));
+  // The machine is stepped with a fixed step; its joints need a stiff
+  // solve more than speed (a 200 kg implement cantilevered off a slider).
+  dynamics_->getSolverInfo().m_numIterations = 20;
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  for (auto& a : actions_) dynamics_->removeAction(a.get());
+  for (auto& c : constraints_) dynamics_->removeConstraint(c.get());
+  for (auto& b : bodies_) dynamics_->removeRigidBody(b.get());
+}
+
+btRigidBody* PhysicsWorld::addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
+                                   const btVector3& inertia, const btTransform& X_W, int group,
+                                   int mask) {
+  auto motion = std::make_unique<btDefaultMotionState>(X_W);
+  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass_kg), motion.get(),
+                                                shape.get(), inertia);
+  auto body = std::make_unique<btRigidBody>(info);
+  btRigidBody* raw = body.get();
+  dynamics_->addRigidBody(raw, group, mask);
+  shapes_.push_back(std::move(shape));
+  motion_states_.push_back(std::move(motion));
+  bodies_.push_back(std::move(body));
+  return raw;
+}
+
+void PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
+  const float z_min = grid.minZ();
+  const float z_max = grid.maxZ();
+  auto shape = std::make_unique<btHeightfieldTerrainShape>(grid.nx, grid.ny, grid.z_m.data(), z_min,
+                                                           z_max, 2, false);
+  const auto spacing = static_cast<btScalar>(grid.spacing_m);
+  shape->setLocalScaling(btVector3(spacing, spacing, 1));
+  // Ray tests walk the grid cell by cell; the accelerator's min/max chunks
+  // more than double their speed (platform notes).
+  shape->buildAccelerator();
+  // Bullet centres a heightfield on its grid and on its height range.
+  const btVector3 centre(static_cast<btScalar>(grid.x0_m + 0.5 * (grid.nx - 1) * grid.spacing_m),
+                         static_cast<btScalar>(grid.y0_m + 0.5 * (grid.ny - 1) * grid.spacing_m),
+                         0.5f * (z_min + z_max));
+  btTransform X_W = btTransform::getIdentity();
+  X_W.setOrigin(centre);
+  addBody(std::move(shape), 0.0, btVector3(0, 0, 0), X_W, kGroundGroup, kStaticSeenBy);
+}
+
+namespace {
+std::unique_ptr<btTriangleMesh> toBulletMesh(const geometry::TriangleMesh& mesh) {
+  auto out = std::make_unique<btTriangleMesh>(true, false);
+  for (const auto& t : mesh.triangles) {
+    out->addTriangle(toBt(mesh.vertices_m[t[0]]), toBt(mesh.vertices_m[t[1]]),
+                     toBt(mesh.vertices_m[t[2]]), false);
+  }
+  return out;
+}
+}  // namespace
+
+void PhysicsWorld::addStaticMesh(const geometry::TriangleMesh& mesh_W, int group) {
+  if (mesh_W.triangles.empty()) return;
+  auto mesh = toBulletMesh(mesh_W);
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  meshes_.push_back(std::move(mesh));
+  addBody(std::move(shape), 0.0, btVector3(0, 0, 0), btTransform::getIdentity(), group,
+          kStaticSeenBy);
+}
+
+btRigidBody* PhysicsWorld::addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
+                                            const Eigen::Isometry3d& X_WM) {
+  auto mesh = toBulletMesh(mesh_M);
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  meshes_.push_back(std::move(mesh));
+  btRigidBody* body =
+      addBody(std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_WM), group, kStaticSeenBy);
+  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  return body;
+}
+
+void PhysicsWorld::setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& X_WM) {
+  const btTransform X = toBt(X_WM);
+  body->setWorldTransform(X);
+  body->getMotionState()->setWorldTransform(X);
+}
+
+btRigidBody* PhysicsWorld::addMachineBody(double mass_kg, const Eigen::Vector3d& inertia_diag_kg_m2,
+                                          const Eigen::Vector3d& box_half_extents_m,
+                                          const Eigen::Isometry3d& X_W_com) {
+  auto shape = std::make_unique<btBoxShape>(toBt(box_half_extents_m));
+  btRigidBody* body = addBody(std::move(shape), mass_kg, toBt(inertia_diag_kg_m2), toBt(X_W_com),
+                              kMachineGroup, 0);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  return body;
+}
+
+btRigidBody* PhysicsWorld::addFixedMachineBody(const Eigen::Isometry3d& X_W) {
+  auto shape = std::make_unique<btSphereShape>(0.01f);
+  return addBody(std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_W), kMachineGroup, 0);
+}
+
+void PhysicsWorld::addConstraint(std::unique_ptr<btTypedConstraint> constraint) {
+  dynamics_->addConstraint(constraint.get(), true);
+  constraints_.push_back(std::move(constraint));
+}
+
+void PhysicsWorld::addVehicle(std::unique_ptr<btActionInterface> vehicle) {
+  dynamics_->addAction(vehicle.get());
+  actions_.push_back(std::move(vehicle));
+}
+
+sensor::RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W,
+                                        const Eigen::Vector3d& direction_W, double max_m,
+                                        int mask) const {
+  const btVector3 from = toBt(origin_W);
+  const btVector3 to = toBt(Eigen::Vector3d(origin_W + direction_W * max_m));
+  btCollisionWorld::ClosestRayResultCallback hit(from, to);
+  hit.m_collisionFilterGroup = kLaserGroup;
+  hit.m_collisionFilterMask = mask;
+  dynamics_->rayTest(from, to, hit);
+  sensor::RayAnswer answer;
+  if (hit.hasHit()) {
+    answer.hit = true;
+    answer.distance_m = static_cast<double>(hit.m_closestHitFraction) * max_m;
+  }
+  return answer;
+}
+
+void PhysicsWorld::step(double dt_s) {
+  dynamics_->stepSimulation(static_cast<btScalar>(dt_s), 1, static_cast<btScalar>(dt_s));
+}
+
+}  // namespace rowsim::world

@@ -1,0 +1,72 @@
+#pragma once
+// The Bullet world: owns Bullet's objects and the static scenery (terrain,
+// plants, rig floor), steps with an explicit fixed step, and answers ray
+// queries for the laser and the wheels.
+
+#include <memory>
+#include <vector>
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+
+#include "sim/field/terrain.hpp"
+#include "sim/geometry/triangle_mesh.hpp"
+#include "sim/sensor/laser_scanner.hpp"
+
+namespace rowsim::world {
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld();
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
+
+  // The terrain as a static heightfield (the grid must outlive the world).
+  void addTerrain(const field::HeightGrid& grid);
+  // A static triangle mesh given in the world frame (plants, rig floor).
+  void addStaticMesh(const geometry::TriangleMesh& mesh_W, int group);
+  // A kinematic triangle mesh (its frame M posed by setKinematicPose).
+  btRigidBody* addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
+                                const Eigen::Isometry3d& X_WM);
+  static void setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& X_WM);
+
+  // A dynamic body that touches nothing (the machine's parts); the body's
+  // frame is its centre of mass.
+  btRigidBody* addMachineBody(double mass_kg, const Eigen::Vector3d& inertia_diag_kg_m2,
+                              const Eigen::Vector3d& box_half_extents_m,
+                              const Eigen::Isometry3d& X_W_com);
+  // A static body that touches nothing (the rig's fixed frame).
+  btRigidBody* addFixedMachineBody(const Eigen::Isometry3d& X_W);
+
+  void addConstraint(std::unique_ptr<btTypedConstraint> constraint);
+  void addVehicle(std::unique_ptr<btActionInterface> vehicle);
+
+  // First hit along a ray among the groups in `mask`.
+  sensor::RayAnswer castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                            double max_m, int mask) const;
+
+  // One fixed step of dt_s, passed to Bullet explicitly (one substep).
+  void step(double dt_s);
+
+ private:
+  btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
+                       const btVector3& inertia, const btTransform& X_W, int group, int mask);
+
+  std::unique_ptr<btDefaultCollisionConfiguration> config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes_;
+  std::vector<std::unique_ptr<btMotionState>> motion_states_;
+  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
+  std::vector<std::unique_ptr<btActionInterface>> actions_;
+};
+
+}  // namespace rowsim::world

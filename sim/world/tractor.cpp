@@ -1,0 +1,136 @@
+#include "sim/world/tractor.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "sim/core/input_error.hpp"
+#include "sim/world/bullet_eigen.hpp"
+#include "sim/world/collision_groups.hpp"
+
+namespace rowsim::world {
+namespace {
+
+// Wheel rays see the ground only: plants and the machine itself are not
+// something a tyre rolls on.
+class GroundRaycaster : public btVehicleRaycaster {
+ public:
+  explicit GroundRaycaster(btDynamicsWorld& world) : world_(world) {}
+  void* castRay(const btVector3& from, const btVector3& to,
+                btVehicleRaycasterResult& result) override {
+    btCollisionWorld::ClosestRayResultCallback hit(from, to);
+    hit.m_collisionFilterGroup = kWheelGroup;
+    hit.m_collisionFilterMask = kWheelsSee;
+    world_.rayTest(from, to, hit);
+    if (!hit.hasHit()) return nullptr;
+    const btRigidBody* body = btRigidBody::upcast(hit.m_collisionObject);
+    if (body == nullptr) return nullptr;
+    result.m_hitPointInWorld = hit.m_hitPointWorld;
+    result.m_hitNormalInWorld = hit.m_hitNormalWorld.normalized();
+    result.m_distFraction = hit.m_closestHitFraction;
+    return const_cast<btRigidBody*>(body);
+  }
+
+ private:
+  btDynamicsWorld& world_;
+};
+
+// Suspension of a tractor is its tyres: stiff, lightly damped. Bullet's
+// suspension parameters are per unit chassis mass.
+constexpr double kStaticDeflection_m = 0.02;   // tyre deflection under the static load
+constexpr double kDampingRatio = 0.3;          // tyre damping
+constexpr double kSuspensionRest_m = 0.10;     // ray start above the wheel centre
+constexpr double kTyreFriction = 0.9;          // tyre-soil friction coefficient
+constexpr double kGravity_m_s2 = 9.81;
+
+const char* kWheelLinks[4] = {"wheel_front_left", "wheel_front_right", "wheel_rear_left",
+                              "wheel_rear_right"};
+
+double wheelRadius(const model::RobotDescription& urdf, const model::Link& link) {
+  for (const auto& shape : link.collisions) {
+    if (shape.kind == model::Shape::Kind::Cylinder) return shape.radius_m;
+  }
+  throw InputError(urdf.source, "link '" + link.name +
+                                    "' needs a cylinder collision geometry giving the wheel radius");
+}
+
+}  // namespace
+
+Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
+                 const Eigen::Isometry3d& X_W_C) {
+  const model::Link& chassis = urdf.link("chassis");
+  if (!chassis.inertial) throw InputError(urdf.source, "link 'chassis' needs an <inertial>");
+  const model::Inertial& inertial = *chassis.inertial;
+  geometry_.mass_kg = inertial.mass_kg;
+  geometry_.p_C_hitch_m = urdf.X_RootLink("hitch").translation();
+
+  X_Com_C_ = Eigen::Isometry3d::Identity();
+  X_Com_C_.translation() = -inertial.com_L_m;
+  const Eigen::Isometry3d X_W_com = X_W_C * X_Com_C_.inverse();
+  const Eigen::Vector3d inertia_diag = inertial.inertia_kg_m2.diagonal();
+  body_ = world.addMachineBody(inertial.mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
+
+  raycaster_ = std::make_unique<GroundRaycaster>(world.dynamics());
+  btRaycastVehicle::btVehicleTuning tuning;
+  const double stiffness = kGravity_m_s2 / (4.0 * kStaticDeflection_m);
+  const double omega = std::sqrt(4.0 * stiffness);
+  tuning.m_suspensionStiffness = static_cast<btScalar>(stiffness);
+  tuning.m_suspensionDamping = static_cast<btScalar>(kDampingRatio * omega / 2.0);
+  tuning.m_suspensionCompression = tuning.m_suspensionDamping;
+  tuning.m_maxSuspensionTravelCm = 8;
+  tuning.m_frictionSlip = static_cast<btScalar>(kTyreFriction);
+  tuning.m_maxSuspensionForce = static_cast<btScalar>(geometry_.mass_kg * kGravity_m_s2 * 2.0);
+  auto vehicle = std::make_unique<btRaycastVehicle>(tuning, body_, raycaster_.get());
+  vehicle->setCoordinateSystem(1, 2, 0);  // right = y index, up = z, forward = x
+  vehicle_ = vehicle.get();
+
+  double front_x = 0;
+  double rear_x = 0;
+  for (int i = 0; i < 4; ++i) {
+    const model::Link& link = urdf.link(kWheelLinks[i]);
+    const double radius_m = wheelRadius(urdf, link);
+    const Eigen::Vector3d p_C = urdf.X_RootLink(kWheelLinks[i]).translation();
+    const Eigen::Vector3d p_com = X_Com_C_ * p_C + Eigen::Vector3d(0, 0, kSuspensionRest_m);
+    const bool front = i < 2;
+    // Axle -y makes Bullet's forward (ground normal x axle) point along +x.
+    btWheelInfo& wheel = vehicle_->addWheel(toBt(p_com), btVector3(0, 0, -1), btVector3(0, -1, 0),
+                                            static_cast<btScalar>(kSuspensionRest_m),
+                                            static_cast<btScalar>(radius_m), tuning, front);
+    wheel.m_rollInfluence = 1.0f;
+    (front ? front_x : rear_x) += 0.5 * p_C.x();
+    if (!front) geometry_.rear_wheel_radius_m = radius_m;
+  }
+  geometry_.wheelbase_m = front_x - rear_x;
+  if (!(geometry_.wheelbase_m > 0.5)) {
+    throw InputError(urdf.source, "front wheels must be ahead of the rear wheels (wheelbase " +
+                                      std::to_string(geometry_.wheelbase_m) + " m)");
+  }
+  world.addVehicle(std::move(vehicle));
+}
+
+void Tractor::drive(double steer_rad, double engine_force_n) {
+  for (int i = 0; i < 2; ++i) vehicle_->setSteeringValue(static_cast<btScalar>(steer_rad), i);
+  for (int i = 2; i < 4; ++i) {
+    vehicle_->applyEngineForce(static_cast<btScalar>(0.5 * engine_force_n), i);
+  }
+}
+
+Eigen::Isometry3d Tractor::X_W_C() const {
+  return toEigen(body_->getCenterOfMassTransform()) * X_Com_C_;
+}
+
+double Tractor::forwardSpeed_m_s() const {
+  const Eigen::Isometry3d X = X_W_C();
+  return toEigen(body_->getLinearVelocity()).dot(X.linear().col(0));
+}
+
+double Tractor::heading_rad() const {
+  const Eigen::Matrix3d R = X_W_C().linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+Eigen::Isometry3d Tractor::X_W_wheel(int i) const {
+  vehicle_->updateWheelTransform(i, true);
+  return toEigen(vehicle_->getWheelInfo(i).m_worldTransform);
+}
+
+}  // namespace rowsim::world

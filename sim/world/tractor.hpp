@@ -1,0 +1,53 @@
+#pragma once
+// The tractor as a Bullet ray-cast vehicle built from its URDF: the chassis
+// link's inertial becomes the body (frame at the centre of mass), each
+// wheel link's collision cylinder a ray-cast wheel at its joint's position.
+// The chassis frame C of the URDF (rear axle centre, x forward, y left,
+// z up) is kept as a fixed offset from the body's centre of mass.
+
+#include <array>
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Vehicle/btRaycastVehicle.h>
+
+#include <Eigen/Geometry>
+
+#include "sim/model/robot_description.hpp"
+#include "sim/world/physics_world.hpp"
+
+namespace rowsim::world {
+
+struct TractorGeometry {
+  double wheelbase_m = 0;           // rear axle to front axle [m]
+  double mass_kg = 0;               // chassis with wheels [kg]
+  Eigen::Vector3d p_C_hitch_m;      // hitch point in the chassis frame [m]
+  double rear_wheel_radius_m = 0;   // [m]
+};
+
+class Tractor {
+ public:
+  // Builds the tractor with its chassis frame at X_W_C, wheels just above
+  // the ground (it settles onto its suspension in the first tenths of a second).
+  Tractor(PhysicsWorld& world, const model::RobotDescription& urdf, const Eigen::Isometry3d& X_W_C);
+
+  const TractorGeometry& geometry() const { return geometry_; }
+
+  // Front wheel steering angle [rad, +left]; engine force on the rear wheels [N, +forward].
+  void drive(double steer_rad, double engine_force_n);
+
+  Eigen::Isometry3d X_W_C() const;         // chassis frame pose, world
+  double forwardSpeed_m_s() const;         // along the chassis x axis [m/s]
+  double heading_rad() const;              // yaw of the chassis x axis from world x [rad, +left]
+  Eigen::Isometry3d X_W_wheel(int i) const;  // wheel i pose (0 FL, 1 FR, 2 RL, 3 RR), world
+  btRigidBody* body() { return body_; }
+  const Eigen::Isometry3d& X_Com_C() const { return X_Com_C_; }  // chassis frame in the body (COM) frame
+
+ private:
+  TractorGeometry geometry_;
+  Eigen::Isometry3d X_Com_C_;
+  btRigidBody* body_ = nullptr;
+  btRaycastVehicle* vehicle_ = nullptr;  // owned by the world
+  std::unique_ptr<btVehicleRaycaster> raycaster_;
+};
+
+}  // namespace rowsim::world

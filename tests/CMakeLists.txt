@@ -1,0 +1,5 @@
+foreach(part render metrics plot geometry field model sim scenario validation benchmark)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
