@@ -1,6 +1,8 @@
 # render/: reads the simulation's state and never changes it.
-foreach(part gl image video plot report scene)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(gl)
+add_subdirectory(image)
+add_subdirectory(video)
+add_subdirectory(plot)
+add_subdirectory(report)
+add_subdirectory(scene)
+add_subdirectory(outputs)

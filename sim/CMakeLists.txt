@@ -42,3 +42,26 @@ target_link_libraries(rowsim_sim PUBLIC
   rowsim_core rowsim_scenario rowsim_field rowsim_geometry rowsim_model rowsim_metrics
   rowguide::rowguide PkgConfig::BULLET Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE ${CMAKE_DL_LIBS})
+
+# The command-line tool: run, sweep, validate, bench, keys.
+find_package(Git QUIET)
+set(ROWSIM_VERSION_STRING "${PROJECT_VERSION}")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+                  OUTPUT_VARIABLE rowsim_git OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(rowsim_git)
+    set(ROWSIM_VERSION_STRING "${PROJECT_VERSION}+${rowsim_git}")
+  endif()
+endif()
+add_library(rowsim_app
+  app/run_command.cpp
+  app/run_pipeline.cpp
+  app/output_folder.cpp
+  app/progress.cpp
+  app/metrics_table.cpp
+)
+target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
+target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}")
+add_executable(rowsim app/main.cpp)
+target_link_libraries(rowsim PRIVATE rowsim_app)
+set_target_properties(rowsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -41,7 +41,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
                       const RunOptions& options) {
   OutputFolder folder(out_dir);
   run::Simulation sim(s);
-  std::vector<std::unique_ptr<RunObserver>> observers;
+  std::vector<std::unique_ptr<run::RunObserver>> observers;
   if (options.observers) observers = options.observers(sim, folder.staging());
 
   Progress progress(s.name, !options.quiet);

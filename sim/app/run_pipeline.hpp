@@ -5,31 +5,24 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "sim/run/run_observer.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace rowsim::app {
-
-// Something that watches a run step by step (a video recorder) and writes
-// its files into the staging folder. It reads the simulation, never changes it.
-class RunObserver {
- public:
-  virtual ~RunObserver() = default;
-  virtual void afterStep(const run::Simulation& sim) = 0;
-  virtual void finish(const run::Simulation& sim) = 0;
-};
 
 struct RunOptions {
   bool quiet = false;    // no progress line, no summary table
   bool report = true;    // plots and report.html
   // Makes the observers for a run writing into the staging folder
   // (rendering); empty when not rendering.
-  std::function<std::vector<std::unique_ptr<RunObserver>>(const run::Simulation&,
+  std::function<std::vector<std::unique_ptr<run::RunObserver>>(const run::Simulation&,
                                                           const std::filesystem::path&)>
       observers;
   // Writes the plots and report.html into the staging folder.

@@ -12,6 +12,7 @@ enum class Stream : std::uint64_t {
   kPlants = 2,
   kWeave = 3,
   kRangeNoise = 4,
+  kMirrorPhase = 5,
 };
 
 // SplitMix64 of the master seed and the stream id: well-mixed, portable.

@@ -79,8 +79,13 @@ Simulation::Simulation(const scenario::Scenario& scenario)
   implement_->raiseSensor(scenario_.sensor.mount_height_mm * 1e-3 -
                           (p_S.z() - stage_->soilHeight_m(p_S.x(), p_S.y())));
 
+  sensor::LaserParams laser = laserParams(scenario_.sensor);
+  // The mirror motor runs before the run starts: where it stands at t = 0
+  // is chance, and so is the moment the rig's plate is pulled within a face.
+  laser.mirror.phase_rad = 2.0 * kPi *
+      static_cast<double>(streamSeed(scenario_.sim.seed, Stream::kMirrorPhase) >> 11) * 0x1.0p-53;
   scanner_ = std::make_unique<sensor::LaserScanner>(
-      laserParams(scenario_.sensor), streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
+      laser, streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
   controller_config_ = run::controllerConfig(scenario_);
   controller_ = std::make_unique<control::ControllerPlugin>(
       scenario_.controller.library.empty() ? std::filesystem::path()

@@ -134,9 +134,15 @@ struct RenderParams {
   std::string camera = "chase";     // chase, top, sensor, side
   int width_px = 1280;
   int height_px = 720;
-  double fps = 30;                  // video frames per simulated second
+  int fps = 30;                     // video frames per simulated second [1/s]
   double still_interval_s = 2;      // a PNG still every this many simulated seconds
   bool every_frame_png = false;     // also write every video frame as PNG
+  // Optional camera placement overriding the preset: eye and look-at point
+  // relative to the laser sensor, along the machine's heading (x forward,
+  // y left, z up) [m]; vertical field of view [deg].
+  std::optional<double> eye_offset_x_m, eye_offset_y_m, eye_offset_z_m;
+  std::optional<double> look_offset_x_m, look_offset_y_m, look_offset_z_m;
+  std::optional<double> fov_deg;
 };
 
 // A bound on a metric that the run must meet.

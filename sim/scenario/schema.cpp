@@ -165,6 +165,20 @@ std::vector<KeySpec> makeKeys() {
                  "a PNG still every this many simulated seconds"),
       ROWSIM_KEY("render.every_frame_png", render.every_frame_png, "-", 0, 0,
                  "also write every video frame as PNG"),
+      ROWSIM_KEY("render.eye_offset_x_m", render.eye_offset_x_m, "m", -50, 50,
+                 "camera eye ahead of the sensor (null: the preset's)"),
+      ROWSIM_KEY("render.eye_offset_y_m", render.eye_offset_y_m, "m", -50, 50,
+                 "camera eye left of the sensor (null: the preset's)"),
+      ROWSIM_KEY("render.eye_offset_z_m", render.eye_offset_z_m, "m", -50, 50,
+                 "camera eye above the sensor (null: the preset's)"),
+      ROWSIM_KEY("render.look_offset_x_m", render.look_offset_x_m, "m", -50, 50,
+                 "camera look-at point ahead of the sensor (null: the preset's)"),
+      ROWSIM_KEY("render.look_offset_y_m", render.look_offset_y_m, "m", -50, 50,
+                 "camera look-at point left of the sensor (null: the preset's)"),
+      ROWSIM_KEY("render.look_offset_z_m", render.look_offset_z_m, "m", -50, 50,
+                 "camera look-at point above the sensor (null: the preset's)"),
+      ROWSIM_KEY("render.fov_deg", render.fov_deg, "deg", 5, 150,
+                 "vertical field of view (null: the preset's)"),
   };
 }
 

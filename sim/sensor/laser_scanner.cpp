@@ -18,8 +18,8 @@ Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 
 LaserScanner::LaserScanner(const LaserParams& params, std::uint64_t seed)
     : params_(params), noise_rng_(seed) {
-  current_.face = 0;
-  current_.t_end_s = faceEnd_s(params_.mirror, 0);
+  current_.face = faceAt(params_.mirror, 0.0);
+  current_.t_end_s = faceEnd_s(params_.mirror, current_.face);
 }
 
 std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,

@@ -11,19 +11,25 @@ double faceDuration_s(const PolygonMirrorParams& params) {
   return 2.0 * kPi / params.faces / params.speed_rad_s;
 }
 
+namespace {
+double mirrorAngle_rad(const PolygonMirrorParams& params, double t_s) {
+  return params.speed_rad_s * t_s + params.phase_rad;
+}
+}  // namespace
+
 std::int64_t faceAt(const PolygonMirrorParams& params, double t_s) {
-  return static_cast<std::int64_t>(std::floor(t_s / faceDuration_s(params)));
+  return static_cast<std::int64_t>(std::floor(mirrorAngle_rad(params, t_s) / (2.0 * kPi / params.faces)));
 }
 
 double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face) {
-  return static_cast<double>(face + 1) * faceDuration_s(params);
+  return (static_cast<double>(face + 1) * 2.0 * kPi / params.faces - params.phase_rad) / params.speed_rad_s;
 }
 
 Beam beamAt(const PolygonMirrorParams& params, double t_s) {
   const double face_span_rad = 2.0 * kPi / params.faces;
   Beam beam;
   beam.face = faceAt(params, t_s);
-  const double turned_rad = params.speed_rad_s * t_s - static_cast<double>(beam.face) * face_span_rad;
+  const double turned_rad = mirrorAngle_rad(params, t_s) - static_cast<double>(beam.face) * face_span_rad;
   beam.face_angle_rad = turned_rad - 0.5 * face_span_rad;
   beam.alpha_rad = 2.0 * beam.face_angle_rad;
 

@@ -21,6 +21,7 @@ struct PolygonMirrorParams {
   int faces = 6;               // faces of the polygon [-]
   double inradius_m = 0.025;   // axis-to-face distance [m]
   double speed_rad_s = 14.66;  // mirror angular speed [rad/s] (140 rpm)
+  double phase_rad = 0.0;      // mirror angle at t = 0 [rad]: where the motor happened to stand
 };
 
 struct Beam {
@@ -38,8 +39,8 @@ double faceDuration_s(const PolygonMirrorParams& params);
 std::int64_t faceAt(const PolygonMirrorParams& params, double t_s);
 double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face);
 
-// The beam leaving the mirror at t_s (mirror angle zero at t = 0 is the
-// start of face 0, so each face sweeps alpha from -2 pi/faces to +2 pi/faces).
+// The beam leaving the mirror at t_s. Mirror angle zero is the start of
+// face 0; each face sweeps alpha from -2 pi/faces to +2 pi/faces.
 Beam beamAt(const PolygonMirrorParams& params, double t_s);
 
 }  // namespace rowsim::sensor

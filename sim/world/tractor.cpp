@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/core/input_error.hpp"
 #include "sim/world/bullet_eigen.hpp"
@@ -59,15 +61,38 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
                  const Eigen::Isometry3d& X_W_C) {
   const model::Link& chassis = urdf.link("chassis");
   if (!chassis.inertial) throw InputError(urdf.source, "link 'chassis' needs an <inertial>");
+  // Bullet's ray-cast wheels have no mass: the wheels' masses join the
+  // chassis body (point masses at their centres, about the combined COM).
   const model::Inertial& inertial = *chassis.inertial;
-  geometry_.mass_kg = inertial.mass_kg;
+  double mass_kg = inertial.mass_kg;
+  Eigen::Vector3d moment_m_kg = inertial.mass_kg * inertial.com_L_m;
+  std::vector<std::pair<double, Eigen::Vector3d>> wheel_masses;
+  for (const char* name : kWheelLinks) {
+    const model::Link& wheel = urdf.link(name);
+    if (!wheel.inertial) continue;
+    const Eigen::Vector3d p_C = urdf.X_RootLink(name).translation() + wheel.inertial->com_L_m;
+    wheel_masses.emplace_back(wheel.inertial->mass_kg, p_C);
+    mass_kg += wheel.inertial->mass_kg;
+    moment_m_kg += wheel.inertial->mass_kg * p_C;
+  }
+  const Eigen::Vector3d com_C = moment_m_kg / mass_kg;
+  const Eigen::Vector3d offset = inertial.com_L_m - com_C;
+  Eigen::Vector3d inertia_diag = inertial.inertia_kg_m2.diagonal() +
+                                 inertial.mass_kg * Eigen::Vector3d(offset.y() * offset.y() + offset.z() * offset.z(),
+                                                                    offset.x() * offset.x() + offset.z() * offset.z(),
+                                                                    offset.x() * offset.x() + offset.y() * offset.y());
+  for (const auto& [m, p] : wheel_masses) {
+    const Eigen::Vector3d d = p - com_C;
+    inertia_diag += m * Eigen::Vector3d(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(),
+                                        d.x() * d.x() + d.y() * d.y());
+  }
+  geometry_.mass_kg = mass_kg;
   geometry_.p_C_hitch_m = urdf.X_RootLink("hitch").translation();
 
   X_Com_C_ = Eigen::Isometry3d::Identity();
-  X_Com_C_.translation() = -inertial.com_L_m;
+  X_Com_C_.translation() = -com_C;
   const Eigen::Isometry3d X_W_com = X_W_C * X_Com_C_.inverse();
-  const Eigen::Vector3d inertia_diag = inertial.inertia_kg_m2.diagonal();
-  body_ = world.addMachineBody(inertial.mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
+  body_ = world.addMachineBody(mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
 
   raycaster_ = std::make_unique<GroundRaycaster>(world.dynamics());
   btRaycastVehicle::btVehicleTuning tuning;

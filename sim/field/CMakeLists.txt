@@ -1,0 +1,12 @@
+# rowsim_field: the field the tractor drives over: target line, terrain
+# heights (harrowed soil, line-marker groove) and soybean plants with weeds.
+add_library(rowsim_field
+  target_line.cpp
+  height_grid.cpp
+  gaussian_random_field.cpp
+  terrain.cpp
+  plant_mesh.cpp
+  plant_shapes.cpp
+  plant_field.cpp
+)
+target_link_libraries(rowsim_field PUBLIC rowsim_core rowsim_geometry Eigen3::Eigen)

@@ -1,0 +1,29 @@
+#pragma once
+// A regular grid of terrain heights, laid out exactly as Bullet's
+// btHeightfieldTerrainShape reads it with up axis z (width = nx along x,
+// length = ny along y, row-major with x fastest), so the simulation can hand
+// z_m.data() to Bullet without copying.
+
+#include <vector>
+
+namespace rowsim::field {
+
+struct HeightGrid {
+  double x0_m = 0.0;         // x of the grid's first column [m, world]
+  double y0_m = 0.0;         // y of the grid's first row [m, world]
+  double spacing_m = 0.005;  // distance between neighbouring samples, the same in x and y [m]
+  int nx = 0;                // samples along x
+  int ny = 0;                // samples along y
+  std::vector<float> z_m;    // z_m[iy * nx + ix]: height at (x0 + ix*spacing, y0 + iy*spacing) [m, world z]
+
+  // Height at (x, y) [m, world] by bilinear interpolation of the four
+  // surrounding samples; outside the grid the point is first clamped onto its
+  // edge. Requires nx, ny >= 1 and z_m.size() == nx * ny.
+  double heightAt(double x_m, double y_m) const;
+
+  // Lowest and highest sample [m, world z]; 0 for an empty grid.
+  float minZ() const;
+  float maxZ() const;
+};
+
+}  // namespace rowsim::field

@@ -1,0 +1,71 @@
+#pragma once
+// Soybean rows and weeds as triangle meshes in the world frame, for the
+// laser's ray casts and the renderer.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "sim/field/target_line.hpp"
+#include "sim/geometry/triangle_mesh.hpp"
+
+namespace rowsim::field {
+
+struct PlantFieldSpec {
+  // Rows, sown parallel to the target line as a seeder leaves them.
+  TargetLine line;
+  std::vector<double> row_offsets_m = {-0.6, 0.0, 0.6};  // row centres, perpendicular to the line [m, +left]
+
+  // Plant positions: slots every spacing_m from x_begin_m up to x_end_m
+  // (line abscissa), each plant scattered about its slot.
+  double x_begin_m = 0.0;          // first slot [m, world x]
+  double x_end_m = 0.0;            // last slot at or before this [m, world x, > x_begin_m]
+  double spacing_m = 0.10;         // distance between slots along the row [m, > 0]
+  double scatter_along_m = 0.02;   // standard deviation along the row [m, >= 0]
+  double scatter_across_m = 0.01;  // standard deviation across the row [m, >= 0]
+  double gap_probability = 0.05;   // chance that a slot stays empty [1, within [0, 1]]
+
+  // Soybean plants.
+  double height_m = 0.060;       // mean height of the top above the ground [m, > 0]
+  double leaf_width_m = 0.100;   // mean canopy width, leaf tip to leaf tip, seen from above [m, > 0]
+  double size_variation = 0.15;  // relative standard deviation of a plant's size (height and width together) [1, >= 0]
+
+  // Weeds, scattered uniformly over the strip between the outermost rows
+  // (none with a single row) except within weed_row_clearance_m of any row
+  // centre.
+  double weeds_per_m2 = 0.0;           // density on the strip outside the row bands [1/m^2, >= 0]
+  double weed_height_m = 0.04;         // mean weed height [m, > 0]
+  double weed_width_m = 0.03;          // mean weed span [m, > 0]
+  double weed_row_clearance_m = 0.10;  // half width of the weed-free band on each row [m, >= 0]
+
+  // Template leaflet (models/plants/soybean_leaflet.obj), read with loadTriangleMesh.
+  std::filesystem::path leaflet_mesh;
+};
+
+struct Plant {
+  Eigen::Vector3d base_W = Eigen::Vector3d::Zero();  // foot of the stem on the ground [m, world]
+  geometry::TriangleMesh mesh_W;                     // the whole plant [m, world]
+  bool weed = false;
+  // A crop plant: its row's nominal offset from the target line [m, +left].
+  // A weed: its own offset from the target line [m, +left].
+  double row_offset_m = 0.0;
+};
+
+// The plants of the spec, crop rows first (in the order of row_offsets_m,
+// each along x), then weeds along x. A crop plant stands at its slot's
+// abscissa plus its along-row scatter, and at its row offset plus its
+// across-row scatter, both measured along and perpendicular to the (possibly
+// meandering) line; its foot is at ground_z_m(x, y) [m, world z]. Weeds form
+// a Poisson process of the given density in (line abscissa, offset)
+// coordinates (for a straight line, plain area density). Crops and weeds
+// draw from separate random streams of `seed`, so adding weeds leaves the
+// crop unchanged; the same spec and seed give bit-identical plants.
+// Throws std::invalid_argument naming the field ("PlantFieldSpec.spacing_m")
+// for a spec out of range or an empty ground_z_m, and rowsim::InputError
+// naming the file if the leaflet mesh cannot be read or does not extend
+// along +x.
+std::vector<Plant> generatePlants(const PlantFieldSpec& spec,
+                                  const std::function<double(double x_m, double y_m)>& ground_z_m, std::uint64_t seed);
+
+}  // namespace rowsim::field

@@ -1,0 +1,45 @@
+#pragma once
+// The field's soil surface: a harrowed, randomly rough surface around the
+// mean soil level z = 0, optionally with the V-groove a line marker presses
+// into it along the target line.
+
+#include <cstdint>
+
+#include "sim/field/height_grid.hpp"
+#include "sim/field/target_line.hpp"
+
+namespace rowsim::field {
+
+struct TerrainSpec {
+  double x_min_m = 0.0;  // extent of the grid along the field [m, world x]; the grid starts at x_min_m
+  double x_max_m = 0.0;  //   and reaches at least x_max_m
+  double y_min_m = 0.0;  // extent across the field [m, world y, +left], likewise
+  double y_max_m = 0.0;
+  double spacing_m = 0.005;  // grid spacing, the same in x and y [m, > 0]
+
+  // Harrowed soil: a Gaussian random field (see gaussian_random_field.hpp).
+  double roughness_rms_m = 0.004;         // RMS height about the mean soil level [m, >= 0]
+  double roughness_correlation_m = 0.03;  // lag at which the correlation falls to 1/e [m, >= spacing_m if rough]
+
+  // Line-marker groove: a V cross-section, measured perpendicular to the
+  // target line and centred on it; its depth is the bottom's depth below the
+  // mean soil level.
+  bool groove = false;
+  double groove_width_m = 0.060;  // opening width at the soil surface [m, > 0]
+  double groove_depth_m = 0.070;  // depth of the V's bottom below z = 0 [m, >= 0]
+  // The marker presses the groove walls smooth: the soil roughness is scaled
+  // down linearly from full at the rim to this fraction at the bottom, so the
+  // surface stays continuous at the rim [1, within [0, 1]].
+  double groove_roughness_fraction = 0.25;
+
+  TargetLine line;  // the groove's centre line
+};
+
+// Heights of the spec's surface on its grid [m, world z]: nx = the least
+// number of samples from x_min_m that reaches x_max_m (to 1e-9 of a spacing),
+// likewise ny. The same spec and seed give bit-identical heights. Throws
+// std::invalid_argument naming the offending field ("TerrainSpec.spacing_m")
+// when the spec is out of range or the grid would exceed 2^28 samples.
+HeightGrid generateTerrain(const TerrainSpec& spec, std::uint64_t seed);
+
+}  // namespace rowsim::field

@@ -1,0 +1,17 @@
+#pragma once
+// Something that watches a run step by step (a video recorder) and writes
+// its own files. It reads the simulation and never changes it, so a run with
+// observers gives the same results as one without.
+
+namespace rowsim::run {
+
+class Simulation;
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void afterStep(const Simulation& sim) = 0;
+  virtual void finish(const Simulation& sim) = 0;
+};
+
+}  // namespace rowsim::run
