@@ -36,6 +36,7 @@ add_library(rowsim_sim
   run/rig_stage.cpp
   run/simulation.cpp
   run/metrics.cpp
+  run/station_sampler.cpp
   run/outputs.cpp
 )
 target_link_libraries(rowsim_sim PUBLIC

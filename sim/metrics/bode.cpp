@@ -17,15 +17,16 @@ void validate(const std::vector<BodePoint>& sorted) {
   if (sorted.empty()) throw std::invalid_argument(kWhere + ": no points");
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     const BodePoint& p = sorted[i];
-    if (!(std::isfinite(p.frequency_hz) && p.frequency_hz > 0.0 &&
-          std::isfinite(p.gain_db) && std::isfinite(p.phase_lag_deg))) {
-      throw std::invalid_argument(
-          kWhere + ": every point needs a finite frequency above 0 Hz and a finite gain and phase lag (point at " +
-          std::to_string(p.frequency_hz) + " Hz)");
+    if (!(std::isfinite(p.frequency_hz) && p.frequency_hz > 0.0 && std::isfinite(p.gain_db) &&
+          std::isfinite(p.phase_lag_deg))) {
+      throw std::invalid_argument(kWhere +
+                                  ": every point needs a finite frequency above 0 Hz and a finite "
+                                  "gain and phase lag (point at " +
+                                  std::to_string(p.frequency_hz) + " Hz)");
     }
     if (i > 0 && p.frequency_hz == sorted[i - 1].frequency_hz) {
-      throw std::invalid_argument(kWhere + ": two points at " +
-                                  std::to_string(p.frequency_hz) + " Hz");
+      throw std::invalid_argument(kWhere + ": two points at " + std::to_string(p.frequency_hz) +
+                                  " Hz");
     }
   }
 }
@@ -34,9 +35,7 @@ void validate(const std::vector<BodePoint>& sorted) {
 
 Bandwidth bandwidth3dB(std::vector<BodePoint> points) {
   std::sort(points.begin(), points.end(),
-            [](const BodePoint& a, const BodePoint& b) {
-              return a.frequency_hz < b.frequency_hz;
-            });
+            [](const BodePoint& a, const BodePoint& b) { return a.frequency_hz < b.frequency_hz; });
   validate(points);
 
   const auto in_band = [](const BodePoint& p) { return p.gain_db >= kBandEdgeDb; };
@@ -47,8 +46,12 @@ Bandwidth bandwidth3dB(std::vector<BodePoint> points) {
   }
 
   const BodePoint& below = *last_in_band;
-  Bandwidth result{true, false, below.frequency_hz, below.phase_lag_deg,
-                   below.frequency_hz, below.phase_lag_deg};
+  Bandwidth result{true,
+                   false,
+                   below.frequency_hz,
+                   below.phase_lag_deg,
+                   below.frequency_hz,
+                   below.phase_lag_deg};
   if (last_in_band == points.rbegin()) {
     result.beyond_measured_range = true;
     return result;
@@ -57,14 +60,12 @@ Bandwidth bandwidth3dB(std::vector<BodePoint> points) {
   // Fraction of the way from `below` to `above` at which the straight line
   // between them in (log10 f, gain) reaches -3 dB. `above` is out of band,
   // so its gain is strictly lower and the division is safe.
-  const double fraction =
-      (below.gain_db - kBandEdgeDb) / (below.gain_db - above.gain_db);
+  const double fraction = (below.gain_db - kBandEdgeDb) / (below.gain_db - above.gain_db);
   const double log_f = std::log10(below.frequency_hz) +
-                       fraction * (std::log10(above.frequency_hz) -
-                                   std::log10(below.frequency_hz));
+                       fraction * (std::log10(above.frequency_hz) - std::log10(below.frequency_hz));
   result.bandwidth_3db_hz = std::pow(10.0, log_f);
-  result.phase_lag_deg = below.phase_lag_deg +
-                         fraction * (above.phase_lag_deg - below.phase_lag_deg);
+  result.phase_lag_deg =
+      below.phase_lag_deg + fraction * (above.phase_lag_deg - below.phase_lag_deg);
   return result;
 }
 

@@ -7,10 +7,8 @@
 
 namespace rowsim::metrics {
 
-std::vector<Dwell> findDwells(const std::vector<double>& t_s,
-                              const std::vector<double>& speed,
-                              double max_speed, double min_duration_s,
-                              double merge_gap_s) {
+std::vector<Dwell> findDwells(const std::vector<double>& t_s, const std::vector<double>& speed,
+                              double max_speed, double min_duration_s, double merge_gap_s) {
   const std::string where = "rowsim::metrics::findDwells";
   detail::requireSameSize(where, "t_s", t_s, "speed", speed);
   detail::requireStrictlyAscending(where, "t_s", t_s);
@@ -22,8 +20,7 @@ std::vector<Dwell> findDwells(const std::vector<double>& t_s,
   for (std::size_t i = 0; i < speed.size(); ++i) {
     if (!(std::abs(speed[i]) < max_speed)) continue;
     const bool extends_last_run = !runs.empty() && runs.back().last + 1 == i;
-    const bool bridges_short_gap =
-        !runs.empty() && t_s[i] - runs.back().end_s < merge_gap_s;
+    const bool bridges_short_gap = !runs.empty() && t_s[i] - runs.back().end_s < merge_gap_s;
     if (extends_last_run || bridges_short_gap) {
       runs.back().last = i;
       runs.back().end_s = t_s[i];

@@ -23,9 +23,7 @@ struct Dwell {
 // speed up for about w, while an excursion caused by noise lasts a fraction
 // of w: the analyses here merge gaps shorter than w / 2 (0 merges nothing).
 // t_s in s, strictly ascending; speed and max_speed in one unit (e.g. m/s).
-std::vector<Dwell> findDwells(const std::vector<double>& t_s,
-                              const std::vector<double>& speed,
-                              double max_speed, double min_duration_s,
-                              double merge_gap_s);
+std::vector<Dwell> findDwells(const std::vector<double>& t_s, const std::vector<double>& speed,
+                              double max_speed, double min_duration_s, double merge_gap_s);
 
 }  // namespace rowsim::metrics

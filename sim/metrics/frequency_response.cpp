@@ -24,10 +24,9 @@ double wrapDegrees(double angle_deg) {
 
 }  // namespace
 
-CrankMetrics analyseCrank(const std::vector<double>& t_s,
-                          const std::vector<double>& target_y_m,
-                          const std::vector<double>& implement_y_m,
-                          double frequency_hz, const CrankCriteria& criteria) {
+CrankMetrics analyseCrank(const std::vector<double>& t_s, const std::vector<double>& target_y_m,
+                          const std::vector<double>& implement_y_m, double frequency_hz,
+                          const CrankCriteria& criteria) {
   detail::requireSize(kWhere, "t_s", t_s, 2);
   detail::requireSameSize(kWhere, "t_s", t_s, "target_y_m", target_y_m);
   detail::requireSameSize(kWhere, "t_s", t_s, "implement_y_m", implement_y_m);
@@ -39,8 +38,7 @@ CrankMetrics analyseCrank(const std::vector<double>& t_s,
   detail::requireNonNegative(kWhere, "settle_cycles", criteria.settle_cycles);
   detail::requirePositive(kWhere, "speed_window_s", criteria.speed_window_s);
   detail::requirePositive(kWhere, "stop_speed_m_s", criteria.stop_speed_m_s);
-  detail::requirePositive(kWhere, "stop_min_duration_s",
-                          criteria.stop_min_duration_s);
+  detail::requirePositive(kWhere, "stop_min_duration_s", criteria.stop_min_duration_s);
 
   const double period_s = 1.0 / frequency_hz;
   const double begin_s = t_s.front() + criteria.settle_cycles * period_s;
@@ -48,23 +46,20 @@ CrankMetrics analyseCrank(const std::vector<double>& t_s,
   // k-th; the tolerance (a millionth of a cycle) keeps that cycle.
   constexpr double kWholeCycleTolerance = 1e-6;
   const double cycles_available = (t_s.back() - begin_s) / period_s;
-  const int cycles =
-      cycles_available > 0.0
-          ? static_cast<int>(std::floor(cycles_available + kWholeCycleTolerance))
-          : 0;
+  const int cycles = cycles_available > 0.0
+                         ? static_cast<int>(std::floor(cycles_available + kWholeCycleTolerance))
+                         : 0;
   if (cycles < 1) {
-    throw std::invalid_argument(
-        kWhere + ": less than one whole cycle of " +
-        std::to_string(period_s) + " s remains after skipping " +
-        std::to_string(criteria.settle_cycles) + " settle cycles");
+    throw std::invalid_argument(kWhere + ": less than one whole cycle of " +
+                                std::to_string(period_s) + " s remains after skipping " +
+                                std::to_string(criteria.settle_cycles) + " settle cycles");
   }
   // The window may end up to the tolerance after the last sample; fitSine
   // only uses the samples inside it.
   const double end_s = begin_s + cycles * period_s;
 
   const SineFit target = fitSine(t_s, target_y_m, frequency_hz, begin_s, end_s);
-  const SineFit implement =
-      fitSine(t_s, implement_y_m, frequency_hz, begin_s, end_s);
+  const SineFit implement = fitSine(t_s, implement_y_m, frequency_hz, begin_s, end_s);
   if (!(target.amplitude > 0.0)) {
     throw std::invalid_argument(kWhere + ": the target does not move at " +
                                 std::to_string(frequency_hz) + " Hz");
@@ -73,18 +68,16 @@ CrankMetrics analyseCrank(const std::vector<double>& t_s,
   CrankMetrics metrics{};
   metrics.frequency_hz = frequency_hz;
   metrics.gain_db = 20.0 * std::log10(implement.amplitude / target.amplitude);
-  metrics.phase_lag_deg =
-      wrapDegrees((target.phase_rad - implement.phase_rad) * 180.0 / kPi);
+  metrics.phase_lag_deg = wrapDegrees((target.phase_rad - implement.phase_rad) * 180.0 / kPi);
   metrics.target_full_amplitude_mm = 2.0 * target.amplitude * kMmPerM;
   metrics.implement_full_amplitude_mm = 2.0 * implement.amplitude * kMmPerM;
   metrics.cycles_used = cycles;
 
-  const std::vector<double> speed =
-      centredSpeed(t_s, implement_y_m, criteria.speed_window_s);
+  const std::vector<double> speed = centredSpeed(t_s, implement_y_m, criteria.speed_window_s);
   int stairs = 0;
   for (const Dwell& dwell :
-       findDwells(t_s, speed, criteria.stop_speed_m_s,
-                  criteria.stop_min_duration_s, 0.5 * criteria.speed_window_s)) {
+       findDwells(t_s, speed, criteria.stop_speed_m_s, criteria.stop_min_duration_s,
+                  0.5 * criteria.speed_window_s)) {
     const double midpoint_s = 0.5 * (dwell.start_s + dwell.end_s);
     if (midpoint_s >= begin_s && midpoint_s < end_s) ++stairs;
   }

@@ -30,11 +30,14 @@ struct CrankCriteria {
   double stop_min_duration_s = 0.2;
 };
 
+// Amplitudes are those of the fitted fundamentals, peak to peak ("full
+// amplitude": 150 mm for the thesis's crank). An implement that stands
+// still gives a very negative gain (down to -inf) and a meaningless phase.
 struct CrankMetrics {
   double frequency_hz;                 // drive frequency [Hz]
-  double gain_db;                      // 20 log10(implement / target full amplitude) [dB]; very negative (down to -inf) when the implement stands still
-  double phase_lag_deg;                // implement's lag behind the target [deg], in [-180, 180); positive = lag
-  double target_full_amplitude_mm;     // peak-to-peak of the target's fundamental [mm] (150 on the thesis's rig)
+  double gain_db;                      // 20 log10(implement / target full amplitude) [dB]
+  double phase_lag_deg;                // implement behind target [deg], in [-180, 180); + = lag
+  double target_full_amplitude_mm;     // peak-to-peak of the target's fundamental [mm]
   double implement_full_amplitude_mm;  // peak-to-peak of the implement's fundamental [mm]
   int cycles_used;                     // whole cycles analysed
   int stair_count;                     // stops found in the analysed cycles
@@ -60,10 +63,8 @@ struct CrankMetrics {
 //
 // Throws std::invalid_argument on malformed series, on a target that does
 // not move, or when less than one whole cycle remains after the transient.
-CrankMetrics analyseCrank(const std::vector<double>& t_s,
-                          const std::vector<double>& target_y_m,
-                          const std::vector<double>& implement_y_m,
-                          double frequency_hz,
+CrankMetrics analyseCrank(const std::vector<double>& t_s, const std::vector<double>& target_y_m,
+                          const std::vector<double>& implement_y_m, double frequency_hz,
                           const CrankCriteria& criteria = CrankCriteria{});
 
 }  // namespace rowsim::metrics

@@ -10,18 +10,15 @@
 
 namespace rowsim::metrics::detail {
 
-void requireSize(const std::string& where, const char* name,
-                 const std::vector<double>& values, std::size_t min_size);
-void requireSameSize(const std::string& where, const char* name_a,
-                     const std::vector<double>& a, const char* name_b,
-                     const std::vector<double>& b);
-void requireFinite(const std::string& where, const char* name,
-                   const std::vector<double>& values);
+void requireSize(const std::string& where, const char* name, const std::vector<double>& values,
+                 std::size_t min_size);
+void requireSameSize(const std::string& where, const char* name_a, const std::vector<double>& a,
+                     const char* name_b, const std::vector<double>& b);
+void requireFinite(const std::string& where, const char* name, const std::vector<double>& values);
 void requireStrictlyAscending(const std::string& where, const char* name,
                               const std::vector<double>& values);
 void requireFinite(const std::string& where, const char* name, double value);
 void requirePositive(const std::string& where, const char* name, double value);
-void requireNonNegative(const std::string& where, const char* name,
-                        double value);
+void requireNonNegative(const std::string& where, const char* name, double value);
 
 }  // namespace rowsim::metrics::detail

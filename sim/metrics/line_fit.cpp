@@ -11,8 +11,8 @@ namespace {
 
 // Least-squares line through samples [first, last] (inclusive), which must
 // hold at least two distinct times.
-Line fitIndexRange(const std::vector<double>& t_s, const std::vector<double>& y,
-                   std::size_t first, std::size_t last) {
+Line fitIndexRange(const std::vector<double>& t_s, const std::vector<double>& y, std::size_t first,
+                   std::size_t last) {
   const auto n = static_cast<double>(last - first + 1);
   double t_sum = 0.0;
   double y_sum = 0.0;
@@ -34,33 +34,27 @@ Line fitIndexRange(const std::vector<double>& t_s, const std::vector<double>& y,
 
 }  // namespace
 
-double Line::valueAt(double t_s) const {
-  return value_at_ref + slope_per_s * (t_s - t_ref_s);
-}
+double Line::valueAt(double t_s) const { return value_at_ref + slope_per_s * (t_s - t_ref_s); }
 
-double Line::timeAt(double value) const {
-  return t_ref_s + (value - value_at_ref) / slope_per_s;
-}
+double Line::timeAt(double value) const { return t_ref_s + (value - value_at_ref) / slope_per_s; }
 
-Line fitLine(const std::vector<double>& t_s, const std::vector<double>& y,
-             double t_begin_s, double t_end_s) {
+Line fitLine(const std::vector<double>& t_s, const std::vector<double>& y, double t_begin_s,
+             double t_end_s) {
   const std::string where = "rowsim::metrics::fitLine";
   detail::requireSameSize(where, "t_s", t_s, "y", y);
   detail::requireStrictlyAscending(where, "t_s", t_s);
-  const auto first = static_cast<std::size_t>(
-      std::lower_bound(t_s.begin(), t_s.end(), t_begin_s) - t_s.begin());
-  const auto end = static_cast<std::size_t>(
-      std::upper_bound(t_s.begin(), t_s.end(), t_end_s) - t_s.begin());
+  const auto first =
+      static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), t_begin_s) - t_s.begin());
+  const auto end =
+      static_cast<std::size_t>(std::upper_bound(t_s.begin(), t_s.end(), t_end_s) - t_s.begin());
   if (end < first + 2) {
-    throw std::invalid_argument(
-        where + ": fewer than two samples in the window [" +
-        std::to_string(t_begin_s) + ", " + std::to_string(t_end_s) + "] s");
+    throw std::invalid_argument(where + ": fewer than two samples in the window [" +
+                                std::to_string(t_begin_s) + ", " + std::to_string(t_end_s) + "] s");
   }
   return fitIndexRange(t_s, y, first, end - 1);
 }
 
-std::vector<double> centredSpeed(const std::vector<double>& t_s,
-                                 const std::vector<double>& y,
+std::vector<double> centredSpeed(const std::vector<double>& t_s, const std::vector<double>& y,
                                  double window_s) {
   const std::string where = "rowsim::metrics::centredSpeed";
   detail::requireSize(where, "t_s", t_s, 2);

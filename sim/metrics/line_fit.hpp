@@ -26,8 +26,8 @@ struct Line {
 // Least-squares line through the samples with t_s in [t_begin_s, t_end_s].
 // t_s must be strictly ascending and the same size as y; throws
 // std::invalid_argument if fewer than two samples lie in the window.
-Line fitLine(const std::vector<double>& t_s, const std::vector<double>& y,
-             double t_begin_s, double t_end_s);
+Line fitLine(const std::vector<double>& t_s, const std::vector<double>& y, double t_begin_s,
+             double t_end_s);
 
 // Speed at every sample [unit of y per s]: the slope of the least-squares
 // line through the samples within +-window_s/2 of it (fewer at the ends of
@@ -35,8 +35,7 @@ Line fitLine(const std::vector<double>& t_s, const std::vector<double>& y,
 // than the sample interval degrades to a central difference). For noise of
 // standard deviation sigma on n samples spread over window_s the slope's
 // standard deviation is about sigma * sqrt(12 / n) / window_s.
-std::vector<double> centredSpeed(const std::vector<double>& t_s,
-                                 const std::vector<double>& y,
+std::vector<double> centredSpeed(const std::vector<double>& t_s, const std::vector<double>& y,
                                  double window_s);
 
 }  // namespace rowsim::metrics

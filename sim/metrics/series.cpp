@@ -9,8 +9,7 @@
 
 namespace rowsim::metrics {
 
-std::vector<double> interpolateAt(const std::vector<double>& x,
-                                  const std::vector<double>& y,
+std::vector<double> interpolateAt(const std::vector<double>& x, const std::vector<double>& y,
                                   const std::vector<double>& x_query) {
   const std::string where = "rowsim::metrics::interpolateAt";
   detail::requireSize(where, "x", x, 2);
@@ -26,16 +25,15 @@ std::vector<double> interpolateAt(const std::vector<double>& x,
     if (!(xq >= x.front() && xq <= x.back())) {
       std::ostringstream message;
       message.precision(10);
-      message << where << ": x_query[" << q << "] = " << xq
-              << " lies outside the sampled range [" << x.front() << ", "
-              << x.back() << "]";
+      message << where << ": x_query[" << q << "] = " << xq << " lies outside the sampled range ["
+              << x.front() << ", " << x.back() << "]";
       throw std::invalid_argument(message.str());
     }
     // Index of the first sample above xq, clamped so that xq == x.back()
     // uses the last interval.
     const auto above = std::upper_bound(x.begin(), x.end(), xq);
-    const std::size_t hi = std::min<std::size_t>(
-        static_cast<std::size_t>(above - x.begin()), x.size() - 1);
+    const std::size_t hi =
+        std::min<std::size_t>(static_cast<std::size_t>(above - x.begin()), x.size() - 1);
     const std::size_t lo = hi - 1;
     const double fraction = (xq - x[lo]) / (x[hi] - x[lo]);
     result.push_back(y[lo] + fraction * (y[hi] - y[lo]));
@@ -43,8 +41,7 @@ std::vector<double> interpolateAt(const std::vector<double>& x,
   return result;
 }
 
-std::vector<double> stationGrid(double start_m, double end_m,
-                                double spacing_m) {
+std::vector<double> stationGrid(double start_m, double end_m, double spacing_m) {
   const std::string where = "rowsim::metrics::stationGrid";
   detail::requireFinite(where, "start_m", start_m);
   detail::requireFinite(where, "end_m", end_m);
@@ -55,8 +52,8 @@ std::vector<double> stationGrid(double start_m, double end_m,
   // The 1e-9 keeps an end that is meant to be on the grid (20 m at 0.2 m:
   // 100 spacings, computed as 99.999999...) from being dropped.
   constexpr double kOnGridTolerance = 1e-9;
-  const auto intervals = static_cast<std::size_t>(
-      std::floor((end_m - start_m) / spacing_m + kOnGridTolerance));
+  const auto intervals =
+      static_cast<std::size_t>(std::floor((end_m - start_m) / spacing_m + kOnGridTolerance));
   std::vector<double> stations(intervals + 1);
   for (std::size_t i = 0; i <= intervals; ++i) {
     stations[i] = start_m + static_cast<double>(i) * spacing_m;
@@ -98,8 +95,7 @@ Spread spread(const std::vector<double>& values) {
   for (const double value : values) {
     sum_squared_deviation += (value - mean) * (value - mean);
   }
-  const double stddev =
-      values.size() > 1 ? std::sqrt(sum_squared_deviation / (n - 1.0)) : 0.0;
+  const double stddev = values.size() > 1 ? std::sqrt(sum_squared_deviation / (n - 1.0)) : 0.0;
   const auto [min_it, max_it] = std::minmax_element(values.begin(), values.end());
   return Spread{mean, stddev, *min_it, *max_it, values.size()};
 }

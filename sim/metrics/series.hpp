@@ -12,8 +12,7 @@ namespace rowsim::metrics {
 // strictly ascending with at least two samples, and every query must lie
 // within [x.front(), x.back()]: extrapolation would invent data, so it throws
 // std::invalid_argument instead. Queries need not be sorted.
-std::vector<double> interpolateAt(const std::vector<double>& x,
-                                  const std::vector<double>& y,
+std::vector<double> interpolateAt(const std::vector<double>& x, const std::vector<double>& y,
                                   const std::vector<double>& x_query);
 
 // Stations along the travel direction [m]: start_m, start_m + spacing_m, ...,
@@ -25,11 +24,11 @@ std::vector<double> stationGrid(double start_m, double end_m, double spacing_m);
 
 // Statistics of an error series, in the unit of the input (e.g. m).
 struct ErrorStats {
-  double rms;      // root mean square about zero (thesis tables 6.3/6.4), not about the mean
-  double max_abs;  // largest |e|
-  double mean;     // arithmetic mean (the bias)
-  double min;      // most negative value (for a lateral error: furthest right)
-  double max;      // most positive value (furthest left)
+  double rms;         // root mean square about zero (thesis tables 6.3/6.4), not about the mean
+  double max_abs;     // largest |e|
+  double mean;        // arithmetic mean (the bias)
+  double min;         // most negative value (for a lateral error: furthest right)
+  double max;         // most positive value (furthest left)
   std::size_t count;  // number of samples
 };
 // Throws on an empty or non-finite series.

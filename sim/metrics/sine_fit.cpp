@@ -10,8 +10,8 @@
 
 namespace rowsim::metrics {
 
-SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y,
-                double frequency_hz, double t_begin_s, double t_end_s) {
+SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y, double frequency_hz,
+                double t_begin_s, double t_end_s) {
   const std::string where = "rowsim::metrics::fitSine";
   detail::requireSameSize(where, "t_s", t_s, "y", y);
   detail::requireFinite(where, "t_s", t_s);
@@ -21,15 +21,14 @@ SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y,
   detail::requireFinite(where, "t_begin_s", t_begin_s);
   detail::requireFinite(where, "t_end_s", t_end_s);
 
-  const auto first = static_cast<std::size_t>(
-      std::lower_bound(t_s.begin(), t_s.end(), t_begin_s) - t_s.begin());
-  const auto end = static_cast<std::size_t>(
-      std::lower_bound(t_s.begin(), t_s.end(), t_end_s) - t_s.begin());
+  const auto first =
+      static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), t_begin_s) - t_s.begin());
+  const auto end =
+      static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), t_end_s) - t_s.begin());
   constexpr std::size_t kMinSamples = 4;  // three unknowns and a residual
   if (end < first + kMinSamples) {
-    throw std::invalid_argument(where + ": fewer than 4 samples in [" +
-                                std::to_string(t_begin_s) + ", " +
-                                std::to_string(t_end_s) + ") s");
+    throw std::invalid_argument(where + ": fewer than 4 samples in [" + std::to_string(t_begin_s) +
+                                ", " + std::to_string(t_end_s) + ") s");
   }
 
   constexpr double kPi = 3.14159265358979323846;
@@ -50,19 +49,16 @@ SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y,
   constexpr double kRankThreshold = 1e-9;  // relative to the largest pivot
   qr.setThreshold(kRankThreshold);
   if (qr.rank() < 3) {
-    throw std::invalid_argument(
-        where + ": the samples in the window do not determine a sine at " +
-        std::to_string(frequency_hz) + " Hz (window too short)");
+    throw std::invalid_argument(where + ": the samples in the window do not determine a sine at " +
+                                std::to_string(frequency_hz) + " Hz (window too short)");
   }
   const Eigen::Vector3d coefficients = qr.solve(observed);
   const double residual_rms =
-      std::sqrt((design * coefficients - observed).squaredNorm() /
-                static_cast<double>(n));
+      std::sqrt((design * coefficients - observed).squaredNorm() / static_cast<double>(n));
   // a sin + b cos = A sin(wt + phase) with A cos(phase) = a, A sin(phase) = b.
   const double a = coefficients(1);
   const double b = coefficients(2);
-  return SineFit{coefficients(0), std::hypot(a, b), std::atan2(b, a),
-                 residual_rms};
+  return SineFit{coefficients(0), std::hypot(a, b), std::atan2(b, a), residual_rms};
 }
 
 }  // namespace rowsim::metrics

@@ -24,7 +24,7 @@ struct SineFit {
 // same size as y. Throws std::invalid_argument on bad input, or when the
 // samples in the window are too few (under 4) or too close together in
 // phase to determine a sine.
-SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y,
-                double frequency_hz, double t_begin_s, double t_end_s);
+SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y, double frequency_hz,
+                double t_begin_s, double t_end_s);
 
 }  // namespace rowsim::metrics

@@ -19,12 +19,9 @@ constexpr double kMmPerM = 1000.0;
 
 void validate(const StepTrace& trace, const StepCriteria& criteria) {
   detail::requireSize(kWhere, "t_s", trace.t_s, 3);
-  detail::requireSameSize(kWhere, "t_s", trace.t_s, "target_y_m",
-                          trace.target_y_m);
-  detail::requireSameSize(kWhere, "t_s", trace.t_s, "implement_y_m",
-                          trace.implement_y_m);
-  detail::requireSameSize(kWhere, "t_s", trace.t_s, "voltage_v",
-                          trace.voltage_v);
+  detail::requireSameSize(kWhere, "t_s", trace.t_s, "target_y_m", trace.target_y_m);
+  detail::requireSameSize(kWhere, "t_s", trace.t_s, "implement_y_m", trace.implement_y_m);
+  detail::requireSameSize(kWhere, "t_s", trace.t_s, "voltage_v", trace.voltage_v);
   detail::requireFinite(kWhere, "t_s", trace.t_s);
   detail::requireFinite(kWhere, "target_y_m", trace.target_y_m);
   detail::requireFinite(kWhere, "implement_y_m", trace.implement_y_m);
@@ -32,37 +29,32 @@ void validate(const StepTrace& trace, const StepCriteria& criteria) {
   detail::requireStrictlyAscending(kWhere, "t_s", trace.t_s);
   detail::requireFinite(kWhere, "step_time_s", trace.step_time_s);
   detail::requirePositive(kWhere, "voltage_on_v", criteria.voltage_on_v);
-  detail::requirePositive(kWhere, "moving_threshold_m",
-                          criteria.moving_threshold_m);
+  detail::requirePositive(kWhere, "moving_threshold_m", criteria.moving_threshold_m);
   detail::requirePositive(kWhere, "speed_window_s", criteria.speed_window_s);
   detail::requirePositive(kWhere, "rest_speed_m_s", criteria.rest_speed_m_s);
   detail::requirePositive(kWhere, "rest_duration_s", criteria.rest_duration_s);
   detail::requirePositive(kWhere, "deadband_m", criteria.deadband_m);
-  if (!(trace.t_s.front() < trace.step_time_s &&
-        trace.step_time_s < trace.t_s.back())) {
-    throw std::invalid_argument(
-        kWhere + ": step_time_s must lie inside the trace, after its first sample");
+  if (!(trace.t_s.front() < trace.step_time_s && trace.step_time_s < trace.t_s.back())) {
+    throw std::invalid_argument(kWhere +
+                                ": step_time_s must lie inside the trace, after its first sample");
   }
 }
 
-double meanOver(const std::vector<double>& values, std::size_t first,
-                std::size_t last) {
+double meanOver(const std::vector<double>& values, std::size_t first, std::size_t last) {
   double sum = 0.0;
   for (std::size_t i = first; i <= last; ++i) sum += values[i];
   return sum / static_cast<double>(last - first + 1);
 }
 
 std::size_t firstIndexAtOrAfter(const std::vector<double>& t_s, double time_s) {
-  return static_cast<std::size_t>(
-      std::lower_bound(t_s.begin(), t_s.end(), time_s) - t_s.begin());
+  return static_cast<std::size_t>(std::lower_bound(t_s.begin(), t_s.end(), time_s) - t_s.begin());
 }
 
 // First sample after `from` at which the implement is beyond the threshold
 // towards `direction` (+1 or -1) and stays there for a whole speed window.
 std::optional<std::size_t> findMovingCrossing(const std::vector<double>& t_s,
-                                              const std::vector<double>& y,
-                                              std::size_t from, double y0,
-                                              double direction,
+                                              const std::vector<double>& y, std::size_t from,
+                                              double y0, double direction,
                                               const StepCriteria& criteria) {
   const auto beyond = [&](std::size_t i) {
     return direction * (y[i] - y0) > criteria.moving_threshold_m;
@@ -70,12 +62,10 @@ std::optional<std::size_t> findMovingCrossing(const std::vector<double>& t_s,
   for (std::size_t i = from + 1; i < y.size(); ++i) {
     if (!beyond(i)) continue;
     std::size_t j = i;
-    while (j + 1 < y.size() && t_s[j + 1] <= t_s[i] + criteria.speed_window_s &&
-           beyond(j + 1)) {
+    while (j + 1 < y.size() && t_s[j + 1] <= t_s[i] + criteria.speed_window_s && beyond(j + 1)) {
       ++j;
     }
-    const bool window_complete =
-        j + 1 >= y.size() || t_s[j + 1] > t_s[i] + criteria.speed_window_s;
+    const bool window_complete = j + 1 >= y.size() || t_s[j + 1] > t_s[i] + criteria.speed_window_s;
     if (window_complete) return i;
     i = j;  // fell back inside the threshold at j + 1: keep looking after it
   }
@@ -85,8 +75,8 @@ std::optional<std::size_t> findMovingCrossing(const std::vector<double>& t_s,
 // Instant at which `line` passes `level`, clamped to [earliest, latest];
 // `fallback` when the line's slope does not have the sign of `heading`
 // (+1 or -1), i.e. the fitted motion is not the one being timed.
-double lineReachesLevel(const Line& line, double level, double heading,
-                        double earliest, double latest, double fallback) {
+double lineReachesLevel(const Line& line, double level, double heading, double earliest,
+                        double latest, double fallback) {
   if (!(heading * line.slope_per_s > 0.0)) return fallback;
   return std::clamp(line.timeAt(level), earliest, latest);
 }
@@ -106,8 +96,7 @@ MotionStart findMotionStart(const StepTrace& trace, std::size_t on, double targe
   const std::size_t rest_first = firstIndexAtOrAfter(t, t[on] - criteria.speed_window_s);
   const double y0 = meanOver(y, rest_first, on);
   const double direction = target_after > y0 ? 1.0 : -1.0;
-  const std::optional<std::size_t> crossing =
-      findMovingCrossing(t, y, on, y0, direction, criteria);
+  const std::optional<std::size_t> crossing = findMovingCrossing(t, y, on, y0, direction, criteria);
   if (!crossing) {
     throw std::invalid_argument(kWhere +
                                 ": the implement never moves more than moving_threshold_m "
@@ -131,8 +120,8 @@ std::optional<Rest> findRestInBand(const StepTrace& trace, std::size_t cross,
   const std::vector<double>& t = trace.t_s;
   const std::vector<double>& y = trace.implement_y_m;
   const std::vector<double> speed = centredSpeed(t, y, criteria.speed_window_s);
-  for (const Dwell& dwell : findDwells(t, speed, criteria.rest_speed_m_s,
-                                       criteria.rest_duration_s, 0.5 * criteria.speed_window_s)) {
+  for (const Dwell& dwell : findDwells(t, speed, criteria.rest_speed_m_s, criteria.rest_duration_s,
+                                       0.5 * criteria.speed_window_s)) {
     if (dwell.first <= cross) continue;
     const double y_rest = meanOver(y, dwell.first, dwell.last);
     const double mean_error = meanOver(trace.target_y_m, dwell.first, dwell.last) - y_rest;
@@ -146,9 +135,9 @@ std::optional<Rest> findRestInBand(const StepTrace& trace, std::size_t cross,
     if (!away(last_away)) return Rest{dwell.start_s, mean_error};
     const Line stop_line = fitLine(t, y, t[last_away] - criteria.speed_window_s, t[last_away]);
     const double heading = y_rest > y[last_away] ? 1.0 : -1.0;
-    return Rest{lineReachesLevel(stop_line, y_rest, heading, t[last_away], dwell.end_s,
-                                 dwell.start_s),
-                mean_error};
+    return Rest{
+        lineReachesLevel(stop_line, y_rest, heading, t[last_away], dwell.end_s, dwell.start_s),
+        mean_error};
   }
   return std::nullopt;
 }

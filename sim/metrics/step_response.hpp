@@ -46,13 +46,16 @@ struct StepCriteria {
   double deadband_m = 0.010;
 };
 
+// When no rest inside the band follows the start of motion (settled is
+// false), settling_time_s and cylinder_speed_mm_s are NaN and
+// residual_error_mm is the error at the last sample.
 struct StepMetrics {
   double step_distance_mm;     // |target after - target before| [mm]
   double controller_delay_s;   // step_time_s -> first sample with a voltage output [s]
   double dead_time_s;          // first voltage -> start of motion [s]
-  double settling_time_s;      // start of motion -> settling instant [s]; NaN when !settled
-  double residual_error_mm;    // |target - implement| averaged over the rest [mm]; at the last sample when !settled
-  double cylinder_speed_mm_s;  // step_distance_mm / settling_time_s, as table 6.2 reports it [mm/s]; NaN when !settled
+  double settling_time_s;      // start of motion -> settling instant [s]
+  double residual_error_mm;    // |target - implement| averaged over the rest [mm]
+  double cylinder_speed_mm_s;  // step_distance_mm / settling_time_s, as in table 6.2 [mm/s]
   bool settled;                // a rest inside the band was found after the start of motion
 };
 
@@ -80,7 +83,6 @@ struct StepMetrics {
 // Throws std::invalid_argument on malformed series, on a trace that does not
 // start before the step, on a target that does not step, when no voltage is
 // output after the step, or when the implement never starts to move.
-StepMetrics analyseStep(const StepTrace& trace,
-                        const StepCriteria& criteria = StepCriteria{});
+StepMetrics analyseStep(const StepTrace& trace, const StepCriteria& criteria = StepCriteria{});
 
 }  // namespace rowsim::metrics

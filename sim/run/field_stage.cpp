@@ -17,6 +17,7 @@
 #include "sim/model/robot_description.hpp"
 #include "sim/run/field_scene.hpp"
 #include "sim/run/stage.hpp"
+#include "sim/run/station_sampler.hpp"
 #include "sim/world/collision_groups.hpp"
 #include "sim/world/tractor.hpp"
 
@@ -30,7 +31,9 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 class FieldStage : public Stage {
  public:
-  FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world) : s_(s), world_(world) {
+  FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world)
+      : s_(s), world_(world),
+        stations_(kStartX_m + s.tractor.run_up_m, s.tractor.run_length_m, s.sim.station_spacing_m) {
     const bool groove = s.field.target == "groove";
     scene_.line.meander_amplitude_m = s.field.meander_amplitude_mm * 1e-3;
     scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
@@ -120,17 +123,7 @@ class FieldStage : public Stage {
     const double x = X_W_C.translation().x();
     const double tractor_offset = X_W_C.translation().y() - nominalY_m(x);
     const double implement_offset = X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
-    // A station is read where the rear axle crosses it, interpolated
-    // between the two steps around the crossing.
-    while (previous_ && next_station_ < stationCount() && stationX_m(next_station_) <= x) {
-      const double xs = stationX_m(next_station_);
-      const double f = (xs - previous_->x) / std::max(x - previous_->x, 1e-12);
-      stations_.push_back({xs - run_start_x_m_,
-                           previous_->tractor + f * (tractor_offset - previous_->tractor),
-                           previous_->implement + f * (implement_offset - previous_->implement)});
-      ++next_station_;
-    }
-    previous_ = Sample{x, tractor_offset, implement_offset};
+    stations_.add(x, tractor_offset, implement_offset);
     distance_m_ = x - run_start_x_m_;
     tractor_y_m_ = X_W_C.translation().y();
     tractor_nominal_y_m_ = nominalY_m(x);
@@ -138,7 +131,7 @@ class FieldStage : public Stage {
 
   bool finished(double t_s) const override {
     // Ends after the last station, or if the tractor has plainly stalled.
-    return next_station_ >= stationCount() || t_s > 3.0 * expectedDuration_s() + 10.0;
+    return stations_.complete() || t_s > 3.0 * expectedDuration_s() + 10.0;
   }
   double progress(double) const override {
     return std::clamp((distance_m_ + s_.tractor.run_up_m) /
@@ -159,23 +152,15 @@ class FieldStage : public Stage {
   double tractorNominalY_m() const override { return tractor_nominal_y_m_; }
   bool measuring(double) const override { return distance_m_ >= 0 && distance_m_ <= s_.tractor.run_length_m; }
   double soilDrag_n_s_per_m() const override { return s_.implement.soil_drag_n_s_per_m; }
-  const std::vector<StationRow>& stations() const override { return stations_; }
+  const std::vector<StationRow>& stations() const override { return stations_.stations(); }
   const FieldScene* fieldScene() const override { return &scene_; }
   const world::Tractor* tractor() const override { return &*tractor_; }
 
  private:
-  struct Sample { double x, tractor, implement; };
-
   double nominalY_m(double x) const { return scene_.line.y_m(x) - sensor_offset_m_; }
   double pathY_m(double x) const {
     if (replay_) return nominalY_m(x) + replay_->at(x - run_start_x_m_);
     return nominalY_m(x) + weave_->y_m(x);
-  }
-  std::size_t stationCount() const {
-    return static_cast<std::size_t>(std::floor(s_.tractor.run_length_m / s_.sim.station_spacing_m + 1e-9)) + 1;
-  }
-  double stationX_m(std::size_t i) const {
-    return run_start_x_m_ + static_cast<double>(i) * s_.sim.station_spacing_m;
   }
   double expectedDuration_s() const {
     return (s_.tractor.run_up_m + s_.tractor.run_length_m) / s_.tractor.speed_m_s;
@@ -246,9 +231,7 @@ class FieldStage : public Stage {
   driver::DriverParams driver_params_;
   driver::DriverState driver_state_;
   double speed_integral_n_ = 0;
-  std::optional<Sample> previous_;
-  std::size_t next_station_ = 0;
-  std::vector<StationRow> stations_;
+  StationSampler stations_;
   double distance_m_ = 0;
   double tractor_y_m_ = 0;
   double tractor_nominal_y_m_ = 0;

@@ -92,7 +92,9 @@ void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std:
           }
         } else {
           const double x = number(node, where, spec);
-          if (x != std::floor(x)) fail(where, spec, "'" + node.Scalar() + "' is not an integer");
+          if constexpr (!std::is_same_v<T, double>) {
+            if (x != std::floor(x)) fail(where, spec, "'" + node.Scalar() + "' is not an integer");
+          }
           *value = static_cast<T>(x);
         }
       },

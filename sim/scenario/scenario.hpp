@@ -94,7 +94,7 @@ struct SensorParams {
   double mirror_rpm = 140;            // polygon mirror speed [rpm]
   int mirror_faces = 6;               // polygon mirror faces [-]
   double mirror_inradius_mm = 25;     // polygon mirror inradius (axis to face) [mm]
-  double sample_rate_hz = 1000;       // laser displacement sensor sampling rate [Hz]
+  double sample_rate_hz = 2000;       // laser displacement sensor sampling rate [Hz]
   double scan_half_angle_deg = 28;    // beam angle from vertical where the housing window ends [deg]
   double range_min_mm = 250;          // measuring range of the displacement sensor [mm]
   double range_max_mm = 750;

@@ -1,0 +1,78 @@
+#include "sim/field/gaussian_random_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/field/field_statistics.hpp"
+
+namespace rowsim::field {
+namespace {
+
+using stats::autocorrelation;
+using stats::mean;
+using stats::rms;
+
+// 4 m x 2 m at 5 mm, the terrain's default spacing and roughness.
+constexpr int kNx = 801;
+constexpr int kNy = 401;
+constexpr double kSpacing_m = 0.005;
+constexpr double kRms_m = 0.004;
+constexpr double kCorrelation_m = 0.03;
+constexpr int kCorrelationCells = 6;  // kCorrelation_m / kSpacing_m
+
+// The field is rescaled to its exact sample RMS; what remains is float rounding.
+constexpr double kRmsRelativeTolerance = 1e-5;
+// Sample autocorrelations on this grid scattered by a standard deviation of
+// 0.003 at half a correlation length, 0.008 at one and 0.012 at two (over
+// 20 seeds); the tolerances are 4-5 of those.
+constexpr double kAcfToleranceHalf = 0.015;
+constexpr double kAcfToleranceOne = 0.04;
+constexpr double kAcfToleranceTwo = 0.055;
+// A Gaussian puts 68.27 % of its values within one standard deviation; the
+// sample fraction of 320 k correlated values scatters by well under 1 %.
+constexpr double kWithinOneSigma = 0.6827;
+constexpr double kWithinOneSigmaTolerance = 0.015;
+
+double gaussianAcf(double lag_m) { return std::exp(-(lag_m * lag_m) / (kCorrelation_m * kCorrelation_m)); }
+
+TEST(GaussianRandomField, HasZeroMeanAndTheExactRms) {
+  const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 7);
+  ASSERT_EQ(z.size(), static_cast<std::size_t>(kNx) * kNy);
+  EXPECT_NEAR(rms(z), kRms_m, kRmsRelativeTolerance * kRms_m);
+  EXPECT_NEAR(mean(z), 0.0, kRmsRelativeTolerance * kRms_m);
+}
+
+TEST(GaussianRandomField, AutocorrelationFollowsTheGaussianModelAlongBothAxes) {
+  const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 11);
+  struct Lag {
+    int cells;
+    double tolerance;
+  };
+  for (const Lag lag : {Lag{kCorrelationCells / 2, kAcfToleranceHalf}, Lag{kCorrelationCells, kAcfToleranceOne},
+                        Lag{2 * kCorrelationCells, kAcfToleranceTwo}}) {
+    const double expected = gaussianAcf(lag.cells * kSpacing_m);
+    EXPECT_NEAR(autocorrelation(z, kNx, kNy, lag.cells, 0), expected, lag.tolerance) << "x lag " << lag.cells;
+    EXPECT_NEAR(autocorrelation(z, kNx, kNy, 0, lag.cells), expected, lag.tolerance) << "y lag " << lag.cells;
+  }
+}
+
+TEST(GaussianRandomField, HeightsAreNormallyDistributed) {
+  const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 3);
+  std::size_t within = 0;
+  for (const float v : z) within += std::abs(v) < kRms_m ? 1 : 0;
+  EXPECT_NEAR(static_cast<double>(within) / z.size(), kWithinOneSigma, kWithinOneSigmaTolerance);
+}
+
+TEST(GaussianRandomField, SameSeedSameFieldOtherSeedOtherField) {
+  const auto a = gaussianRandomField(200, 100, kSpacing_m, kRms_m, kCorrelation_m, 42);
+  EXPECT_EQ(a, gaussianRandomField(200, 100, kSpacing_m, kRms_m, kCorrelation_m, 42));
+  EXPECT_NE(a, gaussianRandomField(200, 100, kSpacing_m, kRms_m, kCorrelation_m, 43));
+}
+
+TEST(GaussianRandomField, ZeroRmsIsFlat) {
+  for (const float v : gaussianRandomField(50, 20, kSpacing_m, 0.0, kCorrelation_m, 1)) EXPECT_EQ(v, 0.0f);
+}
+
+}  // namespace
+}  // namespace rowsim::field
