@@ -60,6 +60,9 @@ add_library(rowsim_app
   app/output_folder.cpp
   app/progress.cpp
   app/metrics_table.cpp
+  app/case_runner.cpp
+  app/sweep.cpp
+  app/sweep_command.cpp
 )
 target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
 target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}")

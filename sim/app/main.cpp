@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sim/app/run_command.hpp"
+#include "sim/app/sweep_command.hpp"
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
 
   rowsim::app::RunRequest run;
   rowsim::app::addRunCommand(app, run);
+  rowsim::app::SweepRequest sweep;
+  rowsim::app::addSweepCommand(app, sweep);
   CLI::App* keys = app.add_subcommand("keys", "Print every scenario key as a Markdown table");
 
   try {
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
   if (keys->parsed()) {
     std::cout << rowsim::scenario::keysMarkdown();
     return 0;

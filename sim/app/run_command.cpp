@@ -37,6 +37,7 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
   run->add_option("--set", request.sets, "override a scenario key, e.g. --set tractor.speed_m_s=1.5");
   run->add_flag("--render", request.render, "also render video.mp4 and PNG stills (OSMesa)");
   run->add_flag("--quiet", request.quiet, "no progress or summary on the terminal");
+  run->add_flag("--no-report", request.no_report, "skip the plots and report.html");
 }
 
 int runCommand(const RunRequest& request) {
@@ -48,6 +49,7 @@ int runCommand(const RunRequest& request) {
                                           : std::filesystem::path(request.out_dir);
     RunOptions options;
     options.quiet = request.quiet;
+    options.report = !request.no_report;
     options.write_report = render::writeRunReport;
     if (s.render.enabled) options.observers = render::makeRenderObservers;
     const RunOutcome outcome = executeRun(s, out, options);

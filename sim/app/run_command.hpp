@@ -23,6 +23,7 @@ struct RunRequest {
   std::vector<std::string> sets;       // key=value overrides
   bool render = false;
   bool quiet = false;
+  bool no_report = false;              // skip plots and report.html (sweeps)
 };
 
 // The scenario a request asks for: file (or default), then --seed,

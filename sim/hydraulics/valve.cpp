@@ -12,7 +12,8 @@ void commandVoltage(ValveState& state, double t_s, double voltage_v) {
 double cylinderSpeed(const ValveParams& params, double spool_v) {
   const double magnitude_v = std::abs(spool_v);
   if (magnitude_v < params.v_min_v) return 0.0;
-  return std::copysign(params.speed_per_volt_m_s * std::min(magnitude_v, params.v_max_v), spool_v);
+  const double speed = params.speed_per_volt_m_s * std::min(magnitude_v, params.v_max_v);
+  return std::copysign(std::min(speed, params.max_speed_m_s), spool_v);
 }
 
 double stepValve(const ValveParams& params, ValveState& state, double t_s, double dt_s) {

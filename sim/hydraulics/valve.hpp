@@ -3,7 +3,9 @@
 // speed out. Parameters apart from state; one explicit step.
 //
 // Signs: positive voltage and positive speed move the implement left (+y of
-// the tractor frame), which extends the cylinder.
+// the tractor frame). The side-shift cylinder is double-rod (through-rod),
+// as side shifts usually are, so both directions have the same area, speed
+// and force.
 
 #include <deque>
 
@@ -15,8 +17,8 @@ struct ValveParams {
   double speed_per_volt_m_s = 0.030;    // cylinder speed per volt in the linear region [m/s/V]
   double v_min_v = 1.0;                 // below this |voltage| the spool passes no flow [V]
   double v_max_v = 8.0;                 // above this |voltage| the speed saturates [V]
-  double extend_force_limit_n = 17600;  // relief pressure x piston area (moving left) [N]
-  double retract_force_limit_n = 12300; // relief pressure x annulus area (moving right) [N]
+  double max_speed_m_s = 0.110;         // the valve's rated flow over the piston area [m/s]
+  double force_limit_n = 12300;         // relief pressure x piston area [N]
 };
 
 struct ValveState {
@@ -35,7 +37,8 @@ void commandVoltage(ValveState& state, double t_s, double voltage_v);
 double stepValve(const ValveParams& params, ValveState& state, double t_s, double dt_s);
 
 // Steady-state cylinder speed for a spool voltage: zero inside +-v_min_v,
-// proportional up to +-v_max_v, saturated beyond [m/s, +left].
+// proportional up to +-v_max_v, saturated beyond, and never faster than the
+// valve's rated flow allows [m/s, +left].
 double cylinderSpeed(const ValveParams& params, double spool_v);
 
 }  // namespace rowsim::hydraulics

@@ -63,8 +63,15 @@ void stepMetrics(const Simulation& sim, nlohmann::json& m) {
   trace.implement_y_m = r.implement_y_m;
   trace.voltage_v = r.voltage_v;
   trace.step_time_s = sim.scenario().rig.step_time_s;
+  // The rig's record is every physics step and noise-free, so motion is
+  // resolved far finer than the analysis's defaults (made for 100 Hz logs
+  // with millimetre noise) assume: a 0.5 mm threshold and a 20 ms window
+  // keep the start of motion from being read late when the cylinder speeds
+  // up face by face as the moving average fills.
   metrics::StepCriteria criteria;
   criteria.deadband_m = sim.scenario().controller.deadband_mm * 1e-3;
+  criteria.moving_threshold_m = 0.0005;
+  criteria.speed_window_s = 0.02;
   try {
     const metrics::StepMetrics s = metrics::analyseStep(trace, criteria);
     m["step_distance_mm"] = number(s.step_distance_mm);

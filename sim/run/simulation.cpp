@@ -24,10 +24,10 @@ hydraulics::ValveParams valveParams(const scenario::HydraulicsParams& h) {
   p.speed_per_volt_m_s = h.speed_per_volt_mm_s * 1e-3;
   p.v_min_v = h.v_min_v;
   p.v_max_v = h.v_max_v;
-  const double bore_area_m2 = 0.25 * kPi * std::pow(h.bore_mm * 1e-3, 2);
-  const double rod_area_m2 = 0.25 * kPi * std::pow(h.rod_mm * 1e-3, 2);
-  p.extend_force_limit_n = h.relief_pressure_mpa * 1e6 * bore_area_m2;
-  p.retract_force_limit_n = h.relief_pressure_mpa * 1e6 * (bore_area_m2 - rod_area_m2);
+  // A double-rod cylinder: the annulus area acts both ways.
+  const double area_m2 = 0.25 * kPi * (std::pow(h.bore_mm * 1e-3, 2) - std::pow(h.rod_mm * 1e-3, 2));
+  p.force_limit_n = h.relief_pressure_mpa * 1e6 * area_m2;
+  p.max_speed_m_s = h.rated_flow_l_min * 1e-3 / 60.0 / area_m2;
   return p;
 }
 
@@ -72,7 +72,7 @@ Simulation::Simulation(const scenario::Scenario& scenario)
   // Let the machine settle on its tyres (or its slide), then set the sensor
   // to its mounting height above the soil, as the operator does.
   for (int i = 0; i < kSettleSteps; ++i) {
-    implement_->driveCylinder(0.0, valve_params_.extend_force_limit_n);
+    implement_->driveCylinder(0.0, valve_params_.force_limit_n);
     world_.step(dt_s_);
   }
   const Eigen::Vector3d p_S = implement_->X_W_S().translation();
@@ -106,9 +106,7 @@ void Simulation::step() {
 
   stage_->beforeStep(t0, dt_s_);
   cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0, dt_s_);
-  implement_->driveCylinder(cylinder_speed_m_s_, cylinder_speed_m_s_ >= 0
-                                                     ? valve_params_.extend_force_limit_n
-                                                     : valve_params_.retract_force_limit_n);
+  implement_->driveCylinder(cylinder_speed_m_s_, valve_params_.force_limit_n);
   implement_->applySoilDrag(stage_->soilDrag_n_s_per_m());
   world_.step(dt_s_);
   ++steps_;

@@ -167,9 +167,10 @@ std::filesystem::path Scenario::resolve(const std::string& path) const {
 }
 
 double Scenario::sensorLateralOffset_m() const {
-  // Thesis: at the frame centre for the groove; 300 mm left of it for a crop
-  // row, so that with rows 600 mm apart it passes straight over the plants.
-  const double default_mm = field.target == "row" ? 300.0 : 0.0;
+  // Thesis: at the frame centre for the groove (and over the rig's V-model);
+  // 300 mm left of it for a crop row, so that with rows 600 mm apart it
+  // passes straight over the plants.
+  const double default_mm = sim.type == "field" && field.target == "row" ? 300.0 : 0.0;
   return sensor.lateral_offset_mm.value_or(default_mm) * 1e-3;
 }
 

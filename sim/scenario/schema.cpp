@@ -103,6 +103,8 @@ std::vector<KeySpec> makeKeys() {
                  "below this |voltage| the valve passes no flow"),
       ROWSIM_KEY("hydraulics.v_max_v", hydraulics.v_max_v, "V", 1, 24,
                  "end of the linear region; speed saturates above"),
+      ROWSIM_KEY("hydraulics.rated_flow_l_min", hydraulics.rated_flow_l_min, "L/min", 0.1, 200,
+                 "valve rated flow; caps the cylinder speed at flow / annulus area"),
       ROWSIM_KEY("hydraulics.relief_pressure_mpa", hydraulics.relief_pressure_mpa, "MPa", 1, 35,
                  "relief valve setting"),
       ROWSIM_KEY("hydraulics.bore_mm", hydraulics.bore_mm, "mm", 10, 200, "cylinder bore"),

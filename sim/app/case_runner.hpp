@@ -1,0 +1,33 @@
+#pragma once
+// Runs many scenario cases in parallel, each as its own `rowsim run`
+// process: a case's results do not depend on how many run beside it, a
+// crash in one cannot take the others down, and each case is exactly a run
+// a user could repeat by hand.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace rowsim::app {
+
+struct Case {
+  std::string label;                  // short name, also the folder name
+  std::filesystem::path scenario;     // scenario file
+  std::vector<std::string> sets;      // key=value overrides
+  std::filesystem::path out;          // its output folder
+};
+
+struct CaseResult {
+  int exit_code = -1;          // rowsim run's exit code (0, 1, 2), or 128 + signal
+  nlohmann::json summary;      // summary.json when the run wrote one, else null
+  std::string log;             // what the run printed on stderr
+};
+
+// Runs every case with at most `jobs` at once; prints progress lines on a
+// terminal unless quiet. Results are in the order of `cases`.
+std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet,
+                                 bool write_reports);
+
+}  // namespace rowsim::app

@@ -1,0 +1,180 @@
+#include "sim/app/sweep_command.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include <CLI/CLI.hpp>
+
+#include "render/plot/figure_writer.hpp"
+#include "render/plot/thesis_figures.hpp"
+#include "sim/app/case_runner.hpp"
+#include "sim/app/output_folder.hpp"
+#include "sim/app/sweep.hpp"
+#include "sim/core/input_error.hpp"
+#include "sim/metrics/bode.hpp"
+#include "sim/run/outputs.hpp"
+
+namespace rowsim::app {
+namespace {
+
+// Bode data per group of the other swept keys (e.g. per dead band).
+nlohmann::json bodeData(const SweepSpec& spec, const std::vector<CaseResult>& results,
+                        const std::filesystem::path& dir) {
+  const std::string kFrequency = "rig.frequency_hz";
+  nlohmann::json out = nlohmann::json::array();
+  if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), kFrequency) == spec.swept_keys.end()) {
+    return out;
+  }
+  std::map<std::string, std::vector<metrics::BodePoint>> groups;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const nlohmann::json& m = results[i].summary.is_object() ? results[i].summary["metrics"] : nlohmann::json();
+    if (!m.is_object() || !m["gain_db"].is_number() || !m["phase_lag_deg"].is_number()) continue;
+    std::string group;
+    for (const auto& [k, v] : spec.cases[i].sets) {
+      if (k != kFrequency && std::find(spec.swept_keys.begin(), spec.swept_keys.end(), k) != spec.swept_keys.end()) {
+        group += (group.empty() ? "" : ", ") + k + " = " + v;
+      }
+    }
+    groups[group].push_back({m["frequency_hz"].get<double>(), m["gain_db"].get<double>(),
+                             m["phase_lag_deg"].get<double>()});
+  }
+  std::vector<plot::BodeSeries> series;
+  for (auto& [group, points] : groups) {
+    const metrics::Bandwidth bw = metrics::bandwidth3dB(points);
+    nlohmann::json g;
+    g["group"] = group;
+    for (const auto& p : points) {
+      g["points"].push_back({{"frequency_hz", p.frequency_hz}, {"gain_db", p.gain_db}, {"phase_lag_deg", p.phase_lag_deg}});
+    }
+    g["bandwidth_found"] = bw.found;
+    g["beyond_measured_range"] = bw.beyond_measured_range;
+    g["bandwidth_3db_hz"] = bw.found ? nlohmann::json(bw.bandwidth_3db_hz) : nlohmann::json(nullptr);
+    g["phase_lag_at_bandwidth_deg"] = bw.found ? nlohmann::json(bw.phase_lag_deg) : nlohmann::json(nullptr);
+    g["highest_in_band_hz"] = bw.found ? nlohmann::json(bw.highest_in_band_hz) : nlohmann::json(nullptr);
+    g["highest_in_band_phase_lag_deg"] =
+        bw.found ? nlohmann::json(bw.highest_in_band_phase_lag_deg) : nlohmann::json(nullptr);
+    out.push_back(g);
+    series.push_back({group.empty() ? "rowsim" : group, points, bw});
+  }
+  if (!series.empty() && series.front().points.size() >= 2) {
+    // Figure 6.30's reading: -3 dB reached at 0.25 Hz with a 56 deg lag.
+    const plot::BodeSeries thesis{"thesis (fig. 6.30): -3 dB at 0.25 Hz, 56 deg", {{0.25, -3.0, 56.0}}, std::nullopt};
+    plot::writeFigure(plot::bodeFigure(spec.name + ": frequency response", series, {thesis}), dir / "bode");
+  }
+  return out;
+}
+
+void writeSweepCsv(const SweepSpec& spec, const std::vector<CaseResult>& results,
+                   const std::filesystem::path& file) {
+  std::vector<std::string> metric_names;
+  std::set<std::string> seen;
+  for (const auto& r : results) {
+    if (!r.summary.is_object()) continue;
+    for (const auto& [k, v] : r.summary["metrics"].items()) {
+      if (v.is_number() && seen.insert(k).second) metric_names.push_back(k);
+    }
+  }
+  std::ofstream out(file);
+  out << "case,exit_code";
+  for (const auto& k : spec.swept_keys) out << "," << k;
+  for (const auto& k : metric_names) out << "," << k;
+  out << "\n";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    out << i << "," << results[i].exit_code;
+    for (const auto& k : spec.swept_keys) {
+      std::string value;
+      for (const auto& [key, v] : spec.cases[i].sets) {
+        if (key == k) value = v;
+      }
+      out << "," << value;
+    }
+    for (const auto& k : metric_names) {
+      out << ",";
+      if (results[i].summary.is_object() && results[i].summary["metrics"].contains(k) &&
+          results[i].summary["metrics"][k].is_number()) {
+        out << results[i].summary["metrics"][k].dump();
+      }
+    }
+    out << "\n";
+  }
+  if (!out) throw std::runtime_error(file.string() + ": write failed");
+}
+
+}  // namespace
+
+void addSweepCommand(CLI::App& app, SweepRequest& request) {
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a parameter sweep (base scenario x grid of overrides)");
+  sweep->add_option("sweep", request.file, "sweep file (YAML)")->required();
+  sweep->add_option("--out", request.out_dir, "output folder (default out/<sweep name>)");
+  sweep->add_option("-j,--jobs", request.jobs, "cases run at once")->check(CLI::Range(1, 256));
+  sweep->add_flag("--quiet", request.quiet, "no progress on the terminal");
+}
+
+int sweepCommand(const SweepRequest& request) {
+  try {
+    const SweepSpec spec = loadSweep(request.file);
+    const std::filesystem::path out =
+        request.out_dir.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(request.out_dir);
+    OutputFolder folder(out);
+    std::vector<Case> cases;
+    for (std::size_t i = 0; i < spec.cases.size(); ++i) {
+      char name[16];
+      std::snprintf(name, sizeof name, "%03zu", i);
+      Case c{spec.cases[i].label, spec.base, {}, folder.staging() / "cases" / name};
+      for (const auto& [k, v] : spec.cases[i].sets) c.sets.push_back(k + "=" + v);
+      cases.push_back(c);
+    }
+    if (!request.quiet) {
+      std::cerr << spec.name << ": " << cases.size() << " cases, " << request.jobs << " at a time\n";
+    }
+    const std::vector<CaseResult> results = runCases(cases, request.jobs, request.quiet, false);
+
+    nlohmann::json json;
+    json["name"] = spec.name;
+    json["sweep_file"] = spec.source.string();
+    json["base"] = spec.base.string();
+    json["swept_keys"] = spec.swept_keys;
+    int worst = 0;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      nlohmann::json c;
+      c["case"] = i;
+      c["label"] = spec.cases[i].label;
+      c["folder"] = (std::filesystem::path("cases") / cases[i].out.filename()).string();
+      for (const auto& [k, v] : spec.cases[i].sets) c["parameters"][k] = v;
+      c["exit_code"] = results[i].exit_code;
+      if (results[i].summary.is_object()) {
+        c["metrics"] = results[i].summary["metrics"];
+        c["expectations"] = results[i].summary["expectations"];
+      } else {
+        c["error"] = results[i].log;
+        std::cerr << "case " << i << " (" << spec.cases[i].label << ") failed:\n" << results[i].log;
+      }
+      worst = std::max(worst, results[i].exit_code > 1 ? 2 : results[i].exit_code);
+      json["cases"].push_back(c);
+    }
+    json["bode"] = bodeData(spec, results, folder.staging());
+    writeSweepCsv(spec, results, folder.staging() / "sweep.csv");
+    run::writeJson(json, folder.staging() / "sweep.json");
+    folder.commit();
+    if (!request.quiet) {
+      for (const auto& g : json["bode"]) {
+        std::cout << "bode " << (g["group"].get<std::string>().empty() ? "" : g["group"].get<std::string>() + ": ")
+                  << "-3 dB bandwidth " << g["bandwidth_3db_hz"].dump() << " Hz, phase lag there "
+                  << g["phase_lag_at_bandwidth_deg"].dump() << " deg\n";
+      }
+      std::cout << "wrote " << folder.target().string() << "/sweep.csv and sweep.json\n";
+    }
+    return worst;
+  } catch (const InputError& e) {
+    std::cerr << "rowsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rowsim: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace rowsim::app
