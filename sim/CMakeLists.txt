@@ -63,9 +63,12 @@ add_library(rowsim_app
   app/case_runner.cpp
   app/sweep.cpp
   app/sweep_command.cpp
+  app/bench_command.cpp
+  app/validate_command.cpp
 )
 target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
-target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}")
+target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}"
+                                              ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(rowsim app/main.cpp)
 target_link_libraries(rowsim PRIVATE rowsim_app)
 set_target_properties(rowsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

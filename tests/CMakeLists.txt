@@ -1,4 +1,4 @@
-foreach(part render metrics plot geometry field model sim scenario validation benchmark)
+foreach(part render metrics plot geometry field model sim scenario validation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

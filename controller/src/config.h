@@ -26,11 +26,12 @@ enum class LostTargetPolicy {
 struct Config {
   Mode mode = Mode::kRow;
   double mount_height_m = 0.4;  // nominal mirror height above soil (m)
-  // Soybean plants are about 60 mm tall and 60-250 mm wide; 20 mm above the
-  // soil is four times the RMS of harrowed soil. A scan line often crosses a
+  // Soybean plants are about 60 mm tall and 60-250 mm wide; 25 mm above the
+  // soil line is three times the RMS of harrowed soil (about 8 mm), so clods
+  // are not taken for plants, and still well below the canopy. A scan line often crosses a
   // young plant through one leaflet only (about 30 mm wide), so 20 mm is the
   // narrowest crossing still taken for the row.
-  double threshold_mm = 20.0;   // target excess beyond the soil line (mm)
+  double threshold_mm = 25.0;   // target excess beyond the soil line (mm)
   double min_width_mm = 20.0;   // narrowest plausible target at the threshold (mm)
   double max_width_mm = 250.0;  // widest plausible target at the threshold (mm)
   double max_gap_mm = 20.0;     // largest lateral gap bridged inside a target (mm)

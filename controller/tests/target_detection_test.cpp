@@ -153,16 +153,20 @@ void canopy_found_at_every_offset_and_height(check::Checker& t) {
 
 void wide_canopies_are_found_off_centre(check::Checker& t) {
   // Canopies up to the 250 mm max_width_mm, off centre as far as their far
-  // edge (20 mm up) stays inside the swath: the soil line must not ride on
+  // edge (at the threshold) stays 20 mm inside the swath, so that some soil
+  // anchors the soil line on that side too: the soil line must not ride on
   // them even when they cover most of the profile.
   const ScannerSetup setup;
-  const double reach_m = (setup.height_m - 0.02) * std::tan(setup.half_sweep_rad);
+  const double threshold_m = default_config(Mode::kRow).threshold_mm * 1e-3;
+  const double reach_m = (setup.height_m - threshold_m) * std::tan(setup.half_sweep_rad);
+  const double at_threshold = std::sqrt(1.0 - std::pow(threshold_m / kCanopyHeight_m, 2));
   ErrorStats stats;
   for (double width_m : {0.15, 0.2, 0.25}) {
-    const double edge_m = 0.5 * width_m * std::sqrt(1.0 - 1.0 / 9.0);  // at 20 of 60 mm
+    const double edge_m = 0.5 * width_m * at_threshold;  // half-width where it crosses the threshold
     for (int step = -5; step <= 5; ++step) {
       const double offset_m = 0.02 * step;
-      if (std::abs(offset_m) + edge_m > reach_m) continue;
+      constexpr double kSoilBeyondEdge_m = 0.02;  // a few samples of soil beyond the far edge
+      if (std::abs(offset_m) + edge_m > reach_m - kSoilBeyondEdge_m) continue;
       const Detection d =
           detect(testing::with_canopy(testing::flat_soil(), offset_m, width_m, kCanopyHeight_m),
                  setup, default_config(Mode::kRow));
@@ -405,9 +409,9 @@ void weed_beside_the_row_loses(check::Checker& t) {
 }
 
 void too_wide_targets_are_not_found(check::Checker& t) {
-  // A 280 mm canopy is 264 mm wide at the threshold (> 250 mm).
+  // A 300 mm canopy is 273 mm wide at the 25 mm threshold (> 250 mm).
   const Detection canopy =
-      detect(testing::with_canopy(testing::flat_soil(), 0.0, 0.280, kCanopyHeight_m),
+      detect(testing::with_canopy(testing::flat_soil(), 0.0, 0.300, kCanopyHeight_m),
              ScannerSetup{}, default_config(Mode::kRow));
   CHECK(t, !canopy.found());
   CHECK(t, canopy.outcome == DetectionOutcome::kWidthImplausible);

@@ -1,6 +1,8 @@
 // The render observer: a frame every 1/fps of simulated time into the
 // video, and a PNG still every still_interval_s (or every frame).
 
+#include <malloc.h>
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -20,10 +22,22 @@ namespace {
 // for a file a few percent larger (platform notes).
 constexpr int kStillCompression = 3;
 
+// Mesa's software rasteriser allocates and frees large buffers on every
+// draw; glibc maps each afresh and the page faults cost more than drawing
+// (measured: 30 ms against 3.6 ms a small frame). Serving them from a heap
+// that is never trimmed back removes that. Process-wide, so it is set here,
+// in the command-line tool's renderer, not in the render library.
+const scenario::RenderParams& keepLargeBlocks(const scenario::RenderParams& params) {
+  constexpr int kLarge_bytes = 256 << 20;
+  mallopt(M_MMAP_THRESHOLD, kLarge_bytes);
+  mallopt(M_TRIM_THRESHOLD, kLarge_bytes);
+  return params;
+}
+
 class VideoRecorder : public run::RunObserver {
  public:
   VideoRecorder(const run::Simulation& sim, const std::filesystem::path& dir)
-      : params_(sim.scenario().render), scene_(sim, params_),
+      : params_(keepLargeBlocks(sim.scenario().render)), scene_(sim, params_),
         video_(dir / "video.mp4", params_.width_px, params_.height_px, params_.fps),
         frames_dir_(dir / "frames") {
     std::filesystem::create_directories(frames_dir_);

@@ -14,6 +14,7 @@ namespace rowsim::render {
 namespace {
 
 constexpr Rgb kSoil{0.36f, 0.26f, 0.17f};
+constexpr Rgb kSurroundingSoil{0.30f, 0.22f, 0.15f};
 constexpr Rgb kCrop{0.22f, 0.50f, 0.14f};
 constexpr Rgb kWeed{0.50f, 0.58f, 0.16f};
 constexpr Rgb kCardboard{0.78f, 0.66f, 0.46f};
@@ -52,6 +53,15 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
   }
 
   if (const run::FieldScene* field = sim.stage().fieldScene()) {
+    // The simulated strip sits in a wider field: flat soil around it, just
+    // below the strip's lowest point so it never shows through.
+    const field::HeightGrid& grid = field->terrain;
+    const float length_m = static_cast<float>((grid.nx - 1) * grid.spacing_m);
+    DrawItem surround{renderer_.uploadMesh(boxMesh(Eigen::Vector3f(length_m + 40.0f, 30.0f, 0.02f))),
+                      Eigen::Isometry3f::Identity(), kSurroundingSoil};
+    surround.X_WM.translation() = Eigen::Vector3f(static_cast<float>(grid.x0_m) + 0.5f * length_m, 0.0f,
+                                                  grid.minZ() - 0.011f);
+    props_.emplace_back(surround, nullptr);
     std::map<std::pair<long, bool>, geometry::TriangleMesh> chunks;
     for (const field::Plant& plant : field->plants) {
       const long cx = static_cast<long>(std::floor(plant.base_W.x() / kChunk_m));
@@ -68,13 +78,13 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
     for (const run::RigScene::Prop& prop : rig->props) {
       DrawItem item{renderer_.uploadMesh(toMeshData(prop.mesh_M)), Eigen::Isometry3f::Identity(),
                     prop.plate ? kPlate : kCardboard};
-      rig_props_.emplace_back(item, prop.body);
+      props_.emplace_back(item, prop.body);
     }
     // A floor under the rig's board, for a sense of place.
     MeshData floor = boxMesh(Eigen::Vector3f(3.0f, 3.0f, 0.02f));
     DrawItem item{renderer_.uploadMesh(floor), Eigen::Isometry3f::Identity(), Rgb{0.45f, 0.45f, 0.47f}};
     item.X_WM.translation() = Eigen::Vector3f(0.0f, 0.0f, -0.12f);
-    rig_props_.emplace_back(item, nullptr);
+    props_.emplace_back(item, nullptr);
   }
 }
 
@@ -234,7 +244,7 @@ void SceneRenderer::draw(const run::Simulation& sim) {
   std::vector<LineSegment> lines;
   std::vector<Marker> markers;
   addTerrainWindow(sim, items);
-  for (const auto& [item, body] : rig_props_) {
+  for (const auto& [item, body] : props_) {
     DrawItem posed = item;
     if (body != nullptr) posed.X_WM = toFloat(world::toEigen(body->getWorldTransform()));
     items.push_back(posed);

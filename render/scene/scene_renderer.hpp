@@ -52,7 +52,7 @@ class SceneRenderer {
   std::vector<LinkVisual> implement_;
   model::Joint slide_joint_;
   std::vector<std::pair<double, DrawItem>> plant_chunks_;  // chunk's x centre [m] and its draw item
-  std::vector<std::pair<DrawItem, const btRigidBody*>> rig_props_;
+  std::vector<std::pair<DrawItem, const btRigidBody*>> props_;  // rig props (posed by their bodies) and fixed scenery (null body)
   MeshId terrain_mesh_ = 0;
   bool terrain_uploaded_ = false;
   int terrain_ix0_ = -1;  // first grid column of the current terrain window

@@ -15,4 +15,4 @@ driver:
 expect:
   implement_rms_mm: {max: 16.4}   # table 6.3: 13.1 mm, +25 %
   implement_max_mm: {max: 37}      # the thesis's largest implement error at any speed
-  tractor_rms_mm: {min: 36.8, max: 49.8}   # 43.3 mm +-15 %
+  tractor_rms_mm: {min: 32.5, max: 54.1}   # 43.3 mm +-25 % for one seed (validate holds the 10-seed mean to +-15 %)

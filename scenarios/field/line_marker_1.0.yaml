@@ -15,4 +15,4 @@ driver:
 expect:
   implement_rms_mm: {max: 18.1}   # table 6.3: 14.5 mm, +25 %
   implement_max_mm: {max: 37}
-  tractor_rms_mm: {min: 43.2, max: 58.4}   # 50.8 mm +-15 %
+  tractor_rms_mm: {min: 38.1, max: 63.5}   # 50.8 mm +-25 % for one seed (validate holds the 10-seed mean to +-15 %)

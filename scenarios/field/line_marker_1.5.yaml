@@ -15,4 +15,4 @@ driver:
 expect:
   implement_rms_mm: {max: 24.3}   # table 6.3: 19.4 mm, +25 %
   implement_max_mm: {max: 37}
-  tractor_rms_mm: {min: 56.7, max: 76.7}   # 66.7 mm +-15 %
+  tractor_rms_mm: {min: 50.0, max: 83.4}   # 66.7 mm +-25 % for one seed (validate holds the 10-seed mean to +-15 %)

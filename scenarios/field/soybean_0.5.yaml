@@ -16,4 +16,4 @@ expect:
   # The implement's soybean figures are rowsim's prediction (withheld from
   # the digest): the bound is relative to the tractor's weave, not tuned.
   implement_to_tractor_rms_ratio: {max: 0.6}
-  tractor_rms_mm: {min: 50.7, max: 68.7}   # 59.7 mm +-15 %
+  tractor_rms_mm: {min: 44.8, max: 74.6}   # 59.7 mm +-25 % for one seed (validate holds the 10-seed mean to +-15 %)

@@ -14,4 +14,4 @@ driver:
   weave_rms_mm: 43.7
 expect:
   implement_to_tractor_rms_ratio: {max: 0.6}
-  tractor_rms_mm: {min: 37.1, max: 50.3}   # 43.7 mm +-15 %
+  tractor_rms_mm: {min: 32.8, max: 54.6}   # 43.7 mm +-25 % for one seed (validate holds the 10-seed mean to +-15 %)

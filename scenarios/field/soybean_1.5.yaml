@@ -14,4 +14,4 @@ driver:
   weave_rms_mm: 47.8
 expect:
   implement_to_tractor_rms_ratio: {max: 0.6}
-  tractor_rms_mm: {min: 40.6, max: 55.0}   # 47.8 mm +-15 %
+  tractor_rms_mm: {min: 35.8, max: 59.8}   # 47.8 mm +-25 % for one seed (validate holds the 10-seed mean to +-15 %)

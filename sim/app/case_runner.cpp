@@ -20,11 +20,10 @@ std::filesystem::path selfExecutable() {
   return path;
 }
 
-pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log,
-             bool write_reports) {
+pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log) {
   std::vector<std::string> args{exe.string(), "run", c.scenario.string(), "--out", c.out.string(),
                                 "--quiet"};
-  if (!write_reports) args.push_back("--no-report");
+  if (!c.report) args.push_back("--no-report");
   for (const auto& s : c.sets) {
     args.push_back("--set");
     args.push_back(s);
@@ -56,8 +55,7 @@ std::string readFile(const std::filesystem::path& file) {
 
 }  // namespace
 
-std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet,
-                                 bool write_reports) {
+std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet) {
   const std::filesystem::path exe = selfExecutable();
   std::vector<CaseResult> results(cases.size());
   std::map<pid_t, std::size_t> running;
@@ -70,7 +68,7 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool 
   while (done < cases.size()) {
     while (next < cases.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       std::filesystem::create_directories(cases[next].out.parent_path());
-      running[launch(exe, cases[next], logOf(next), write_reports)] = next;
+      running[launch(exe, cases[next], logOf(next))] = next;
       ++next;
     }
     int status = 0;

@@ -17,6 +17,7 @@ struct Case {
   std::filesystem::path scenario;     // scenario file
   std::vector<std::string> sets;      // key=value overrides
   std::filesystem::path out;          // its output folder
+  bool report = false;                // also write its plots and report.html
 };
 
 struct CaseResult {
@@ -27,7 +28,6 @@ struct CaseResult {
 
 // Runs every case with at most `jobs` at once; prints progress lines on a
 // terminal unless quiet. Results are in the order of `cases`.
-std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet,
-                                 bool write_reports);
+std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet);
 
 }  // namespace rowsim::app

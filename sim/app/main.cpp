@@ -5,8 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sim/app/bench_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/sweep_command.hpp"
+#include "sim/app/validate_command.hpp"
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
@@ -18,6 +20,10 @@ int main(int argc, char** argv) {
   rowsim::app::addRunCommand(app, run);
   rowsim::app::SweepRequest sweep;
   rowsim::app::addSweepCommand(app, sweep);
+  rowsim::app::BenchRequest bench;
+  rowsim::app::addBenchCommand(app, bench);
+  rowsim::app::ValidateRequest validate;
+  rowsim::app::addValidateCommand(app, validate);
   CLI::App* keys = app.add_subcommand("keys", "Print every scenario key as a Markdown table");
 
   try {
@@ -27,6 +33,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
+  if (app.got_subcommand("bench")) return rowsim::app::benchCommand(bench);
+  if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
   if (keys->parsed()) {
     std::cout << rowsim::scenario::keysMarkdown();
     return 0;

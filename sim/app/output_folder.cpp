@@ -36,6 +36,11 @@ void OutputFolder::commit() {
     std::filesystem::rename(target_, old, ec);
     if (ec) throw std::runtime_error(target_.string() + ": cannot replace: " + ec.message());
     std::filesystem::rename(staging_, target_, ec);
+    if (ec) {
+      std::error_code restore;
+      std::filesystem::rename(old, target_, restore);  // keep the older run rather than none
+      throw std::runtime_error(target_.string() + ": cannot create: " + ec.message());
+    }
     std::filesystem::remove_all(old);
   } else {
     std::filesystem::rename(staging_, target_, ec);

@@ -121,8 +121,8 @@ int sweepCommand(const SweepRequest& request) {
     OutputFolder folder(out);
     std::vector<Case> cases;
     for (std::size_t i = 0; i < spec.cases.size(); ++i) {
-      char name[16];
-      std::snprintf(name, sizeof name, "%03zu", i);
+      std::string name = std::to_string(i);
+      name.insert(0, name.size() < 3 ? 3 - name.size() : 0, '0');
       Case c{spec.cases[i].label, spec.base, {}, folder.staging() / "cases" / name};
       for (const auto& [k, v] : spec.cases[i].sets) c.sets.push_back(k + "=" + v);
       cases.push_back(c);
@@ -130,7 +130,7 @@ int sweepCommand(const SweepRequest& request) {
     if (!request.quiet) {
       std::cerr << spec.name << ": " << cases.size() << " cases, " << request.jobs << " at a time\n";
     }
-    const std::vector<CaseResult> results = runCases(cases, request.jobs, request.quiet, false);
+    const std::vector<CaseResult> results = runCases(cases, request.jobs, request.quiet);
 
     nlohmann::json json;
     json["name"] = spec.name;

@@ -37,6 +37,7 @@ Table2 readTable2(const std::filesystem::path& file, const std::string& columns)
   Table2 table;
   std::string line;
   int line_number = 0;
+  bool header_allowed = true;  // the first non-comment line may name the columns
   while (std::getline(in, line)) {
     ++line_number;
     const auto hash = line.find('#');
@@ -51,9 +52,13 @@ Table2 readTable2(const std::filesystem::path& file, const std::string& columns)
     double b = 0;
     const bool ok = parseNumber(line.substr(0, comma), a) && parseNumber(line.substr(comma + 1), b);
     if (!ok) {
-      if (table.x.empty() && line_number == 1) continue;  // a header line
+      if (header_allowed) {
+        header_allowed = false;
+        continue;
+      }
       throw InputError(where, "'" + line + "' is not two numbers (" + columns + ")");
     }
+    header_allowed = false;
     if (!table.x.empty() && a <= table.x.back()) {
       throw InputError(where, "the first column must increase strictly");
     }

@@ -18,10 +18,11 @@ std::vector<double> smoothWander(std::size_t n, double correlation_m, std::mt199
   const double a = std::exp(-kSpacing_m / correlation_m);
   const double drive = std::sqrt(1.0 - a * a);
   std::vector<double> out(n);
+  // Start both stages in their joint steady state (the second stage's
+  // variance is (1 + a^2) / d^2, its covariance with the first 1 / d), so
+  // the weave is as strong at the field's start as at its end.
   double first = unit(rng);
-  double second = first;
-  // Start in steady state rather than at zero, so the run does not begin
-  // with a transient the driver never had.
+  double second = (first + a * unit(rng)) / drive;
   for (std::size_t i = 0; i < n; ++i) {
     first = a * first + drive * unit(rng);
     second = a * second + drive * first;

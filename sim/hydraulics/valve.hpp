@@ -18,7 +18,7 @@ struct ValveParams {
   double v_min_v = 1.0;                 // below this |voltage| the spool passes no flow [V]
   double v_max_v = 8.0;                 // above this |voltage| the speed saturates [V]
   double max_speed_m_s = 0.110;         // the valve's rated flow over the piston area [m/s]
-  double force_limit_n = 12300;         // relief pressure x piston area [N]
+  double force_limit_n = 12300;         // relief pressure x annulus area [N]
 };
 
 struct ValveState {

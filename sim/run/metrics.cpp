@@ -135,6 +135,7 @@ nlohmann::json computeMetrics(const Simulation& sim) {
   }
   detectionMetrics(sim, m);
   m["sim_time_s"] = sim.time_s();
+  m["valve_saturated_fraction"] = sim.valveSaturatedFraction();
   m["physics_steps"] = sim.steps();
   m["laser_rays"] = sim.raysCast();
   return m;

@@ -108,6 +108,10 @@ void Simulation::step() {
   cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0, dt_s_);
   implement_->driveCylinder(cylinder_speed_m_s_, valve_params_.force_limit_n);
   implement_->applySoilDrag(stage_->soilDrag_n_s_per_m());
+  if (stage_->measuring(t0)) {
+    ++measured_steps_;
+    if (std::abs(cylinder_speed_m_s_) >= valve_params_.max_speed_m_s * (1.0 - 1e-9)) ++saturated_steps_;
+  }
   world_.step(dt_s_);
   ++steps_;
   const double t1 = time_s();

@@ -43,6 +43,11 @@ class Simulation {
   double progress() const;
   std::int64_t steps() const { return steps_; }
   std::int64_t raysCast() const { return rays_; }
+  // Share of the measured run's steps in which the cylinder ran at the
+  // valve's rated flow (the speed limit) [-].
+  double valveSaturatedFraction() const {
+    return measured_steps_ > 0 ? static_cast<double>(saturated_steps_) / measured_steps_ : 0.0;
+  }
 
   // The metrics of the run so far (complete once finished()).
   nlohmann::json metrics() const;
@@ -59,6 +64,9 @@ class Simulation {
   const sensor::LaserScanner& scanner() const { return *scanner_; }
   double voltage_v() const { return voltage_v_; }
   const std::string& controllerConfig() const { return controller_config_; }
+  double dt_s() const { return dt_s_; }
+  // The Bullet world itself, for benchmarks that time its work alone.
+  world::PhysicsWorld& physics() { return world_; }
 
  private:
   void handleScan(const sensor::Scan& scan);
@@ -68,6 +76,8 @@ class Simulation {
   double dt_s_;
   std::int64_t steps_ = 0;
   std::int64_t rays_ = 0;
+  std::int64_t measured_steps_ = 0;   // steps inside the measured run
+  std::int64_t saturated_steps_ = 0;  // of those, with the valve at its rated flow
   world::PhysicsWorld world_;
   std::unique_ptr<Stage> stage_;
   std::unique_ptr<world::Implement> implement_;

@@ -96,6 +96,11 @@ void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std:
             if (x != std::floor(x)) fail(where, spec, "'" + node.Scalar() + "' is not an integer");
           }
           *value = static_cast<T>(x);
+          if constexpr (std::is_same_v<T, std::uint64_t>) {
+            // Seeds above 2^53 do not survive the trip through a double.
+            std::uint64_t exact = 0;
+            if (YAML::convert<std::uint64_t>::decode(node, exact)) *value = exact;
+          }
         }
       },
       spec.ref(s));

@@ -116,7 +116,7 @@ std::vector<KeySpec> makeKeys() {
                  "polygon mirror inradius (axis to face)"),
       ROWSIM_KEY("sensor.sample_rate_hz", sensor.sample_rate_hz, "Hz", 50, 200000,
                  "laser displacement sensor sampling rate"),
-      ROWSIM_KEY("sensor.scan_half_angle_deg", sensor.scan_half_angle_deg, "deg", 5, 60,
+      ROWSIM_KEY("sensor.scan_half_angle_deg", sensor.scan_half_angle_deg, "deg", 5, 45,
                  "beam angle from vertical where the housing window ends"),
       ROWSIM_KEY("sensor.range_min_mm", sensor.range_min_mm, "mm", 10, 5000, "measuring range start"),
       ROWSIM_KEY("sensor.range_max_mm", sensor.range_max_mm, "mm", 10, 5000, "measuring range end"),

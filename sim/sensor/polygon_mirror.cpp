@@ -33,9 +33,9 @@ Beam beamAt(const PolygonMirrorParams& params, double t_s) {
   beam.face_angle_rad = turned_rad - 0.5 * face_span_rad;
   beam.alpha_rad = 2.0 * beam.face_angle_rad;
 
-  // Face normal: square (theta = 0) it points up-left at 45 deg, (0, 1, -1)/sqrt2
-  // ... towards the incoming beam and the ground, and turns with the mirror
-  // about +x.
+  // Face normal: square (theta = 0) it points down and to the left at
+  // 45 deg, (0, 1, -1)/sqrt2, towards the incoming beam and the ground, and
+  // turns with the mirror about +x.
   const double c = std::cos(beam.face_angle_rad);
   const double s = std::sin(beam.face_angle_rad);
   const Eigen::Vector3d n0(0.0, std::sqrt(0.5), -std::sqrt(0.5));

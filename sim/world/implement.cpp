@@ -69,7 +69,14 @@ void Implement::applySoilDrag(double drag_n_s_per_m) {
   body_->applyCentralForce(toBt(Eigen::Vector3d(-drag_n_s_per_m * v_lateral * lateral_W)));
 }
 
-double Implement::slidePosition_m() const { return slider_->getLinearPos(); }
+double Implement::slidePosition_m() const {
+  // Bullet caches the slide position from the last solve, one step old:
+  // recompute it from the bodies' poses now.
+  slider_->calculateTransforms(slider_->getRigidBodyA().getCenterOfMassTransform(),
+                               slider_->getRigidBodyB().getCenterOfMassTransform());
+  slider_->testLinLimits();
+  return slider_->getLinearPos();
+}
 
 double Implement::slideVelocity_m_s() const {
   const btRigidBody& carrier = slider_->getRigidBodyA();

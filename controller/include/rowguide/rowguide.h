@@ -30,11 +30,12 @@
  *       nominal height of the mirror above the soil. Only a reference: the
  *       soil surface is estimated from every scan, so the true height may
  *       differ by tens of mm and the soil may look tilted.
- *   threshold_mm    mm    row 20, groove 20          1 .. 100
+ *   threshold_mm    mm    row 25, groove 20          1 .. 100
  *       how far beyond the estimated soil surface (above it in row mode,
  *       below it in groove mode) a point must lie to count as target. Row:
- *       plants are about 60 mm tall; groove: it is 70 mm deep. 20 mm is four
- *       times the RMS (5 mm) of harrowed soil, so roughness is not target.
+ *       plants are about 60 mm tall, and 25 mm is three times the RMS
+ *       (about 8 mm) of harrowed soil, so clods are not taken for plants;
+ *       groove: it is 70 mm deep, and 20 mm keeps roughness out of it.
  *   min_width_mm    mm    row 20, groove 15          0 .. 500
  *   max_width_mm    mm    row 250, groove 120        >0 .. 750
  *       plausible width of the target where it crosses the threshold. A

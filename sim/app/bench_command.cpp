@@ -1,0 +1,112 @@
+#include "sim/app/bench_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/core/input_error.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/sensor/polygon_mirror.hpp"
+#include "sim/world/collision_groups.hpp"
+
+namespace rowsim::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+struct Timing {
+  double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0;
+  std::int64_t steps = 0, rays = 0;
+  double sim_time_s = 0;
+};
+
+Timing measure(const scenario::Scenario& s) {
+  Timing t;
+  {
+    const auto a = Clock::now();
+    run::Simulation sim(s);
+    const auto b = Clock::now();
+    while (!sim.finished()) sim.step();
+    const auto c = Clock::now();
+    t.setup_s = seconds(a, b);
+    t.loop_s = seconds(b, c);
+    t.steps = sim.steps();
+    t.rays = sim.raysCast();
+    t.sim_time_s = sim.time_s();
+  }
+  // The same work, bare: a fresh world of the same scenario stepped as many
+  // times (the machine at rest: Bullet's work per step is the same), and as
+  // many laser rays cast over one face's fan of beams.
+  run::Simulation bare(s);
+  world::PhysicsWorld& world = bare.physics();
+  const auto a = Clock::now();
+  for (std::int64_t i = 0; i < t.steps; ++i) world.step(bare.dt_s());
+  const auto b = Clock::now();
+  const Eigen::Isometry3d X_WS = bare.implement().X_W_S();
+  sensor::PolygonMirrorParams mirror;
+  mirror.speed_rad_s = s.sensor.mirror_rpm * 2.0 * 3.14159265358979323846 / 60.0;
+  const double face_s = sensor::faceDuration_s(mirror);
+  const double reach_m = s.sensor.range_max_mm * 1e-3 * 1.2;
+  double sink = 0;  // keeps the casts from being optimised away
+  for (std::int64_t i = 0; i < t.rays; ++i) {
+    const sensor::Beam beam = sensor::beamAt(mirror, face_s * (0.3 + 0.4 * static_cast<double>(i % 64) / 64.0));
+    const auto answer = world.castRay(X_WS * beam.origin_S, X_WS.linear() * beam.direction_S, reach_m,
+                                      world::kLaserSees);
+    sink += answer.distance_m;
+  }
+  const auto c = Clock::now();
+  t.steps_s = seconds(a, b);
+  t.rays_s = seconds(b, c);
+  if (std::isnan(sink)) std::fprintf(stderr, " ");
+  return t;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, BenchRequest& request) {
+  CLI::App* bench = app.add_subcommand("bench", "Time a headless run and the bare Bullet work it needs");
+  bench->add_option("scenario", request.scenario_file, "scenario (default: soybean rows at 0.5 m/s, 20 m)");
+  bench->add_option("--repeat", request.repeat, "best of this many runs")->check(CLI::Range(1, 100));
+}
+
+int benchCommand(const BenchRequest& request) {
+  try {
+    scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
+                                                         : scenario::loadScenario(request.scenario_file);
+    if (request.scenario_file.empty()) {
+      s.name = "soybean_0.5_bench";
+      s.tractor.speed_m_s = 0.5;
+    }
+    Timing best;
+    for (int i = 0; i < request.repeat; ++i) {
+      const Timing t = measure(s);
+      if (i == 0 || t.loop_s < best.loop_s) best = t;
+    }
+    const double bare_s = best.steps_s + best.rays_s;
+    std::printf("scenario                 %s (%s, %.2f m/s, %.0f m)\n", s.name.c_str(), s.field.target.c_str(),
+                s.tractor.speed_m_s, s.tractor.run_length_m);
+    std::printf("simulated time           %.2f s in %lld physics steps, %lld laser rays\n", best.sim_time_s,
+                static_cast<long long>(best.steps), static_cast<long long>(best.rays));
+    std::printf("world set-up             %.3f s (terrain, plants, BVHs, settling)\n", best.setup_s);
+    std::printf("run (step loop)          %.3f s wall, real-time factor %.1f\n", best.loop_s,
+                best.sim_time_s / best.loop_s);
+    std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s, 1e6 * best.steps_s / best.steps);
+    std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s, 1e6 * best.rays_s / best.rays);
+    std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "rowsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rowsim: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace rowsim::app

@@ -1,0 +1,27 @@
+#pragma once
+// `rowsim validate [--out DIR] [-j N] [--seeds K] [--no-beyond]`: every
+// experiment of the thesis that rowsim reproduces, each over K seeds, set
+// side by side with the thesis's figures and their bands. Writes
+// DIR/validation.md (the table), DIR/validation.json and DIR/plots/; exit 1
+// when any band fails, 2 on an error.
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace rowsim::app {
+
+struct ValidateRequest {
+  std::string out_dir = "out/validate";
+  int jobs = 1;
+  int seeds = 10;
+  bool no_beyond = false;  // skip the runs beyond the thesis (2.0-3.0 m/s)
+  bool quiet = false;
+};
+
+void addValidateCommand(CLI::App& app, ValidateRequest& request);
+int validateCommand(const ValidateRequest& request);
+
+}  // namespace rowsim::app

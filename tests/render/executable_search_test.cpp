@@ -1,0 +1,79 @@
+#include "render/video/executable_search.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "render/video/video_settings.h"
+#include "scoped_environment.h"
+
+namespace rowsim::render {
+namespace {
+
+// A PATH of folders made for the test: one with an executable "tool", one
+// with a non-executable "tool" and a folder named "tool" (both skipped).
+class ExecutableSearchTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // One folder per test: CTest may run the tests of this fixture at once.
+    root_ = std::filesystem::path(::testing::TempDir()) /
+            ("executable_search_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(root_ / "decoys" / "tool");
+    std::filesystem::create_directories(root_ / "bin");
+    std::ofstream(root_ / "decoys" / "plain") << "#!/bin/sh\n";
+    std::ofstream(root_ / "bin" / "tool") << "#!/bin/sh\n";
+    std::filesystem::permissions(root_ / "bin" / "tool", std::filesystem::perms::owner_all);
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+
+  std::filesystem::path root_;
+};
+
+TEST_F(ExecutableSearchTest, FindsTheFirstExecutableFileOnThePath) {
+  const ScopedEnvironment path("PATH",
+                               (root_ / "decoys").string() + ":" + (root_ / "bin").string());
+  EXPECT_EQ(findExecutable("tool"), (root_ / "bin" / "tool").string());
+  EXPECT_EQ(findExecutable("plain"), std::nullopt);  // not executable
+  EXPECT_EQ(findExecutable("absent"), std::nullopt);
+}
+
+TEST_F(ExecutableSearchTest, TakesANameWithASlashAsAPath) {
+  const ScopedEnvironment path("PATH", "");
+  EXPECT_EQ(findExecutable((root_ / "bin" / "tool").string()), (root_ / "bin" / "tool").string());
+  EXPECT_EQ(findExecutable((root_ / "bin" / "absent").string()), std::nullopt);
+}
+
+TEST(ExecutableSearch, FindsAShellOnTheSystemPathAndRejectsAnEmptyName) {
+  EXPECT_TRUE(findExecutable("sh").has_value());
+  EXPECT_THROW(findExecutable(""), std::invalid_argument);
+}
+
+TEST(ValidateVideoSettings, AcceptsEvenSizesAndFrameRatesInRange) {
+  if (!findExecutable("ffmpeg")) {
+    GTEST_SKIP() << "ffmpeg is not installed";
+  }
+  EXPECT_NO_THROW(validateVideoSettings(1280, 720, 30));
+  EXPECT_NO_THROW(validateVideoSettings(2, 2, kMinVideoFps));
+  EXPECT_NO_THROW(validateVideoSettings(1920, 1080, kMaxVideoFps));
+}
+
+TEST(ValidateVideoSettings, RejectsZeroOrOddSizesAndFrameRatesOutOfRange) {
+  EXPECT_THROW(validateVideoSettings(0, 720, 30), std::invalid_argument);
+  EXPECT_THROW(validateVideoSettings(1280, -720, 30), std::invalid_argument);
+  EXPECT_THROW(validateVideoSettings(1281, 720, 30), std::invalid_argument);
+  EXPECT_THROW(validateVideoSettings(1280, 719, 30), std::invalid_argument);
+  EXPECT_THROW(validateVideoSettings(1280, 720, 0), std::invalid_argument);
+  EXPECT_THROW(validateVideoSettings(1280, 720, kMaxVideoFps + 1), std::invalid_argument);
+}
+
+TEST_F(ExecutableSearchTest, ReportsAMissingFfmpegBeforeARun) {
+  const ScopedEnvironment path("PATH", (root_ / "bin").string());
+  EXPECT_THROW(validateVideoSettings(1280, 720, 30), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace rowsim::render

@@ -1,0 +1,30 @@
+# Closed-loop scenario tests (label `scenario`): the shipped scenarios run
+# through the real command line and must meet their `expect` blocks (exit 0).
+set(scenario_out ${CMAKE_CURRENT_BINARY_DIR}/out)
+foreach(name line_marker_0.5 line_marker_1.0 line_marker_1.5 soybean_0.5 soybean_1.0 soybean_1.5)
+  add_test(NAME scenario.field.${name}
+           COMMAND rowsim run ${PROJECT_SOURCE_DIR}/scenarios/field/${name}.yaml
+                   --out ${scenario_out}/${name} --quiet)
+  set_tests_properties(scenario.field.${name} PROPERTIES LABELS scenario)
+endforeach()
+foreach(name step_60mm step_100mm step_140mm)
+  add_test(NAME scenario.indoor.${name}
+           COMMAND rowsim run ${PROJECT_SOURCE_DIR}/scenarios/indoor/${name}.yaml
+                   --out ${scenario_out}/${name} --quiet)
+  set_tests_properties(scenario.indoor.${name} PROPERTIES LABELS scenario)
+endforeach()
+
+# Whole runs compared: determinism, rendering changes nothing, sweeps are
+# independent of the worker count, bad input is refused cleanly.
+add_executable(scenario_cli_test cli_test.cpp run_helpers.cpp)
+target_link_libraries(scenario_cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(scenario_cli_test PRIVATE
+  ROWSIM_EXE="$<TARGET_FILE:rowsim>"
+  ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SCENARIO_OUT_DIR="${scenario_out}"
+  ROWGUIDE_SHARED="$<TARGET_FILE:rowguide_shared>")
+add_dependencies(scenario_cli_test rowguide_shared)
+add_dependencies(scenario_cli_test rowsim)
+include(GoogleTest)
+gtest_discover_tests(scenario_cli_test TEST_PREFIX scenario.cli. PROPERTIES LABELS scenario)

@@ -1,0 +1,3 @@
+name: bad
+sim:
+  seed: [1

@@ -1,0 +1,171 @@
+// The rowsim command line end to end: the same scenario and seed give the
+// same bytes; rendering and the controller's packaging (built in or loaded
+// as a plugin) change nothing; a sweep's numbers do not depend on its
+// worker count; bad input is exit 2 with a message naming file and key and
+// leaves no output folder.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "run_helpers.hpp"
+
+namespace rowsim::test {
+namespace {
+
+// A short field run: 4 m of soybean rows is enough faces and stations to
+// compare, in about a second.
+const std::string kShortRunNoSeed = "run --set tractor.run_length_m=4 --quiet";
+const std::string kShortRun = kShortRunNoSeed + " --seed 7";
+
+// Metrics that measure the computer running the simulation, not the
+// simulation: excluded from comparisons.
+nlohmann::json simulationMetrics(nlohmann::json metrics) {
+  metrics.erase("wall_time_s");
+  metrics.erase("real_time_factor");
+  return metrics;
+}
+
+void expectSameRun(const std::filesystem::path& a, const std::filesystem::path& b) {
+  for (const char* file : {"trace.csv", "faces.csv", "stations.csv"}) {
+    EXPECT_EQ(readFile(a / file), readFile(b / file)) << file;
+  }
+  EXPECT_EQ(simulationMetrics(readJson(a / "summary.json")["metrics"]),
+            simulationMetrics(readJson(b / "summary.json")["metrics"]));
+}
+
+TEST(Cli, SameScenarioAndSeedGiveTheSameBytes) {
+  const auto a = freshDir("determinism_a");
+  const auto b = freshDir("determinism_b");
+  ASSERT_EQ(runRowsim(kShortRun + " --no-report --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(runRowsim(kShortRun + " --no-report --out " + b.string()).exit_code, 0);
+  expectSameRun(a, b);
+  EXPECT_FALSE(readFile(a / "trace.csv").empty());
+}
+
+TEST(Cli, ADifferentSeedGivesADifferentRun) {
+  const auto a = freshDir("seed_a");
+  const auto b = freshDir("seed_b");
+  ASSERT_EQ(runRowsim(kShortRun + " --no-report --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(runRowsim(kShortRunNoSeed + " --seed 8 --no-report --out " + b.string()).exit_code, 0);
+  EXPECT_NE(readFile(a / "trace.csv"), readFile(b / "trace.csv"));
+}
+
+TEST(Cli, RenderingChangesNoResult) {
+  const auto plain = freshDir("render_off");
+  const auto rendered = freshDir("render_on");
+  ASSERT_EQ(runRowsim(kShortRun + " --out " + plain.string()).exit_code, 0);
+  const std::string render =
+      " --render --set render.width_px=320 --set render.height_px=240 --set render.fps=10";
+  const CommandResult r = runRowsim(kShortRun + render + " --out " + rendered.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expectSameRun(plain, rendered);
+  ASSERT_TRUE(std::filesystem::exists(rendered / "video.mp4"));
+  ASSERT_TRUE(std::filesystem::exists(rendered / "frames" / "00000.png"));
+  EXPECT_TRUE(std::filesystem::exists(rendered / "report.html"));
+  EXPECT_TRUE(std::filesystem::exists(plain / "field_run.png"));
+
+  if (std::system("command -v ffprobe > /dev/null") != 0) GTEST_SKIP() << "ffprobe not installed";
+  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                            "stream=nb_read_frames,width,height -of csv=p=0 " +
+                            (rendered / "video.mp4").string() + " > " + (rendered / "probe.txt").string();
+  ASSERT_EQ(std::system(probe.c_str()), 0);
+  int width = 0, height = 0, frames = 0;
+  ASSERT_EQ(std::sscanf(readFile(rendered / "probe.txt").c_str(), "%d,%d,%d", &width, &height, &frames), 3);
+  EXPECT_EQ(width, 320);
+  EXPECT_EQ(height, 240);
+  // One frame at t = 0 and one every 1/fps of simulated time after it.
+  const double sim_time_s = readJson(rendered / "summary.json")["metrics"]["sim_time_s"].get<double>();
+  EXPECT_NEAR(frames, static_cast<int>(sim_time_s * 10) + 1, 1);
+}
+
+TEST(Cli, ThePluginLibraryBehavesLikeTheBuiltInController) {
+  const auto builtin = freshDir("controller_builtin");
+  const auto plugin = freshDir("controller_plugin");
+  ASSERT_EQ(runRowsim(kShortRun + " --no-report --out " + builtin.string()).exit_code, 0);
+  const CommandResult r = runRowsim(kShortRun + " --no-report --controller " + ROWGUIDE_SHARED +
+                                    " --out " + plugin.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expectSameRun(builtin, plugin);
+  EXPECT_EQ(readJson(plugin / "summary.json")["controller"]["library"].get<std::string>(),
+            std::string(ROWGUIDE_SHARED));
+}
+
+TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
+  const auto serial = freshDir("sweep_serial");
+  const auto parallel = freshDir("sweep_parallel");
+  const std::string sweep = std::string(SCENARIO_TEST_DIR) + "/reduced_frequency_response.yaml";
+  ASSERT_EQ(runRowsim("sweep " + sweep + " -j 1 --quiet --out " + serial.string()).exit_code, 0);
+  ASSERT_EQ(runRowsim("sweep " + sweep + " -j 2 --quiet --out " + parallel.string()).exit_code, 0);
+  const nlohmann::json a = readJson(serial / "sweep.json");
+  const nlohmann::json b = readJson(parallel / "sweep.json");
+  ASSERT_EQ(a["cases"].size(), b["cases"].size());
+  for (std::size_t i = 0; i < a["cases"].size(); ++i) {
+    EXPECT_EQ(simulationMetrics(a["cases"][i]["metrics"]), simulationMetrics(b["cases"][i]["metrics"]));
+  }
+  // The thesis's frequency response: gain falls and lag grows with frequency.
+  const nlohmann::json& points = a["bode"][0]["points"];
+  ASSERT_GE(points.size(), 3u);
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    EXPECT_LT(points[i]["gain_db"].get<double>(), points[i - 1]["gain_db"].get<double>() + 0.2)
+        << "gain must not rise with frequency (0.2 dB allows the dead band's low-frequency ripple)";
+    EXPECT_GT(points[i]["phase_lag_deg"].get<double>(), points[i - 1]["phase_lag_deg"].get<double>());
+  }
+  EXPECT_TRUE(std::filesystem::exists(serial / "bode.png"));
+  EXPECT_TRUE(std::filesystem::exists(serial / "sweep.csv"));
+}
+
+TEST(Cli, AnUnmetExpectationIsExitOne) {
+  const auto out = freshDir("expect_fails");
+  const CommandResult r = runRowsim("run " + std::string(SCENARIO_TEST_DIR) +
+                                    "/impossible_expectation.yaml --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("implement_rms_mm"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "summary.json")) << "a run that ran keeps its results";
+}
+
+struct BadInput {
+  const char* name;
+  std::string arguments;
+  std::vector<std::string> message_parts;  // all must appear in the message
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, IsExitTwoWithAClearMessageAndNoFolder) {
+  const auto out = freshDir(std::string("bad_") + GetParam().name);
+  const CommandResult r = runRowsim(GetParam().arguments + " --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const auto& part : GetParam().message_parts) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << "'" << part << "' missing from: " << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out)) << "a failed run must not leave an output folder";
+  for (const auto& entry : std::filesystem::directory_iterator(out.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string() + ".partial"),
+              std::string::npos)
+        << "staging folder left behind: " << entry.path();
+  }
+}
+
+const std::string kTests = SCENARIO_TEST_DIR;
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(
+        BadInput{"malformed_yaml", "run " + kTests + "/bad/malformed.yaml", {"malformed.yaml:", "invalid YAML"}},
+        BadInput{"empty_file", "run " + kTests + "/bad/empty.yaml", {"empty.yaml", "empty"}},
+        BadInput{"unknown_key", "run " + kTests + "/bad/typo.yaml", {"typo.yaml:4", "tractor.sped_m_s", "unknown key"}},
+        BadInput{"wrong_type", "run " + kTests + "/bad/wrong_type.yaml", {"wrong_type.yaml:3", "sensor.mirror_rpm", "expected"}},
+        BadInput{"out_of_range", "run --set tractor.speed_m_s=12", {"tractor.speed_m_s", "out of range", "m/s"}},
+        BadInput{"missing_mesh", "run --set field.leaflet_mesh=/nonexistent/leaf.obj", {"/nonexistent/leaf.obj"}},
+        BadInput{"broken_urdf", "run --set tractor.urdf=" + kTests + "/bad/broken.urdf", {"broken.urdf"}},
+        BadInput{"missing_urdf_link", "run --set tractor.urdf=" + kTests + "/bad/no_wheels.urdf", {"no_wheels.urdf", "wheel_front_left"}},
+        BadInput{"missing_plugin", "run --controller /nonexistent/libmine.so", {"/nonexistent/libmine.so"}},
+        BadInput{"bad_controller_value", "run --set controller.extra=threshold_mm=-5", {"threshold_mm"}},
+        BadInput{"unknown_camera", "run --render --set render.camera=fisheye", {"render.camera", "fisheye"}},
+        BadInput{"odd_frame_size", "run --render --set render.width_px=641", {"even"}},
+        BadInput{"missing_scenario", "run /nonexistent/scenario.yaml", {"/nonexistent/scenario.yaml"}}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace rowsim::test

@@ -1,0 +1,380 @@
+// Tests of sim/scenario (load.cpp, schema.cpp): the built-in default, strict
+// loading of YAML files with errors that name the file, the line and the
+// key, nested and dotted keys, --set overrides, and the JSON and Markdown
+// written from the key table.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "sim/core/input_error.hpp"
+#include "sim/scenario/load.hpp"
+#include "sim/scenario/schema.hpp"
+
+namespace rowsim::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// Numbers that go through YAML text and back: exact for these values.
+constexpr double kExact = 0.0;
+
+// A folder of its own per test, removed afterwards.
+class ScenarioFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("rowsim_scenario_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path file = dir_ / name;
+    std::ofstream(file) << text;
+    return file;
+  }
+
+  // The message of the InputError that loading `text` throws ("" if none).
+  std::string loadError(const std::string& text, const std::string& name = "case.yaml") const {
+    try {
+      loadScenario(write(name, text));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+TEST(Scenario, BuiltInDefaultValidates) {
+  const Scenario s = defaultScenario();
+  EXPECT_NO_THROW(validateScenario(s));
+  EXPECT_EQ(s.field.target, "row");
+  EXPECT_EQ(s.tractor.speed_m_s, 1.0);
+  // Row target: the sensor 300 mm left of the frame centre (thesis).
+  EXPECT_DOUBLE_EQ(s.sensorLateralOffset_m(), 0.3);
+  EXPECT_NO_THROW(validateScenario(Scenario{}));
+}
+
+TEST_F(ScenarioFile, LoadsAValidFile) {
+  const fs::path file = write("groove_15.yaml",
+                              "description: line marker at 1.5 m/s\n"
+                              "field:\n"
+                              "  target: groove\n"
+                              "  row_count: 5\n"
+                              "tractor:\n"
+                              "  speed_m_s: 1.5\n"
+                              "sensor:\n"
+                              "  lateral_offset_mm: -20\n"
+                              "sim.seed: 7\n"
+                              "expect:\n"
+                              "  implement_rms_mm: {max: 25}\n");
+  const Scenario s = loadScenario(file);
+  EXPECT_EQ(s.name, "groove_15");  // the file's stem unless the file names it
+  EXPECT_EQ(s.field.target, "groove");
+  EXPECT_EQ(s.field.row_count, 5);
+  EXPECT_NEAR(s.tractor.speed_m_s, 1.5, kExact);
+  ASSERT_TRUE(s.sensor.lateral_offset_mm.has_value());
+  EXPECT_NEAR(*s.sensor.lateral_offset_mm, -20.0, kExact);
+  EXPECT_EQ(s.sim.seed, 7u);
+  ASSERT_EQ(s.expect.count("implement_rms_mm"), 1u);
+  EXPECT_FALSE(s.expect.at("implement_rms_mm").min.has_value());
+  EXPECT_NEAR(*s.expect.at("implement_rms_mm").max, 25.0, kExact);
+  EXPECT_EQ(s.source, fs::absolute(file));
+  EXPECT_EQ(s.base_dir, fs::absolute(file).parent_path());
+  // Everything not named keeps its default.
+  EXPECT_EQ(s.sensor.mirror_rpm, Scenario{}.sensor.mirror_rpm);
+}
+
+TEST_F(ScenarioFile, NestedAndDottedKeysAreTheSame) {
+  const Scenario nested = loadScenario(write("nested.yaml", "tractor: {speed_m_s: 1.5}\n"));
+  const Scenario dotted = loadScenario(write("dotted.yaml", "tractor.speed_m_s: 1.5\n"));
+  const Scenario block = loadScenario(write("block.yaml", "tractor:\n  speed_m_s: 1.5\n"));
+  EXPECT_NEAR(nested.tractor.speed_m_s, 1.5, kExact);
+  EXPECT_NEAR(dotted.tractor.speed_m_s, 1.5, kExact);
+  EXPECT_NEAR(block.tractor.speed_m_s, 1.5, kExact);
+  // All else equal, the three give the same scenario (the name is the stem).
+  auto withoutName = [](nlohmann::json j) {
+    j.erase("name");
+    return j;
+  };
+  EXPECT_EQ(withoutName(scenarioToJson(nested)), withoutName(scenarioToJson(dotted)));
+  EXPECT_EQ(withoutName(scenarioToJson(nested)), withoutName(scenarioToJson(block)));
+}
+
+TEST_F(ScenarioFile, InvalidYamlNamesTheFileAndLine) {
+  const std::string message = loadError("tractor:\n  speed_m_s: [1.5, 2\n", "broken.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("broken.yaml:"), HasSubstr("invalid YAML")));
+}
+
+TEST_F(ScenarioFile, EmptyFileIsAnError) {
+  EXPECT_THAT(loadError("", "empty.yaml"), AllOf(HasSubstr("empty.yaml"), HasSubstr("empty")));
+  EXPECT_THAT(loadError("  \n\n\t\n", "blank.yaml"),
+              AllOf(HasSubstr("blank.yaml"), HasSubstr("empty")));
+  // Only a comment: valid YAML, but no keys.
+  EXPECT_THAT(loadError("# nothing here\n", "comment.yaml"),
+              AllOf(HasSubstr("comment.yaml"), HasSubstr("no keys")));
+  // Not a mapping at the top level.
+  EXPECT_THAT(loadError("- a\n- b\n", "list.yaml"),
+              AllOf(HasSubstr("list.yaml"), HasSubstr("expected")));
+}
+
+TEST_F(ScenarioFile, MissingFileIsAnError) {
+  try {
+    loadScenario(dir_ / "absent.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("absent.yaml"));
+  }
+}
+
+TEST_F(ScenarioFile, UnknownTopLevelKeyNamesFileLineAndKey) {
+  const std::string message = loadError("name: x\nbogus_key: 3\n", "top.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("top.yaml:2"), HasSubstr("'bogus_key'")));
+}
+
+TEST_F(ScenarioFile, UnknownNestedKeyNamesFileLineAndDottedKey) {
+  const std::string message =
+      loadError("name: x\ntractor:\n  speed_m_s: 1.0\n  top_speed: 3\n", "nested.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("nested.yaml:4"), HasSubstr("'tractor.top_speed'")));
+  // An unknown section is an unknown key too.
+  EXPECT_THAT(loadError("\nplough:\n  depth_mm: 3\n", "section.yaml"),
+              AllOf(HasSubstr("section.yaml:2"), HasSubstr("'plough'")));
+  // A dotted key one level down.
+  EXPECT_THAT(loadError("sensor:\n  mirror.rpm: 3\n", "dots.yaml"),
+              AllOf(HasSubstr("dots.yaml:2"), HasSubstr("'sensor.mirror.rpm'")));
+}
+
+TEST_F(ScenarioFile, WrongTypeNamesTheKeyAndWhatIsExpected) {
+  const std::string message = loadError("tractor:\n  speed_m_s: abc\n", "type.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("type.yaml:2"), HasSubstr("tractor.speed_m_s"),
+                             HasSubstr("'abc'"), HasSubstr("expected a number"), HasSubstr("m/s")));
+  // A list where a number belongs.
+  EXPECT_THAT(
+      loadError("tractor.speed_m_s: [1, 2]\n", "list.yaml"),
+      AllOf(HasSubstr("list.yaml:1"), HasSubstr("tractor.speed_m_s"), HasSubstr("expected")));
+  // A bool key.
+  EXPECT_THAT(loadError("render.enabled: maybe\n", "bool.yaml"),
+              AllOf(HasSubstr("bool.yaml:1"), HasSubstr("render.enabled"),
+                    HasSubstr("expected true or false")));
+}
+
+TEST_F(ScenarioFile, NonIntegerForAnIntegerKeyIsAnError) {
+  const std::string message = loadError("field:\n  row_count: 2.5\n", "integer.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("integer.yaml:2"), HasSubstr("field.row_count"),
+                             HasSubstr("not an integer"), HasSubstr("expected an integer")));
+  EXPECT_THAT(
+      loadError("sim.seed: 1.5\n", "seed.yaml"),
+      AllOf(HasSubstr("seed.yaml:1"), HasSubstr("sim.seed"), HasSubstr("expected an integer")));
+  // A whole number written with a decimal point is an integer.
+  EXPECT_EQ(loadScenario(write("whole.yaml", "field.row_count: 5.0\n")).field.row_count, 5);
+}
+
+TEST_F(ScenarioFile, OutOfRangeValueNamesTheRange) {
+  const std::string message = loadError("tractor:\n  speed_m_s: 10\n", "range.yaml");
+  EXPECT_THAT(message,
+              AllOf(HasSubstr("range.yaml:2"), HasSubstr("tractor.speed_m_s"),
+                    HasSubstr("out of range"), HasSubstr("expected a number in [0.1, 3.5]")));
+  EXPECT_THAT(
+      loadError("sim.seed: -1\n", "negative.yaml"),
+      AllOf(HasSubstr("negative.yaml:1"), HasSubstr("sim.seed"), HasSubstr("out of range")));
+  EXPECT_THAT(loadError("field.row_count: 8\n", "rows.yaml"),
+              AllOf(HasSubstr("rows.yaml:1"), HasSubstr("field.row_count"),
+                    HasSubstr("expected an integer in [1, 7]")));
+  // Not a finite number.
+  EXPECT_THAT(
+      loadError("tractor.speed_m_s: .nan\n", "nan.yaml"),
+      AllOf(HasSubstr("nan.yaml:1"), HasSubstr("tractor.speed_m_s"), HasSubstr("expected")));
+}
+
+TEST_F(ScenarioFile, UnknownChoiceListsTheChoices) {
+  const std::string message = loadError("field:\n  target: maize\n", "choice.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("choice.yaml:2"), HasSubstr("field.target"),
+                             HasSubstr("'maize'"), HasSubstr("expected one of 'groove' 'row'")));
+}
+
+TEST_F(ScenarioFile, UnknownExpectMetricNamesTheFileAndMetric) {
+  const std::string message = loadError("expect:\n  happiness: {min: 1}\n", "metric.yaml");
+  EXPECT_THAT(message, AllOf(HasSubstr("metric.yaml"), HasSubstr("'happiness'"),
+                             HasSubstr("tractor_rms_mm")));
+  // A rig metric is unknown to a field run ...
+  EXPECT_THAT(loadError("expect:\n  gain_db: {min: -3}\n", "rig_metric.yaml"),
+              HasSubstr("'gain_db'"));
+  // ... and known to a crank rig run.
+  EXPECT_NO_THROW(loadScenario(
+      write("crank.yaml", "sim.type: rig\nrig.motion: crank\nexpect:\n  gain_db: {min: -3}\n")));
+  // A bound that is neither min nor max, and one that is not a number.
+  EXPECT_THAT(loadError("expect:\n  tractor_rms_mm: {most: 3}\n", "bound.yaml"),
+              AllOf(HasSubstr("bound.yaml:2"), HasSubstr("expect.tractor_rms_mm"),
+                    HasSubstr("expected min or max")));
+  EXPECT_THAT(loadError("expect:\n  tractor_rms_mm: {max: lots}\n", "number.yaml"),
+              AllOf(HasSubstr("number.yaml:2"), HasSubstr("expect.tractor_rms_mm.max")));
+}
+
+TEST_F(ScenarioFile, CrossKeyChecksNameTheKeys) {
+  EXPECT_THAT(loadError("sensor: {range_min_mm: 500, range_max_mm: 400}\n", "range.yaml"),
+              AllOf(HasSubstr("range.yaml"), HasSubstr("sensor.range_min_mm")));
+  EXPECT_THAT(loadError("driver.mode: replay\n", "replay.yaml"), HasSubstr("driver.track_csv"));
+}
+
+TEST_F(ScenarioFile, LargeSeedsAreExact) {
+  // sim.seed is a 64-bit integer: seeds above 2^53 must not be rounded to a
+  // neighbouring double, or two seeds would give the same run and the
+  // seed written to summary.json would not be the one asked for.
+  const std::uint64_t seed = 9007199254740993ull;  // 2^53 + 1
+  const Scenario s = loadScenario(write("seed.yaml", "sim.seed: 9007199254740993\n"));
+  EXPECT_EQ(s.sim.seed, seed);
+  Scenario o;
+  applyOverride(o, "sim.seed=12345678901234567891", "--set");
+  EXPECT_EQ(o.sim.seed, 12345678901234567891ull);
+}
+
+TEST(ScenarioOverride, GoodAssignmentsSetTheKey) {
+  Scenario s;
+  applyOverride(s, "tractor.speed_m_s=1.5", "--set");
+  EXPECT_NEAR(s.tractor.speed_m_s, 1.5, kExact);
+  applyOverride(s, "field.target=groove", "--set");
+  EXPECT_EQ(s.field.target, "groove");
+  applyOverride(s, "controller.moving_average=5", "--set");
+  EXPECT_EQ(s.controller.moving_average, 5);
+  applyOverride(s, "render.enabled=true", "--set");
+  EXPECT_TRUE(s.render.enabled);
+  applyOverride(s, "sensor.lateral_offset_mm=120", "--set");
+  ASSERT_TRUE(s.sensor.lateral_offset_mm.has_value());
+  EXPECT_NEAR(*s.sensor.lateral_offset_mm, 120.0, kExact);
+  applyOverride(s, "sensor.lateral_offset_mm=null", "--set");
+  EXPECT_FALSE(s.sensor.lateral_offset_mm.has_value());
+  // The value may contain '=' (free text passed through to the controller).
+  applyOverride(s, "controller.extra=lost_target=hold", "--set");
+  EXPECT_EQ(s.controller.extra, "lost_target=hold");
+}
+
+TEST(ScenarioOverride, BadAssignmentsNameTheSourceAndKey) {
+  Scenario s;
+  auto message = [&](const std::string& assignment) -> std::string {
+    try {
+      applyOverride(s, assignment, "--set");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_THAT(message("tractor.speed_m_s"),
+              AllOf(HasSubstr("--set"), HasSubstr("expected key=value")));
+  EXPECT_THAT(message("=1.5"), AllOf(HasSubstr("--set"), HasSubstr("expected key=value")));
+  EXPECT_THAT(message("tractor.top_speed=3"),
+              AllOf(HasSubstr("--set"), HasSubstr("'tractor.top_speed'")));
+  EXPECT_THAT(
+      message("tractor.speed_m_s=abc"),
+      AllOf(HasSubstr("--set"), HasSubstr("tractor.speed_m_s"), HasSubstr("expected a number")));
+  EXPECT_THAT(message("tractor.speed_m_s=9"),
+              AllOf(HasSubstr("--set"), HasSubstr("tractor.speed_m_s"), HasSubstr("out of range")));
+  EXPECT_THAT(message("tractor.speed_m_s=[1,"),
+              AllOf(HasSubstr("--set"), HasSubstr("tractor.speed_m_s"), HasSubstr("cannot parse")));
+  EXPECT_THAT(message("field.target=maize"),
+              AllOf(HasSubstr("field.target"), HasSubstr("expected one of")));
+  EXPECT_THAT(message("controller.moving_average=2.5"),
+              AllOf(HasSubstr("controller.moving_average"), HasSubstr("expected an integer")));
+  // A failed override leaves the value as it was.
+  EXPECT_EQ(s.tractor.speed_m_s, Scenario{}.tractor.speed_m_s);
+}
+
+// The JSON pointer of a dotted key: "a.b" -> "/a/b".
+nlohmann::json::json_pointer pointer(const std::string& key) {
+  std::string p = "/" + key;
+  for (char& c : p) c = c == '.' ? '/' : c;
+  return nlohmann::json::json_pointer(p);
+}
+
+TEST(ScenarioJson, HoldsEveryKeyWithDefaultsFilledIn) {
+  const Scenario s;
+  const nlohmann::json j = scenarioToJson(s);
+  for (const KeySpec& spec : scenarioKeys()) {
+    EXPECT_TRUE(j.contains(pointer(spec.key))) << spec.key;
+  }
+  EXPECT_TRUE(j.contains("expect"));
+  // Defaults as declared in scenario.hpp, by hand.
+  EXPECT_EQ(j.at(pointer("sim.type")), "field");
+  EXPECT_EQ(j.at(pointer("sim.seed")), 1);
+  EXPECT_EQ(j.at(pointer("tractor.speed_m_s")), 1.0);
+  EXPECT_EQ(j.at(pointer("sensor.mirror_rpm")), 140.0);
+  EXPECT_EQ(j.at(pointer("sensor.mirror_faces")), 6);
+  EXPECT_EQ(j.at(pointer("controller.deadband_mm")), 10.0);
+  EXPECT_EQ(j.at(pointer("hydraulics.v_max_v")), 8.0);
+  EXPECT_EQ(j.at(pointer("render.enabled")), false);
+  EXPECT_TRUE(j.at(pointer("sensor.lateral_offset_mm")).is_null());  // target-dependent default
+  // Nothing but the keys and expect.
+  std::size_t leaves = 0;
+  const nlohmann::json flat = j.flatten();
+  for (const auto& item : flat.items()) {
+    if (item.key().rfind("/expect", 0) != 0) ++leaves;
+  }
+  EXPECT_EQ(leaves, scenarioKeys().size());
+}
+
+TEST(ScenarioJson, RoundTripsThroughApplyYaml) {
+  // What summary.json records, read back as a scenario, is the same scenario.
+  Scenario s = defaultScenario();
+  applyOverride(s, "tractor.speed_m_s=0.5", "--set");
+  applyOverride(s, "sensor.lateral_offset_mm=42", "--set");
+  s.expect["tractor_rms_mm"].max = 60;
+  const nlohmann::json j = scenarioToJson(s);
+  Scenario back;
+  applyYaml(back, YAML::Load(j.dump()), "summary.json");
+  EXPECT_EQ(scenarioToJson(back), j);
+}
+
+TEST(ScenarioKeys, AreUniqueAndFoundByName) {
+  std::set<std::string> seen;
+  for (const KeySpec& spec : scenarioKeys()) {
+    EXPECT_TRUE(seen.insert(spec.key).second) << "duplicate " << spec.key;
+    EXPECT_EQ(findKey(spec.key), &spec);
+    EXPECT_LE(spec.min, spec.max) << spec.key;
+  }
+  EXPECT_EQ(findKey("tractor"), nullptr);
+  EXPECT_EQ(findKey("tractor.bogus"), nullptr);
+}
+
+TEST(ScenarioKeys, DefaultsLieInTheirDeclaredRanges) {
+  // Every default, written out and read back through the key table, is
+  // accepted: a default outside its own range would make a logged scenario
+  // unloadable.
+  const nlohmann::json defaults = scenarioToJson(Scenario{});
+  for (const KeySpec& spec : scenarioKeys()) {
+    Scenario s;
+    const nlohmann::json& value = defaults.at(pointer(spec.key));
+    const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+    if (value.is_string() && text.empty()) continue;  // an empty path or text: nothing to assign
+    EXPECT_NO_THROW(applyOverride(s, std::string(spec.key) + "=" + text, "defaults")) << spec.key;
+  }
+}
+
+TEST(ScenarioKeys, MarkdownListsEveryKey) {
+  const std::string md = keysMarkdown();
+  for (const KeySpec& spec : scenarioKeys()) {
+    EXPECT_THAT(md, HasSubstr("| `" + std::string(spec.key) + "` | " + spec.unit + " |"))
+        << spec.key;
+  }
+  // A header, the separator and one row per key.
+  std::size_t lines = 0;
+  for (const char c : md) lines += c == '\n' ? 1 : 0;
+  EXPECT_EQ(lines, scenarioKeys().size() + 2);
+  EXPECT_THAT(md, HasSubstr("one of 'groove' 'row'"));
+  EXPECT_THAT(md, Not(HasSubstr("| |")));  // no column left empty
+}
+
+}  // namespace
+}  // namespace rowsim::scenario

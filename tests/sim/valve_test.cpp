@@ -1,0 +1,165 @@
+// Tests of sim/hydraulics/valve: dead time, the linear region between v_min
+// and v_max, direction, and the optional first-order spool lag, each against
+// a hand calculation, stepping at the simulator's 1 ms.
+//
+// Not covered: the relief-valve force limits. They are computed from the
+// scenario inside sim/run/simulation.cpp and not exposed.
+
+#include "sim/hydraulics/valve.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace rowsim::hydraulics {
+namespace {
+
+constexpr double kDt_s = 0.001;  // the simulator's physics step
+// Speeds are one multiplication of the voltage: rounding only [m/s].
+constexpr double kExact_m_s = 1e-15;
+
+ValveParams thesisValve() {
+  ValveParams p;
+  p.dead_time_s = 0.07;  // thesis figure 6.6: 0.07 s from voltage to rod motion
+  p.spool_time_constant_s = 0.0;
+  p.speed_per_volt_m_s = 0.030;
+  p.v_min_v = 1.0;
+  p.v_max_v = 8.0;
+  p.max_speed_m_s = 1.0;  // no flow cap within 8 V * 30 mm/s/V; the cap has its own test
+  return p;
+}
+
+// Steps the valve from t = 0 for `steps` steps; returns the speed of each.
+std::vector<double> run(const ValveParams& p, ValveState& state, int steps, int first_step = 0) {
+  std::vector<double> speeds;
+  for (int i = first_step; i < first_step + steps; ++i) {
+    speeds.push_back(stepValve(p, state, i * kDt_s, kDt_s));
+  }
+  return speeds;
+}
+
+TEST(Valve, FiveVoltsFlowOnlyAfterTheDeadTime) {
+  const ValveParams p = thesisValve();
+  ValveState state;
+  commandVoltage(state, 0.0, 5.0);
+  const std::vector<double> speed = run(p, state, 200);
+  for (int i = 0; i < 200; ++i) {
+    const double step_end_s = (i + 1) * kDt_s;
+    // The step whose end falls on the dead time itself may go either way:
+    // the comparison there is at the rounding of 0.07 s.
+    if (step_end_s < p.dead_time_s - 0.5 * kDt_s) {
+      EXPECT_EQ(speed[i], 0.0) << "step ending at " << step_end_s;
+    } else if (step_end_s > p.dead_time_s + 0.5 * kDt_s) {
+      EXPECT_NEAR(speed[i], 5.0 * 0.030, kExact_m_s) << "step ending at " << step_end_s;
+    }
+  }
+}
+
+TEST(Valve, EachCommandHoldsUntilTheNextAndIsDelayedByTheDeadTime) {
+  const ValveParams p = thesisValve();
+  ValveState state;
+  commandVoltage(state, 0.0, 5.0);
+  std::vector<double> speed = run(p, state, 200);
+  commandVoltage(state, 0.2, -3.0);
+  const std::vector<double> later = run(p, state, 200, 200);
+  speed.insert(speed.end(), later.begin(), later.end());
+  // 5 V acts over (0.07, 0.27] s, -3 V from 0.27 s on.
+  EXPECT_NEAR(speed[150], 0.150, kExact_m_s);  // step 0.150..0.151 s
+  EXPECT_NEAR(speed[265], 0.150, kExact_m_s);  // step 0.265..0.266 s
+  EXPECT_NEAR(speed[275], -0.090, kExact_m_s);
+  EXPECT_NEAR(speed[399], -0.090, kExact_m_s);
+}
+
+TEST(Valve, NoFlowBelowVMinAndSaturationAboveVMax) {
+  const ValveParams p = thesisValve();
+  struct Case {
+    double voltage_v;
+    double speed_m_s;  // hand calculation
+  };
+  const Case cases[] = {
+      {0.0, 0.0},   {0.5, 0.0},     {0.99, 0.0},     {-0.99, 0.0},  // inside +-v_min: no flow
+      {1.0, 0.030}, {-1.0, -0.030},                                 // the linear region's ends ...
+      {4.0, 0.120}, {-4.0, -0.120}, {8.0, 0.240},    {-8.0, -0.240},
+      {9.0, 0.240}, {12.0, 0.240},  {-24.0, -0.240},  // ... saturated beyond
+  };
+  for (const Case& c : cases) {
+    EXPECT_NEAR(cylinderSpeed(p, c.voltage_v), c.speed_m_s, kExact_m_s) << c.voltage_v << " V";
+    ValveState state;
+    commandVoltage(state, 0.0, c.voltage_v);
+    const std::vector<double> speed = run(p, state, 100);
+    EXPECT_NEAR(speed.back(), c.speed_m_s, kExact_m_s) << c.voltage_v << " V through the valve";
+  }
+}
+
+TEST(Valve, RatedFlowCapsTheSpeedInBothDirections) {
+  // 8 L/min through the 40/22 mm double-rod cylinder's annulus,
+  // pi / 4 * (40^2 - 22^2) mm^2 = 876.5 mm^2: 133.3e-6 m^3/s / 876.5e-6 m^2
+  // = 0.152 m/s. Here the cap is set to 0.110 m/s: 3 V (0.090 m/s) is
+  // below it, 5 V (0.150 m/s) above.
+  ValveParams p = thesisValve();
+  p.max_speed_m_s = 0.110;
+  EXPECT_NEAR(cylinderSpeed(p, 3.0), 0.090, kExact_m_s);
+  EXPECT_NEAR(cylinderSpeed(p, -3.0), -0.090, kExact_m_s);
+  EXPECT_NEAR(cylinderSpeed(p, 5.0), 0.110, kExact_m_s);
+  EXPECT_NEAR(cylinderSpeed(p, -5.0), -0.110, kExact_m_s);
+  EXPECT_NEAR(cylinderSpeed(p, 20.0), 0.110, kExact_m_s);
+  EXPECT_EQ(cylinderSpeed(p, 0.5), 0.0);
+}
+
+TEST(Valve, NegativeVoltageMovesRight) {
+  // Positive voltage extends the cylinder and moves the implement left.
+  const ValveParams p = thesisValve();
+  ValveState left;
+  ValveState right;
+  commandVoltage(left, 0.0, 5.0);
+  commandVoltage(right, 0.0, -5.0);
+  const double v_left = run(p, left, 100).back();
+  const double v_right = run(p, right, 100).back();
+  EXPECT_GT(v_left, 0.0);
+  EXPECT_LT(v_right, 0.0);
+  EXPECT_EQ(v_left, -v_right);
+}
+
+TEST(Valve, SpoolLagGivesAFirstOrderRiseAfterTheDeadTime) {
+  // With a spool time constant tau the speed follows
+  //   v(t) = 5 V * 0.03 m/s/V * (1 - exp(-(t - t_dead) / tau))
+  // after the dead time (the linear region has no offset: v = k * spool).
+  ValveParams p = thesisValve();
+  p.spool_time_constant_s = 0.05;
+  ValveState state;
+  commandVoltage(state, 0.0, 5.0);
+  const std::vector<double> speed = run(p, state, 1000);
+  const double final_m_s = 5.0 * 0.030;
+  // The first step whose speed reaches 63.2 % (1 - 1/e) of the final speed
+  // ends within one step of t_dead + tau = 0.12 s.
+  int first = -1;
+  for (int i = 0; i < static_cast<int>(speed.size()); ++i) {
+    if (speed[i] >= (1.0 - std::exp(-1.0)) * final_m_s) {
+      first = i;
+      break;
+    }
+  }
+  ASSERT_GE(first, 0);
+  constexpr double kRounding_s = 1e-12;  // 0.119 vs 0.12 is one step plus rounding
+  EXPECT_NEAR((first + 1) * kDt_s, p.dead_time_s + p.spool_time_constant_s, kDt_s + kRounding_s);
+  // The whole curve: where the spool lies within the linear region, the
+  // speed is the first-order curve to within a step's change of it,
+  // final / tau * dt = 0.003 m/s (which step the delay ends in).
+  const double kOneStep_m_s = final_m_s / p.spool_time_constant_s * kDt_s;
+  for (int i = 0; i < static_cast<int>(speed.size()); ++i) {
+    const double t_end = (i + 1) * kDt_s;
+    const double spool_v =
+        t_end <= p.dead_time_s
+            ? 0.0
+            : 5.0 * (1.0 - std::exp(-(t_end - p.dead_time_s) / p.spool_time_constant_s));
+    if (spool_v < p.v_min_v + 0.2) continue;  // near v_min a step decides flow or none
+    EXPECT_NEAR(speed[i], 0.030 * spool_v, kOneStep_m_s) << "at " << t_end << " s";
+  }
+  // Settled after 18 tau: exp(-18.6) of the final speed is 1.2e-9 m/s.
+  constexpr double kSettled_m_s = 1e-8;
+  EXPECT_NEAR(speed.back(), final_m_s, kSettled_m_s);
+}
+
+}  // namespace
+}  // namespace rowsim::hydraulics

@@ -1,0 +1,62 @@
+// Runs a reduced `rowsim validate` and holds rowsim to the thesis's bands:
+// every band must pass except the documented deviations.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+std::set<std::string> knownDeviations() {
+  std::set<std::string> out;
+  std::ifstream in(KNOWN_DEVIATIONS);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    out.insert(line);
+  }
+  return out;
+}
+
+TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
+  const std::string out = std::string(VALIDATION_OUT);
+  // Two seeds keep CI short; the bands apply to the mean, so they are a
+  // little noisier than docs/validation.md's ten.
+  const std::string command =
+      std::string(ROWSIM_EXE) + " validate --seeds 2 --no-beyond -j 2 --quiet --out " + out + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  ASSERT_LE(WEXITSTATUS(status), 1) << "validate failed to run:\n" << output;
+
+  std::ifstream in(out + "/validation.json");
+  ASSERT_TRUE(in) << "no validation.json";
+  const nlohmann::json json = nlohmann::json::parse(in);
+  const std::set<std::string> known = knownDeviations();
+  int checked = 0;
+  for (const auto& row : json["rows"]) {
+    const std::string name = row["experiment"].get<std::string>() + " | " + row["quantity"].get<std::string>();
+    const std::string verdict = row["verdict"];
+    if (verdict == "report") continue;
+    ++checked;
+    if (known.count(name) > 0) {
+      if (verdict == "pass") std::printf("note: documented deviation now passes: %s\n", name.c_str());
+      continue;
+    }
+    EXPECT_EQ(verdict, "pass") << name << ": thesis " << row["thesis"] << ", rowsim " << row["rowsim"]
+                               << ", band " << row["band"];
+  }
+  EXPECT_GT(checked, 40) << "the validation table lost its rows";
+}
+
+}  // namespace
