@@ -2,7 +2,7 @@
 // Camera presets, placed relative to the laser sensor (world frame, metres):
 //   chase  behind and above the implement, looking past the tractor
 //   top    straight down on the implement and the row
-//   sensor close on the scan across the row
+//   sensor close on the scan across the row, from under the toolbars
 //   side   from the left, the whole machine in profile
 // Each can be moved by the scenario's render.eye_* / render.look_* offsets
 // and render.fov_deg.

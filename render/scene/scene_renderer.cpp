@@ -20,6 +20,7 @@ constexpr Rgb kWeed{0.50f, 0.58f, 0.16f};
 constexpr Rgb kCardboard{0.78f, 0.66f, 0.46f};
 constexpr Rgb kPlate{0.88f, 0.88f, 0.84f};
 constexpr Rgb kBeam{1.0f, 0.05f, 0.05f};
+constexpr Rgb kBeamFan{0.75f, 0.25f, 0.25f};
 constexpr Rgb kHit{1.0f, 0.85f, 0.1f};
 constexpr Rgb kTargetLine{0.95f, 0.95f, 0.2f};
 constexpr double kChunk_m = 1.0;         // plant render chunks along the row
@@ -218,9 +219,12 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
 
 void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment>& lines,
                              std::vector<Marker>& markers) const {
+  // The face being swept: its hits so far, a faint fan of its beams, and
+  // the beam of this instant in full colour.
   const auto& samples = sim.scanner().current().samples;
   for (const auto& sample : samples) {
     if (sample.valid) markers.push_back({sample.hit_W.cast<float>(), kHit});
+    lines.push_back({sample.origin_W.cast<float>(), sample.hit_W.cast<float>(), kBeamFan});
   }
   if (!samples.empty()) {
     lines.push_back({samples.back().origin_W.cast<float>(), samples.back().hit_W.cast<float>(), kBeam});

@@ -8,6 +8,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render/outputs/run_outputs.hpp"
+#include "render/scene/scene_renderer.hpp"
+#include "sim/app/output_folder.hpp"
+#include "sim/app/run_pipeline.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/load.hpp"
@@ -67,12 +71,45 @@ Timing measure(const scenario::Scenario& s) {
   return t;
 }
 
+void benchRendering(scenario::Scenario s) {
+  s.render.enabled = true;
+  render::checkRenderSettings(s);
+  // One frame: the scene built once, then drawn as the run goes on (a
+  // frame every 0.5 s of travel, so the terrain window moves as in a video).
+  run::Simulation sim(s);
+  render::SceneRenderer scene(sim, s.render);
+  double frame_s = 1e9;
+  int frames = 0;
+  for (int i = 0; i < 8 && !sim.finished(); ++i) {
+    for (int k = 0; k < 500 && !sim.finished(); ++k) sim.step();
+    const auto a = Clock::now();
+    scene.draw(sim);
+    frame_s = std::min(frame_s, seconds(a, Clock::now()));
+    ++frames;
+  }
+  std::printf("render: one %dx%d %s frame   %.1f ms (best of %d, readback included)\n", s.render.width_px,
+              s.render.height_px, s.render.camera.c_str(), 1e3 * frame_s, frames);
+  // The whole run, rendered and encoded, into a throwaway folder.
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "rowsim_bench_render";
+  RunOptions options;
+  options.quiet = true;
+  options.report = false;
+  options.observers = render::makeRenderObservers;
+  const auto a = Clock::now();
+  const RunOutcome outcome = executeRun(s, out, options);
+  const double total_s = seconds(a, Clock::now());
+  std::printf("render: whole run at %d fps   %.1f s for %.1f s simulated (video, stills, encoding)\n", s.render.fps,
+              total_s, outcome.summary["metrics"]["sim_time_s"].get<double>());
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchRequest& request) {
   CLI::App* bench = app.add_subcommand("bench", "Time a headless run and the bare Bullet work it needs");
   bench->add_option("scenario", request.scenario_file, "scenario (default: soybean rows at 0.5 m/s, 20 m)");
   bench->add_option("--repeat", request.repeat, "best of this many runs")->check(CLI::Range(1, 100));
+  bench->add_flag("--render", request.render, "also time rendering (a chase frame, the whole run at 30 fps)");
 }
 
 int benchCommand(const BenchRequest& request) {
@@ -99,6 +136,7 @@ int benchCommand(const BenchRequest& request) {
     std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s, 1e6 * best.steps_s / best.steps);
     std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s, 1e6 * best.rays_s / best.rays);
     std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
+    if (request.render) benchRendering(s);
     return 0;
   } catch (const InputError& e) {
     std::cerr << "rowsim: " << e.what() << "\n";
