@@ -130,6 +130,9 @@ struct BadInput {
   std::vector<std::string> message_parts;  // all must appear in the message
 };
 
+// Test names and failure messages show the case's name, not its bytes.
+void PrintTo(const BadInput& input, std::ostream* os) { *os << input.name; }
+
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliBadInput, IsExitTwoWithAClearMessageAndNoFolder) {
