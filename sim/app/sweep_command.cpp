@@ -10,6 +10,7 @@
 
 #include "render/plot/figure_writer.hpp"
 #include "render/plot/thesis_figures.hpp"
+#include "render/report/report.hpp"
 #include "sim/app/case_runner.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/sweep.hpp"
@@ -103,6 +104,42 @@ void writeSweepCsv(const SweepSpec& spec, const std::vector<CaseResult>& results
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
 
+// DIR/report.html: the cases' parameters and headline metrics, and the
+// Bode plot when there is one.
+void writeSweepReport(const SweepSpec& spec, const nlohmann::json& json, const std::filesystem::path& dir) {
+  report::ReportPage page;
+  page.title = "rowsim sweep: " + spec.name;
+  page.subtitle = std::to_string(spec.cases.size()) + " cases from " + spec.base.filename().string();
+  report::ReportSection overview;
+  overview.heading = "Sweep";
+  overview.facts = {{"sweep file", spec.source.string()}, {"base scenario", spec.base.string()}};
+  for (const auto& g : json["bode"]) {
+    const std::string group = g["group"].get<std::string>();
+    overview.facts.emplace_back("-3 dB bandwidth" + (group.empty() ? "" : " (" + group + ")"),
+                                g["bandwidth_3db_hz"].dump() + " Hz" +
+                                    (g["beyond_measured_range"].get<bool>() ? " (at least: not reached)" : "") +
+                                    ", phase lag " + g["phase_lag_at_bandwidth_deg"].dump() + " deg");
+  }
+  if (std::filesystem::exists(dir / "bode.png")) overview.images.push_back(dir / "bode.png");
+  page.sections.push_back(overview);
+  for (const auto& c : json["cases"]) {
+    report::ReportSection section;
+    section.heading = "case " + c["case"].dump() + ": " + c["label"].get<std::string>();
+    section.facts.emplace_back("folder", c["folder"].get<std::string>());
+    section.facts.emplace_back("exit code", c["exit_code"].dump());
+    if (c.contains("metrics")) {
+      for (const auto& [name, value] : c["metrics"].items()) {
+        if (!value.is_number() || name == "physics_steps" || name == "laser_rays") continue;
+        section.metrics.push_back({name, value.dump(), "", "", ""});
+      }
+    } else {
+      section.preformatted = c.value("error", "");
+    }
+    page.sections.push_back(section);
+  }
+  report::writeReport(page, dir / "report.html");
+}
+
 }  // namespace
 
 void addSweepCommand(CLI::App& app, SweepRequest& request) {
@@ -158,6 +195,7 @@ int sweepCommand(const SweepRequest& request) {
     json["bode"] = bodeData(spec, results, folder.staging());
     writeSweepCsv(spec, results, folder.staging() / "sweep.csv");
     run::writeJson(json, folder.staging() / "sweep.json");
+    writeSweepReport(spec, json, folder.staging());
     folder.commit();
     if (!request.quiet) {
       for (const auto& g : json["bode"]) {

@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include "run_helpers.hpp"
 
@@ -113,6 +116,42 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   }
   EXPECT_TRUE(std::filesystem::exists(serial / "bode.png"));
   EXPECT_TRUE(std::filesystem::exists(serial / "sweep.csv"));
+  EXPECT_TRUE(std::filesystem::exists(serial / "report.html"));
+}
+
+TEST(Cli, AReplayedTrackIsDrivenAsRecorded) {
+  const auto out = freshDir("replay");
+  const CommandResult r = runRowsim("run --quiet --no-report --set tractor.run_length_m=12 --set driver.mode=replay "
+                                    "--set driver.track_csv=" + std::string(SCENARIO_TEST_DIR) +
+                                    "/replay_track.csv --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // stations.csv: distance_m, tractor_offset_m, implement_offset_m. The
+  // driver steers along the recorded 40 mm, 12 m sine as a person would:
+  // with look-ahead and reaction delay it overshoots the turns by up to
+  // about 25 mm, and the tractor bounces on the rough soil by a few mm. So
+  // the track is followed in shape (correlation above 0.9) and within 20 mm
+  // RMS, against the record's own 28 mm RMS.
+  constexpr double kFollowRms_m = 0.020;
+  constexpr double kMinCorrelation = 0.9;
+  double sum_tr = 0, sum_tt = 0, sum_rr = 0;
+  std::istringstream lines(readFile(out / "stations.csv"));
+  std::string line;
+  std::getline(lines, line);
+  int stations = 0;
+  double sum_sq = 0;
+  while (std::getline(lines, line)) {
+    double distance = 0, tractor = 0, implement = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &distance, &tractor, &implement), 3);
+    const double recorded = 0.04 * std::sin(2 * 3.14159265358979 * distance / 12.0);
+    sum_sq += (tractor - recorded) * (tractor - recorded);
+    sum_tr += tractor * recorded;
+    sum_tt += tractor * tractor;
+    sum_rr += recorded * recorded;
+    ++stations;
+  }
+  ASSERT_EQ(stations, 61);
+  EXPECT_LT(std::sqrt(sum_sq / stations), kFollowRms_m);
+  EXPECT_GT(sum_tr / std::sqrt(sum_tt * sum_rr), kMinCorrelation);
 }
 
 TEST(Cli, AnUnmetExpectationIsExitOne) {
