@@ -1,5 +1,6 @@
 #include "sim/run/simulation.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -46,15 +47,24 @@ sensor::LaserParams laserParams(const scenario::SensorParams& p) {
 
 }  // namespace
 
+namespace {
+// The shortest text that reads back as the same double ("0.4", not
+// "0.40000000000000002"), so the configuration is exact and readable.
+std::string exact(double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+}  // namespace
+
 std::string controllerConfig(const scenario::Scenario& s) {
   std::ostringstream config;
-  config.precision(17);
   config << "mode=" << (s.field.target == "groove" || s.sim.type == "rig" ? "groove" : "row")
-         << ";mount_height_m=" << s.sensor.mount_height_mm * 1e-3
-         << ";deadband_mm=" << s.controller.deadband_mm
+         << ";mount_height_m=" << exact(s.sensor.mount_height_mm * 1e-3)
+         << ";deadband_mm=" << exact(s.controller.deadband_mm)
          << ";moving_average=" << s.controller.moving_average
-         << ";gain_v_per_mm=" << s.controller.gain_v_per_mm << ";v_min_v=" << s.hydraulics.v_min_v
-         << ";v_max_v=" << s.hydraulics.v_max_v;
+         << ";gain_v_per_mm=" << exact(s.controller.gain_v_per_mm) << ";v_min_v=" << exact(s.hydraulics.v_min_v)
+         << ";v_max_v=" << exact(s.hydraulics.v_max_v);
   if (!s.controller.extra.empty()) config << ";" << s.controller.extra;
   return config.str();
 }
