@@ -15,12 +15,17 @@ enum class Stream : std::uint64_t {
   kMirrorPhase = 5,
 };
 
-// SplitMix64 of the master seed and the stream id: well-mixed, portable.
-constexpr std::uint64_t streamSeed(std::uint64_t master, Stream stream) {
-  std::uint64_t z = master + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(stream) + 1);
+// The SplitMix64 finaliser of seed + (stream + 1) x the golden ratio:
+// well-mixed, portable. Also used for sub-streams inside a part.
+constexpr std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
+}
+
+constexpr std::uint64_t streamSeed(std::uint64_t master, Stream stream) {
+  return mixSeed(master, static_cast<std::uint64_t>(stream));
 }
 
 }  // namespace rowsim

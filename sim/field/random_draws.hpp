@@ -9,17 +9,14 @@
 #include <cstdint>
 #include <random>
 
+#include "sim/core/seeds.hpp"
+
 namespace rowsim::field {
 
-// Seed of an independent random stream derived from a generator's seed: the
-// SplitMix64 finaliser of seed + stream * golden ratio. Separate streams keep,
-// for example, the crop plants unchanged when only the weed density changes.
-inline std::uint64_t substreamSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + (stream + 1) * 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+// Seed of an independent random stream derived from a generator's seed
+// (sim/core/seeds.hpp). Separate streams keep, for example, the crop plants
+// unchanged when only the weed density changes.
+inline std::uint64_t substreamSeed(std::uint64_t seed, std::uint64_t stream) { return mixSeed(seed, stream); }
 
 // Uniform on [0, 1) with 53 random bits.
 inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
