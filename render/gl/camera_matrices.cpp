@@ -1,4 +1,4 @@
-#include "render/gl/camera_matrices.h"
+#include "render/gl/camera_matrices.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/gl/gpu_mesh.h"
+#include "render/gl/gpu_mesh.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "render/gl/grid_mesh.h"
+#include "render/gl/grid_mesh.hpp"
 
 #include <cmath>
 #include <cstddef>

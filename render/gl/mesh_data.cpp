@@ -1,4 +1,4 @@
-#include "render/gl/mesh_data.h"
+#include "render/gl/mesh_data.hpp"
 
 #include <stdexcept>
 #include <string>

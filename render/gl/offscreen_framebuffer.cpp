@@ -1,4 +1,4 @@
-#include "render/gl/offscreen_framebuffer.h"
+#include "render/gl/offscreen_framebuffer.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "render/gl/offscreen_renderer.h"
+#include "render/gl/offscreen_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,13 +6,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/gl/camera_matrices.h"
-#include "render/gl/gpu_mesh.h"
-#include "render/gl/offscreen_framebuffer.h"
-#include "render/gl/osmesa_context.h"
-#include "render/gl/overlay_vertices.h"
-#include "render/gl/shader_program.h"
-#include "render/gl/shader_sources.h"
+#include "render/gl/camera_matrices.hpp"
+#include "render/gl/gpu_mesh.hpp"
+#include "render/gl/offscreen_framebuffer.hpp"
+#include "render/gl/osmesa_context.hpp"
+#include "render/gl/overlay_vertices.hpp"
+#include "render/gl/shader_program.hpp"
+#include "render/gl/shader_sources.hpp"
 
 namespace rowsim::render {
 namespace {

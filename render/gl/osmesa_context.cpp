@@ -1,4 +1,4 @@
-#include "render/gl/osmesa_context.h"
+#include "render/gl/osmesa_context.hpp"
 
 #include <stdexcept>
 #include <string>

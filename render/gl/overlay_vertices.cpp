@@ -1,4 +1,4 @@
-#include "render/gl/overlay_vertices.h"
+#include "render/gl/overlay_vertices.hpp"
 
 namespace rowsim::render {
 namespace {

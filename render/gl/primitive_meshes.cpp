@@ -1,4 +1,4 @@
-#include "render/gl/primitive_meshes.h"
+#include "render/gl/primitive_meshes.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "render/gl/shader_program.h"
+#include "render/gl/shader_program.hpp"
 
 #include <stdexcept>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "render/gl/shader_sources.h"
+#include "render/gl/shader_sources.hpp"
 
 namespace rowsim::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/image/png_reader.h"
+#include "render/image/png_reader.hpp"
 
 #include <png.h>
 

@@ -1,4 +1,4 @@
-#include "render/image/png_writer.h"
+#include "render/image/png_writer.hpp"
 
 #include <png.h>
 

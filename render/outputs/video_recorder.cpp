@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "render/image/png_writer.h"
+#include "render/image/png_writer.hpp"
 #include "render/outputs/run_outputs.hpp"
 #include "render/scene/camera_presets.hpp"
 #include "render/scene/scene_renderer.hpp"
-#include "render/video/video_encoder.h"
-#include "render/video/video_settings.h"
+#include "render/video/video_encoder.hpp"
+#include "render/video/video_settings.hpp"
 #include "sim/core/input_error.hpp"
 
 namespace rowsim::render {

@@ -11,7 +11,7 @@
 
 #include <Eigen/Geometry>
 
-#include "render/gl/scene_types.h"
+#include "render/gl/scene_types.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace rowsim::render {

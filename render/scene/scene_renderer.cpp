@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
-#include "render/gl/grid_mesh.h"
-#include "render/gl/primitive_meshes.h"
+#include "render/gl/grid_mesh.hpp"
+#include "render/gl/primitive_meshes.hpp"
 #include "render/scene/camera_presets.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 #include "sim/world/bullet_eigen.hpp"

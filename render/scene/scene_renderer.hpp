@@ -10,7 +10,7 @@
 
 #include <Eigen/Geometry>
 
-#include "render/gl/offscreen_renderer.h"
+#include "render/gl/offscreen_renderer.hpp"
 #include "sim/model/robot_description.hpp"
 #include "sim/run/simulation.hpp"
 

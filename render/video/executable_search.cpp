@@ -1,4 +1,4 @@
-#include "render/video/executable_search.h"
+#include "render/video/executable_search.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>

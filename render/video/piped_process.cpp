@@ -1,4 +1,4 @@
-#include "render/video/piped_process.h"
+#include "render/video/piped_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "render/video/video_encoder.h"
+#include "render/video/video_encoder.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/video/executable_search.h"
-#include "render/video/piped_process.h"
-#include "render/video/video_settings.h"
+#include "render/video/executable_search.hpp"
+#include "render/video/piped_process.hpp"
+#include "render/video/video_settings.hpp"
 
 namespace rowsim::render {
 namespace {

@@ -1,9 +1,9 @@
-#include "render/video/video_settings.h"
+#include "render/video/video_settings.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "render/video/executable_search.h"
+#include "render/video/executable_search.hpp"
 
 namespace rowsim::render {
 

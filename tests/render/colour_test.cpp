@@ -1,4 +1,4 @@
-#include "render/gl/colour.h"
+#include "render/gl/colour.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "render/video/executable_search.h"
+#include "render/video/executable_search.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/video/video_settings.h"
-#include "scoped_environment.h"
+#include "render/video/video_settings.hpp"
+#include "scoped_environment.hpp"
 
 namespace rowsim::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/gl/grid_mesh.h"
+#include "render/gl/grid_mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "mesh_checks.h"
+#include "mesh_checks.hpp"
 
 namespace rowsim::render {
 namespace {

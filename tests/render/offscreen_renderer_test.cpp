@@ -1,4 +1,4 @@
-#include "render/gl/offscreen_renderer.h"
+#include "render/gl/offscreen_renderer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "render/gl/grid_mesh.h"
-#include "render/gl/primitive_meshes.h"
-#include "render_test_support.h"
+#include "render/gl/grid_mesh.hpp"
+#include "render/gl/primitive_meshes.hpp"
+#include "render_test_support.hpp"
 
 namespace rowsim::render {
 namespace {

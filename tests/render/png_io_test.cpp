@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "render/image/png_reader.h"
-#include "render/image/png_writer.h"
+#include "render/image/png_reader.hpp"
+#include "render/image/png_writer.hpp"
 
 namespace rowsim::render {
 namespace {

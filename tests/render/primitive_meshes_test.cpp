@@ -1,11 +1,11 @@
-#include "render/gl/primitive_meshes.h"
+#include "render/gl/primitive_meshes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "mesh_checks.h"
+#include "mesh_checks.hpp"
 
 namespace rowsim::render {
 namespace {

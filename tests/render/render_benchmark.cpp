@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <vector>
 
-#include "render/gl/grid_mesh.h"
-#include "render/gl/offscreen_renderer.h"
-#include "render/gl/primitive_meshes.h"
-#include "render/image/png_writer.h"
-#include "render/video/video_encoder.h"
+#include "render/gl/grid_mesh.hpp"
+#include "render/gl/offscreen_renderer.hpp"
+#include "render/gl/primitive_meshes.hpp"
+#include "render/image/png_writer.hpp"
+#include "render/video/video_encoder.hpp"
 
 namespace rowsim::render {
 namespace {

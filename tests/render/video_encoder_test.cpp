@@ -1,4 +1,4 @@
-#include "render/video/video_encoder.h"
+#include "render/video/video_encoder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "render/video/executable_search.h"
-#include "scoped_environment.h"
+#include "render/video/executable_search.hpp"
+#include "scoped_environment.hpp"
 
 namespace rowsim::render {
 namespace {

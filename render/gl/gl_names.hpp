@@ -6,7 +6,7 @@
 
 #include <utility>
 
-#include "render/gl/gl_headers.h"
+#include "render/gl/gl_headers.hpp"
 
 namespace rowsim::render {
 

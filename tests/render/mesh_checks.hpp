@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include "render/gl/mesh_data.h"
+#include "render/gl/mesh_data.hpp"
 
 namespace rowsim::render {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/gl/gl_names.h"
+#include "render/gl/gl_names.hpp"
 
 namespace rowsim::render {
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "render/gl/scene_types.h"
+#include "render/gl/scene_types.hpp"
 
 namespace rowsim::render {
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "render/gl/gl_headers.h"
+#include "render/gl/gl_headers.hpp"
 
 namespace rowsim::render {
 

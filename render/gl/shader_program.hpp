@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "render/gl/gl_headers.h"
+#include "render/gl/gl_headers.hpp"
 
 namespace rowsim::render {
 

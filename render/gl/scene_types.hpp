@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
-#include "render/gl/colour.h"
+#include "render/gl/colour.hpp"
 
 namespace rowsim::render {
 

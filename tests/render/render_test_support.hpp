@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "render/gl/offscreen_renderer.h"
-#include "render/image/png_writer.h"
+#include "render/gl/offscreen_renderer.hpp"
+#include "render/image/png_writer.hpp"
 
 namespace rowsim::render {
 

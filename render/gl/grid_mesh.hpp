@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "render/gl/mesh_data.h"
+#include "render/gl/mesh_data.hpp"
 
 namespace rowsim::render {
 

@@ -2,8 +2,8 @@
 // index list, and the vertex array that binds them to the mesh shader.
 #pragma once
 
-#include "render/gl/gl_names.h"
-#include "render/gl/mesh_data.h"
+#include "render/gl/gl_names.hpp"
+#include "render/gl/mesh_data.hpp"
 
 namespace rowsim::render {
 

@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "render/gl/colour.h"
-#include "render/gl/gl_names.h"
+#include "render/gl/colour.hpp"
+#include "render/gl/gl_names.hpp"
 
 namespace rowsim::render {
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "render/gl/mesh_data.h"
-#include "render/gl/scene_types.h"
+#include "render/gl/mesh_data.hpp"
+#include "render/gl/scene_types.hpp"
 
 namespace rowsim::render {
 
