@@ -61,7 +61,6 @@ class RigStage : public Stage {
   }
 
   void attach(world::Implement& implement) override {
-    implement_ = &implement;
     const Eigen::Vector3d p_S = implement.X_W_S().translation();
     scan_x_m_ = p_S.x();
     sensor_y0_m_ = p_S.y();
@@ -162,7 +161,6 @@ class RigStage : public Stage {
   btRigidBody* board_ = nullptr;
   btRigidBody* plate_ = nullptr;
   Eigen::Isometry3d X_W_F_;
-  world::Implement* implement_ = nullptr;
   std::optional<Table2> trajectory_;
   RigScene scene_;
   double scan_x_m_ = 0;

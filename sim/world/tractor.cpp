@@ -122,7 +122,6 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
                                             static_cast<btScalar>(radius_m), tuning, front);
     wheel.m_rollInfluence = 1.0f;
     (front ? front_x : rear_x) += 0.5 * p_C.x();
-    if (!front) geometry_.rear_wheel_radius_m = radius_m;
   }
   geometry_.wheelbase_m = front_x - rear_x;
   if (!(geometry_.wheelbase_m > 0.5)) {

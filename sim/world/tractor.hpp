@@ -21,7 +21,6 @@ struct TractorGeometry {
   double wheelbase_m = 0;           // rear axle to front axle [m]
   double mass_kg = 0;               // chassis with wheels [kg]
   Eigen::Vector3d p_C_hitch_m;      // hitch point in the chassis frame [m]
-  double rear_wheel_radius_m = 0;   // [m]
 };
 
 class Tractor {
