@@ -8,6 +8,7 @@
 #include "render/gl/primitive_meshes.hpp"
 #include "render/scene/camera_presets.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
+#include "sim/model/model_names.hpp"
 #include "sim/world/bullet_eigen.hpp"
 
 namespace rowsim::render {
@@ -48,7 +49,7 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
   const scenario::Scenario& s = sim.scenario();
   const model::RobotDescription implement_urdf = model::loadRobotDescription(s.resolve(s.implement.urdf));
   implement_ = loadVisuals(implement_urdf);
-  slide_joint_ = implement_urdf.joint("side_shift");
+  slide_joint_ = implement_urdf.joint(model::names::kSideShift);
   if (sim.stage().tractor() != nullptr) {
     tractor_ = loadVisuals(model::loadRobotDescription(s.resolve(s.tractor.urdf)));
   }
@@ -91,12 +92,12 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
 
 std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(const model::RobotDescription& urdf) {
   // Links below the side-shift joint ride on the implement frame.
-  std::vector<std::string> riding{"implement_frame"};
+  std::vector<std::string> riding{model::names::kImplementFrame};
   for (const model::Joint& joint : urdf.joints) {
     if (std::find(riding.begin(), riding.end(), joint.parent) != riding.end()) riding.push_back(joint.child);
   }
   const bool has_implement = std::find_if(urdf.links.begin(), urdf.links.end(), [](const model::Link& l) {
-                               return l.name == "implement_frame";
+                               return l.name == model::names::kImplementFrame;
                              }) != urdf.links.end();
   std::vector<LinkVisual> out;
   for (const model::Link& link : urdf.links) {
@@ -106,7 +107,7 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(const model::R
     visual.on_implement =
         has_implement && std::find(riding.begin(), riding.end(), link.name) != riding.end();
     visual.X_I_L = visual.on_implement
-                       ? Eigen::Isometry3d(urdf.X_RootLink("implement_frame").inverse() * visual.X_Root_L)
+                       ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() * visual.X_Root_L)
                        : Eigen::Isometry3d::Identity();
     for (const model::Shape& shape : link.visuals) {
       MeshData mesh;
@@ -189,11 +190,10 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
   };
   if (const world::Tractor* tractor = sim.stage().tractor()) {
     const Eigen::Isometry3d X_WC = tractor->X_W_C();
-    const char* wheels[4] = {"wheel_front_left", "wheel_front_right", "wheel_rear_left", "wheel_rear_right"};
     for (const LinkVisual& link : tractor_) {
       Eigen::Isometry3d X_WL = X_WC * link.X_Root_L;
       for (int i = 0; i < 4; ++i) {
-        if (link.link == wheels[i]) X_WL = tractor->X_W_wheel(i);
+        if (link.link == world::Tractor::kWheelLinks[i]) X_WL = tractor->X_W_wheel(i);
       }
       add(link, X_WL);
     }
@@ -207,7 +207,7 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
       Eigen::Translation3d(-slide_joint_.axis_J * implement.slidePosition_m()) * slide_joint_.X_PJ.inverse();
   const Eigen::Isometry3d X_WF = X_WI * X_IF;
   for (const LinkVisual& link : implement_) {
-    if (link.link == "laser_sensor") {
+    if (link.link == model::names::kLaserSensor) {
       add(link, implement.X_W_S());
     } else if (link.on_implement) {
       add(link, X_WI * link.X_I_L);

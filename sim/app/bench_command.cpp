@@ -113,38 +113,30 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
 }
 
 int benchCommand(const BenchRequest& request) {
-  try {
-    scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
-                                                         : scenario::loadScenario(request.scenario_file);
-    if (request.scenario_file.empty()) {
-      s.name = "soybean_0.5_bench";
-      s.tractor.speed_m_s = 0.5;
-    }
-    Timing best;
-    for (int i = 0; i < request.repeat; ++i) {
-      const Timing t = measure(s);
-      if (i == 0 || t.loop_s < best.loop_s) best = t;
-    }
-    const double bare_s = best.steps_s + best.rays_s;
-    std::printf("scenario                 %s (%s, %.2f m/s, %.0f m)\n", s.name.c_str(), s.field.target.c_str(),
-                s.tractor.speed_m_s, s.tractor.run_length_m);
-    std::printf("simulated time           %.2f s in %lld physics steps, %lld laser rays\n", best.sim_time_s,
-                static_cast<long long>(best.steps), static_cast<long long>(best.rays));
-    std::printf("world set-up             %.3f s (terrain, plants, BVHs, settling)\n", best.setup_s);
-    std::printf("run (step loop)          %.3f s wall, real-time factor %.1f\n", best.loop_s,
-                best.sim_time_s / best.loop_s);
-    std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s, 1e6 * best.steps_s / best.steps);
-    std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s, 1e6 * best.rays_s / best.rays);
-    std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
-    if (request.render) benchRendering(s);
-    return 0;
-  } catch (const InputError& e) {
-    std::cerr << "rowsim: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "rowsim: error: " << e.what() << "\n";
-    return 2;
+  scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
+                                                       : scenario::loadScenario(request.scenario_file);
+  if (request.scenario_file.empty()) {
+    s.name = "soybean_0.5_bench";
+    s.tractor.speed_m_s = 0.5;
   }
+  Timing best;
+  for (int i = 0; i < request.repeat; ++i) {
+    const Timing t = measure(s);
+    if (i == 0 || t.loop_s < best.loop_s) best = t;
+  }
+  const double bare_s = best.steps_s + best.rays_s;
+  std::printf("scenario                 %s (%s, %.2f m/s, %.0f m)\n", s.name.c_str(), s.field.target.c_str(),
+              s.tractor.speed_m_s, s.tractor.run_length_m);
+  std::printf("simulated time           %.2f s in %lld physics steps, %lld laser rays\n", best.sim_time_s,
+              static_cast<long long>(best.steps), static_cast<long long>(best.rays));
+  std::printf("world set-up             %.3f s (terrain, plants, BVHs, settling)\n", best.setup_s);
+  std::printf("run (step loop)          %.3f s wall, real-time factor %.1f\n", best.loop_s,
+              best.sim_time_s / best.loop_s);
+  std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s, 1e6 * best.steps_s / best.steps);
+  std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s, 1e6 * best.rays_s / best.rays);
+  std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
+  if (request.render) benchRendering(s);
+  return 0;
 }
 
 }  // namespace rowsim::app

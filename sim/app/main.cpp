@@ -9,6 +9,7 @@
 #include "sim/app/run_command.hpp"
 #include "sim/app/sweep_command.hpp"
 #include "sim/app/validate_command.hpp"
+#include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
@@ -32,13 +33,22 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
-  if (app.got_subcommand("bench")) return rowsim::app::benchCommand(bench);
-  if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
-  if (keys->parsed()) {
-    std::cout << rowsim::scenario::keysMarkdown();
-    return 0;
+  // Every command's bad input and runtime errors end here: one line on
+  // stderr (an InputError names the file, key and what is expected), exit 2.
+  try {
+    if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
+    if (app.got_subcommand("bench")) return rowsim::app::benchCommand(bench);
+    if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
+    if (keys->parsed()) {
+      std::cout << rowsim::scenario::keysMarkdown();
+      return 0;
+    }
+    // `rowsim` alone, like `rowsim run`, runs the built-in default scenario.
+    return rowsim::app::runCommand(run);
+  } catch (const rowsim::InputError& e) {
+    std::cerr << "rowsim: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "rowsim: error: " << e.what() << "\n";
   }
-  // `rowsim` alone, like `rowsim run`, runs the built-in default scenario.
-  return rowsim::app::runCommand(run);
+  return 2;
 }

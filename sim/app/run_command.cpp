@@ -41,32 +41,24 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
 }
 
 int runCommand(const RunRequest& request) {
-  try {
-    const scenario::Scenario s = prepareScenario(request);
-    if (s.render.enabled) render::checkRenderSettings(s);
-    const std::filesystem::path out = request.out_dir.empty()
-                                          ? std::filesystem::path("out") / s.name
-                                          : std::filesystem::path(request.out_dir);
-    RunOptions options;
-    options.quiet = request.quiet;
-    options.report = !request.no_report;
-    options.write_report = render::writeRunReport;
-    if (s.render.enabled) options.observers = render::makeRenderObservers;
-    const RunOutcome outcome = executeRun(s, out, options);
-    if (!request.quiet) {
-      std::cout << metricsTable(outcome.summary) << "wrote " << outcome.folder.string() << "\n";
-    }
-    for (const std::string& failure : outcome.failed) {
-      std::cerr << "expectation failed: " << failure << "\n";
-    }
-    return outcome.failed.empty() ? 0 : 1;
-  } catch (const InputError& e) {
-    std::cerr << "rowsim: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "rowsim: error: " << e.what() << "\n";
-    return 2;
+  const scenario::Scenario s = prepareScenario(request);
+  if (s.render.enabled) render::checkRenderSettings(s);
+  const std::filesystem::path out = request.out_dir.empty()
+                                        ? std::filesystem::path("out") / s.name
+                                        : std::filesystem::path(request.out_dir);
+  RunOptions options;
+  options.quiet = request.quiet;
+  options.report = !request.no_report;
+  options.write_report = render::writeRunReport;
+  if (s.render.enabled) options.observers = render::makeRenderObservers;
+  const RunOutcome outcome = executeRun(s, out, options);
+  if (!request.quiet) {
+    std::cout << metricsTable(outcome.summary) << "wrote " << outcome.folder.string() << "\n";
   }
+  for (const std::string& failure : outcome.failed) {
+    std::cerr << "expectation failed: " << failure << "\n";
+  }
+  return outcome.failed.empty() ? 0 : 1;
 }
 
 }  // namespace rowsim::app

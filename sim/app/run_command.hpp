@@ -32,7 +32,7 @@ scenario::Scenario prepareScenario(const RunRequest& request);
 
 void addRunCommand(CLI::App& app, RunRequest& request);
 // Exit code: 0 ran and every expectation held; 1 an expectation failed;
-// 2 bad input or a runtime error (message on stderr).
+// throws InputError on bad input (main makes it exit 2 with the message).
 int runCommand(const RunRequest& request);
 
 }  // namespace rowsim::app

@@ -1,8 +1,6 @@
 #include "sim/app/sweep.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
@@ -40,16 +38,7 @@ std::vector<std::pair<std::string, std::string>> overrides(const std::filesystem
 }  // namespace
 
 SweepSpec loadSweep(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "cannot open the sweep file");
-  std::stringstream text;
-  text << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1), "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = scenario::readYamlFile(file, "sweep");
   if (!root.IsMap()) throw InputError(file, "expected a mapping with base and grid and/or cases");
   SweepSpec spec;
   spec.source = std::filesystem::absolute(file);

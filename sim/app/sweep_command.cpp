@@ -151,68 +151,60 @@ void addSweepCommand(CLI::App& app, SweepRequest& request) {
 }
 
 int sweepCommand(const SweepRequest& request) {
-  try {
-    const SweepSpec spec = loadSweep(request.file);
-    const std::filesystem::path out =
-        request.out_dir.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(request.out_dir);
-    OutputFolder folder(out);
-    std::vector<Case> cases;
-    for (std::size_t i = 0; i < spec.cases.size(); ++i) {
-      std::string name = std::to_string(i);
-      name.insert(0, name.size() < 3 ? 3 - name.size() : 0, '0');
-      Case c{spec.cases[i].label, spec.base, {}, folder.staging() / "cases" / name};
-      for (const auto& [k, v] : spec.cases[i].sets) c.sets.push_back(k + "=" + v);
-      cases.push_back(c);
-    }
-    if (!request.quiet) {
-      std::cerr << spec.name << ": " << cases.size() << " cases, " << request.jobs << " at a time\n";
-    }
-    const std::vector<CaseResult> results = runCases(cases, request.jobs, request.quiet);
-
-    nlohmann::json json;
-    json["name"] = spec.name;
-    json["sweep_file"] = spec.source.string();
-    json["base"] = spec.base.string();
-    json["swept_keys"] = spec.swept_keys;
-    int worst = 0;
-    for (std::size_t i = 0; i < results.size(); ++i) {
-      nlohmann::json c;
-      c["case"] = i;
-      c["label"] = spec.cases[i].label;
-      c["folder"] = (std::filesystem::path("cases") / cases[i].out.filename()).string();
-      for (const auto& [k, v] : spec.cases[i].sets) c["parameters"][k] = v;
-      c["exit_code"] = results[i].exit_code;
-      if (results[i].summary.is_object()) {
-        c["metrics"] = results[i].summary["metrics"];
-        c["expectations"] = results[i].summary["expectations"];
-      } else {
-        c["error"] = results[i].log;
-        std::cerr << "case " << i << " (" << spec.cases[i].label << ") failed:\n" << results[i].log;
-      }
-      worst = std::max(worst, results[i].exit_code > 1 ? 2 : results[i].exit_code);
-      json["cases"].push_back(c);
-    }
-    json["bode"] = bodeData(spec, results, folder.staging());
-    writeSweepCsv(spec, results, folder.staging() / "sweep.csv");
-    run::writeJson(json, folder.staging() / "sweep.json");
-    writeSweepReport(spec, json, folder.staging());
-    folder.commit();
-    if (!request.quiet) {
-      for (const auto& g : json["bode"]) {
-        std::cout << "bode " << (g["group"].get<std::string>().empty() ? "" : g["group"].get<std::string>() + ": ")
-                  << "-3 dB bandwidth " << g["bandwidth_3db_hz"].dump() << " Hz, phase lag there "
-                  << g["phase_lag_at_bandwidth_deg"].dump() << " deg\n";
-      }
-      std::cout << "wrote " << folder.target().string() << "/sweep.csv and sweep.json\n";
-    }
-    return worst;
-  } catch (const InputError& e) {
-    std::cerr << "rowsim: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "rowsim: error: " << e.what() << "\n";
-    return 2;
+  const SweepSpec spec = loadSweep(request.file);
+  const std::filesystem::path out =
+      request.out_dir.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(request.out_dir);
+  OutputFolder folder(out);
+  std::vector<Case> cases;
+  for (std::size_t i = 0; i < spec.cases.size(); ++i) {
+    std::string name = std::to_string(i);
+    name.insert(0, name.size() < 3 ? 3 - name.size() : 0, '0');
+    Case c{spec.cases[i].label, spec.base, {}, folder.staging() / "cases" / name};
+    for (const auto& [k, v] : spec.cases[i].sets) c.sets.push_back(k + "=" + v);
+    cases.push_back(c);
   }
+  if (!request.quiet) {
+    std::cerr << spec.name << ": " << cases.size() << " cases, " << request.jobs << " at a time\n";
+  }
+  const std::vector<CaseResult> results = runCases(cases, request.jobs, request.quiet);
+
+  nlohmann::json json;
+  json["name"] = spec.name;
+  json["sweep_file"] = spec.source.string();
+  json["base"] = spec.base.string();
+  json["swept_keys"] = spec.swept_keys;
+  int worst = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    nlohmann::json c;
+    c["case"] = i;
+    c["label"] = spec.cases[i].label;
+    c["folder"] = (std::filesystem::path("cases") / cases[i].out.filename()).string();
+    for (const auto& [k, v] : spec.cases[i].sets) c["parameters"][k] = v;
+    c["exit_code"] = results[i].exit_code;
+    if (results[i].summary.is_object()) {
+      c["metrics"] = results[i].summary["metrics"];
+      c["expectations"] = results[i].summary["expectations"];
+    } else {
+      c["error"] = results[i].log;
+      std::cerr << "case " << i << " (" << spec.cases[i].label << ") failed:\n" << results[i].log;
+    }
+    worst = std::max(worst, results[i].exit_code > 1 ? 2 : results[i].exit_code);
+    json["cases"].push_back(c);
+  }
+  json["bode"] = bodeData(spec, results, folder.staging());
+  writeSweepCsv(spec, results, folder.staging() / "sweep.csv");
+  run::writeJson(json, folder.staging() / "sweep.json");
+  writeSweepReport(spec, json, folder.staging());
+  folder.commit();
+  if (!request.quiet) {
+    for (const auto& g : json["bode"]) {
+      std::cout << "bode " << (g["group"].get<std::string>().empty() ? "" : g["group"].get<std::string>() + ": ")
+                << "-3 dB bandwidth " << g["bandwidth_3db_hz"].dump() << " Hz, phase lag there "
+                << g["phase_lag_at_bandwidth_deg"].dump() << " deg\n";
+    }
+    std::cout << "wrote " << folder.target().string() << "/sweep.csv and sweep.json\n";
+  }
+  return worst;
 }
 
 }  // namespace rowsim::app

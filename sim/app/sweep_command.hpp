@@ -21,7 +21,8 @@ struct SweepRequest {
 
 void addSweepCommand(CLI::App& app, SweepRequest& request);
 // 0: every case ran and met its expectations; 1: some expectation failed;
-// 2: bad input, or a case failed to run (the others' results are kept).
+// 2: a case failed to run (the others' results are kept); throws InputError
+// on bad input (main makes it exit 2 with the message).
 int sweepCommand(const SweepRequest& request);
 
 }  // namespace rowsim::app

@@ -435,52 +435,47 @@ void addValidateCommand(CLI::App& app, ValidateRequest& request) {
 }
 
 int validateCommand(const ValidateRequest& request) {
-  try {
-    OutputFolder folder(request.out_dir);
-    Validation v(request, folder.staging());
-    addExperiments(v, request);
-    if (!request.quiet) std::cerr << "validate: " << v.cases().size() << " runs, " << request.jobs << " at a time\n";
-    v.run();
-    for (std::size_t i = 0; i < v.results().size(); ++i) {
-      if (v.results()[i].exit_code > 1) {
-        std::cerr << "run " << v.cases()[i].label << " failed:\n" << v.results()[i].log;
-      }
+  OutputFolder folder(request.out_dir);
+  Validation v(request, folder.staging());
+  addExperiments(v, request);
+  if (!request.quiet) std::cerr << "validate: " << v.cases().size() << " runs, " << request.jobs << " at a time\n";
+  v.run();
+  for (std::size_t i = 0; i < v.results().size(); ++i) {
+    if (v.results()[i].exit_code > 1) {
+      std::cerr << "run " << v.cases()[i].label << " failed:\n" << v.results()[i].log;
     }
-    stepRows(v);
-    gridRows(v);
-    frequencyRows(v);
-    detectionRows(v);
-    fieldRows(v);
-    if (!request.no_beyond) beyondRows(v, 60.0 / 140.0 / 6.0);
-
-    const std::string md = markdown(v, request);
-    std::ofstream(folder.staging() / "validation.md") << md;
-    nlohmann::json json;
-    for (const Row& row : v.rows()) {
-      json["rows"].push_back({{"experiment", row.experiment}, {"quantity", row.quantity}, {"thesis", row.thesis},
-                              {"rowsim", row.rowsim}, {"band", row.band}, {"verdict", row.verdict}});
-    }
-    json["seeds"] = request.seeds;
-    json["rowsim_version"] = rowsimVersion();
-    json["passed"] = !v.anyFailed();
-    run::writeJson(json, folder.staging() / "validation.json");
-    const bool failed = v.anyFailed();
-    folder.commit();
-    if (!request.quiet) {
-      std::cout << std::left << std::setw(42) << "experiment" << std::setw(46) << "quantity" << std::setw(14) << "thesis"
-                << std::setw(36) << "rowsim" << std::setw(18) << "band" << "verdict\n";
-      for (const Row& row : v.rows()) {
-        std::cout << std::left << std::setw(42) << row.experiment.substr(0, 41) << std::setw(46)
-                  << row.quantity.substr(0, 45) << std::setw(14) << row.thesis.substr(0, 13) << std::setw(36)
-                  << row.rowsim.substr(0, 35) << std::setw(18) << row.band.substr(0, 17) << row.verdict << "\n";
-      }
-      std::cout << "wrote " << folder.target().string() << "/validation.md\n";
-    }
-    return failed ? 1 : 0;
-  } catch (const std::exception& e) {
-    std::cerr << "rowsim: error: " << e.what() << "\n";
-    return 2;
   }
+  stepRows(v);
+  gridRows(v);
+  frequencyRows(v);
+  detectionRows(v);
+  fieldRows(v);
+  if (!request.no_beyond) beyondRows(v, 60.0 / 140.0 / 6.0);
+
+  const std::string md = markdown(v, request);
+  std::ofstream(folder.staging() / "validation.md") << md;
+  nlohmann::json json;
+  for (const Row& row : v.rows()) {
+    json["rows"].push_back({{"experiment", row.experiment}, {"quantity", row.quantity}, {"thesis", row.thesis},
+                            {"rowsim", row.rowsim}, {"band", row.band}, {"verdict", row.verdict}});
+  }
+  json["seeds"] = request.seeds;
+  json["rowsim_version"] = rowsimVersion();
+  json["passed"] = !v.anyFailed();
+  run::writeJson(json, folder.staging() / "validation.json");
+  const bool failed = v.anyFailed();
+  folder.commit();
+  if (!request.quiet) {
+    std::cout << std::left << std::setw(42) << "experiment" << std::setw(46) << "quantity" << std::setw(14) << "thesis"
+              << std::setw(36) << "rowsim" << std::setw(18) << "band" << "verdict\n";
+    for (const Row& row : v.rows()) {
+      std::cout << std::left << std::setw(42) << row.experiment.substr(0, 41) << std::setw(46)
+                << row.quantity.substr(0, 45) << std::setw(14) << row.thesis.substr(0, 13) << std::setw(36)
+                << row.rowsim.substr(0, 35) << std::setw(18) << row.band.substr(0, 17) << row.verdict << "\n";
+    }
+    std::cout << "wrote " << folder.target().string() << "/validation.md\n";
+  }
+  return failed ? 1 : 0;
 }
 
 }  // namespace rowsim::app

@@ -66,17 +66,10 @@ class FieldStage : public Stage {
     makeDriverPath();
 
     const model::RobotDescription urdf = model::loadRobotDescription(s.resolve(s.tractor.urdf));
-    const double y0 = pathY_m(kStartX_m);
-    Eigen::Isometry3d X_W_C = Eigen::Isometry3d::Identity();
-    X_W_C.translation() = Eigen::Vector3d(kStartX_m, y0, 0.0);
-    // Rear axle height: the rear wheel's radius, dropped onto the ground.
-    const model::Link& rear = urdf.link("wheel_rear_left");
-    double rear_radius_m = 0.5;
-    for (const auto& shape : rear.collisions) {
-      if (shape.kind == model::Shape::Kind::Cylinder) rear_radius_m = shape.radius_m;
-    }
-    X_W_C.translation().z() = rear_radius_m + 0.01;
-    tractor_.emplace(world, urdf, X_W_C);
+    // On the driver's path at the start, on the mean soil level.
+    Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();
+    X_W_ground.translation() = Eigen::Vector3d(kStartX_m, pathY_m(kStartX_m), 0.0);
+    tractor_.emplace(world, urdf, X_W_ground);
 
     driver_params_.lookahead_m = s.driver.lookahead_m;
     driver_params_.reaction_time_s = s.driver.reaction_time_s;

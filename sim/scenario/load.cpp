@@ -195,13 +195,13 @@ void applyYaml(Scenario& s, const YAML::Node& root, const std::string& where) {
   applyMap(s, root, "", where);
 }
 
-Scenario loadScenario(const std::filesystem::path& file) {
+YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
   std::ifstream in(file);
-  if (!in) throw InputError(file, "cannot open the scenario file");
+  if (!in) throw InputError(file, "cannot open the " + what + " file");
   std::stringstream text;
   text << in.rdbuf();
   if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw InputError(file, "the scenario file is empty");
+    throw InputError(file, "the " + what + " file is empty");
   }
   YAML::Node root;
   try {
@@ -210,7 +210,12 @@ Scenario loadScenario(const std::filesystem::path& file) {
     throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1),
                      "invalid YAML: " + e.msg);
   }
-  if (root.IsNull()) throw InputError(file, "the scenario file holds no keys");
+  if (root.IsNull()) throw InputError(file, "the " + what + " file holds no keys");
+  return root;
+}
+
+Scenario loadScenario(const std::filesystem::path& file) {
+  const YAML::Node root = readYamlFile(file, "scenario");
   Scenario s;
   s.name = file.stem().string();
   s.source = std::filesystem::absolute(file);

@@ -18,6 +18,10 @@ Scenario defaultScenario();
 
 Scenario loadScenario(const std::filesystem::path& file);
 
+// A YAML file's root node; InputError for a missing, empty or invalid file
+// (`what` names the kind of file in the message, e.g. "scenario").
+YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what);
+
 // Applies a YAML mapping of scenario keys (nested or dotted) on top of `s`.
 // `where` names the source in errors (a file, "--set", a sweep case).
 void applyYaml(Scenario& s, const YAML::Node& root, const std::string& where);

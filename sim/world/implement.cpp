@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/core/input_error.hpp"
+#include "sim/model/model_names.hpp"
 #include "sim/world/bullet_eigen.hpp"
 
 namespace rowsim::world {
@@ -20,16 +21,16 @@ Eigen::Isometry3d alongAxis(const Eigen::Vector3d& axis) {
 
 Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
                      const ImplementMount& mount) {
-  const model::Joint& slide = urdf.joint("side_shift");
-  if (slide.type != model::Joint::Type::Prismatic || slide.child != "implement_frame") {
+  const model::Joint& slide = urdf.joint(model::names::kSideShift);
+  if (slide.type != model::Joint::Type::Prismatic || slide.child != model::names::kImplementFrame) {
     throw InputError(urdf.source, "joint 'side_shift' must be prismatic with child 'implement_frame'");
   }
-  const model::Link& frame = urdf.link("implement_frame");
+  const model::Link& frame = urdf.link(model::names::kImplementFrame);
   if (!frame.inertial) throw InputError(urdf.source, "link 'implement_frame' needs an <inertial>");
   mass_kg_ = frame.inertial->mass_kg;
 
-  const Eigen::Isometry3d X_F_I = urdf.X_RootLink("implement_frame");
-  X_I_S_ = X_F_I.inverse() * urdf.X_RootLink("laser_sensor");
+  const Eigen::Isometry3d X_F_I = urdf.X_RootLink(model::names::kImplementFrame);
+  X_I_S_ = X_F_I.inverse() * urdf.X_RootLink(model::names::kLaserSensor);
   X_I_S_.translation().y() += mount.sensor_lateral_offset_m;
   X_Com_I_ = Eigen::Isometry3d::Identity();
   X_Com_I_.translation() = -frame.inertial->com_L_m;

@@ -44,9 +44,6 @@ constexpr double kSuspensionRest_m = 0.10;     // ray start above the wheel cent
 constexpr double kTyreFriction = 0.9;          // tyre-soil friction coefficient
 constexpr double kGravity_m_s2 = 9.81;
 
-const char* kWheelLinks[4] = {"wheel_front_left", "wheel_front_right", "wheel_rear_left",
-                              "wheel_rear_right"};
-
 double wheelRadius(const model::RobotDescription& urdf, const model::Link& link) {
   for (const auto& shape : link.collisions) {
     if (shape.kind == model::Shape::Kind::Cylinder) return shape.radius_m;
@@ -58,8 +55,8 @@ double wheelRadius(const model::RobotDescription& urdf, const model::Link& link)
 }  // namespace
 
 Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
-                 const Eigen::Isometry3d& X_W_C) {
-  const model::Link& chassis = urdf.link("chassis");
+                 const Eigen::Isometry3d& X_W_ground) {
+  const model::Link& chassis = urdf.link(model::names::kChassis);
   if (!chassis.inertial) throw InputError(urdf.source, "link 'chassis' needs an <inertial>");
   // Bullet's ray-cast wheels have no mass: the wheels' masses join the
   // chassis body (point masses at their centres, about the combined COM).
@@ -87,10 +84,15 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
                                         d.x() * d.x() + d.y() * d.y());
   }
   geometry_.mass_kg = mass_kg;
-  geometry_.p_C_hitch_m = urdf.X_RootLink("hitch").translation();
+  geometry_.p_C_hitch_m = urdf.X_RootLink(model::names::kHitch).translation();
 
   X_Com_C_ = Eigen::Isometry3d::Identity();
   X_Com_C_.translation() = -com_C;
+  // A centimetre of drop onto the tyres, so no wheel starts in the ground.
+  constexpr double kDrop_m = 0.01;
+  Eigen::Isometry3d X_W_C = X_W_ground;
+  X_W_C.translation() +=
+      (wheelRadius(urdf, urdf.link(model::names::kWheelRearLeft)) + kDrop_m) * X_W_ground.linear().col(2);
   const Eigen::Isometry3d X_W_com = X_W_C * X_Com_C_.inverse();
   body_ = world.addMachineBody(mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
 

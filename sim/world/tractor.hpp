@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/model/model_names.hpp"
 #include "sim/model/robot_description.hpp"
 #include "sim/world/physics_world.hpp"
 
@@ -25,9 +26,16 @@ struct TractorGeometry {
 
 class Tractor {
  public:
-  // Builds the tractor with its chassis frame at X_W_C, wheels just above
-  // the ground (it settles onto its suspension in the first tenths of a second).
-  Tractor(PhysicsWorld& world, const model::RobotDescription& urdf, const Eigen::Isometry3d& X_W_C);
+  // The wheel links in the order of X_W_wheel's index.
+  static constexpr std::array<const char*, 4> kWheelLinks = {
+      model::names::kWheelFrontLeft, model::names::kWheelFrontRight, model::names::kWheelRearLeft,
+      model::names::kWheelRearRight};
+
+  // Builds the tractor standing at X_W_ground: the point of the ground under
+  // its rear axle centre, x along its heading. The chassis frame starts a
+  // rear wheel's radius above it, and the tractor settles onto its tyres in
+  // the first tenths of a second.
+  Tractor(PhysicsWorld& world, const model::RobotDescription& urdf, const Eigen::Isometry3d& X_W_ground);
 
   const TractorGeometry& geometry() const { return geometry_; }
 

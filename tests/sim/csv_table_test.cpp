@@ -6,6 +6,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "temp_folder_test.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -24,22 +26,8 @@ using ::testing::HasSubstr;
 // Linear interpolation of values of order 1: rounding only.
 constexpr double kExact = 1e-15;
 
-class CsvTable : public ::testing::Test {
+class CsvTable : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rowsim_csv_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path file = dir_ / name;
-    std::ofstream(file) << text;
-    return file;
-  }
   std::string error(const std::string& name, const std::string& text) const {
     try {
       readTable2(write(name, text), "t_s, target_y_m");
@@ -48,8 +36,6 @@ class CsvTable : public ::testing::Test {
     }
     return "";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(CsvTable, ReadsRowsWithAHeaderCommentsAndBlankLines) {

@@ -5,6 +5,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "temp_folder_test.hpp"
 #include <unistd.h>
 
 #include <cstdint>
@@ -29,23 +31,8 @@ using ::testing::Not;
 constexpr double kExact = 0.0;
 
 // A folder of its own per test, removed afterwards.
-class ScenarioFile : public ::testing::Test {
+class ScenarioFile : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rowsim_scenario_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path file = dir_ / name;
-    std::ofstream(file) << text;
-    return file;
-  }
-
   // The message of the InputError that loading `text` throws ("" if none).
   std::string loadError(const std::string& text, const std::string& name = "case.yaml") const {
     try {
@@ -55,8 +42,6 @@ class ScenarioFile : public ::testing::Test {
     }
     return "";
   }
-
-  fs::path dir_;
 };
 
 TEST(Scenario, BuiltInDefaultValidates) {
