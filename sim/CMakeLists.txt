@@ -15,6 +15,7 @@ add_library(rowsim_scenario
   scenario/schema.cpp
   scenario/load.cpp
   core/csv_table.cpp
+  core/interrupt.cpp
 )
 target_link_libraries(rowsim_scenario PUBLIC rowsim_core yaml-cpp nlohmann_json::nlohmann_json)
 # Relative model and mesh paths resolve against the repository's root.

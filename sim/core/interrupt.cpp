@@ -1,0 +1,46 @@
+#include "sim/core/interrupt.hpp"
+
+#include <signal.h>
+
+#include <atomic>
+#include <cstring>
+
+namespace rowsim {
+namespace {
+
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the handler needs a lock-free flag");
+
+extern "C" void recordSignal(int signal_number) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, signal_number);
+}
+
+}  // namespace
+
+Interrupted::Interrupted(int signal_number)
+    : std::runtime_error(std::string("interrupted by ") +
+                         (signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM"
+                                                                                        : strsignal(signal_number))),
+      signal_(signal_number) {}
+
+void installInterruptHandlers() {
+  static const bool installed = [] {
+    struct sigaction action {};
+    action.sa_handler = recordSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = 0;  // no SA_RESTART: a blocking read returns EINTR and sees the flag
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+    return true;
+  }();
+  (void)installed;
+}
+
+int interruptSignal() { return g_signal.load(std::memory_order_relaxed); }
+
+void throwIfInterrupted() {
+  if (const int s = interruptSignal()) throw Interrupted(s);
+}
+
+}  // namespace rowsim
