@@ -13,10 +13,34 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ROWSIM_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
-option(ROWSIM_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(ROWSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan and UBSan on all code)" OFF)
+# The fuzz build is for fuzzing: the normal test tree is built without it.
+include(CMakeDependentOption)
+cmake_dependent_option(ROWSIM_BUILD_TESTS "Build the tests and benchmarks" ON "NOT ROWSIM_FUZZ" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ROWSIM_WERROR)
   add_compile_options(-Werror)
+endif()
+if(ROWSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROWSIM_FUZZ needs clang's libFuzzer: CC=clang CXX=clang++ cmake ...")
+  endif()
+  # Everything is instrumented for coverage and checked; UB stops the run so
+  # that the fuzzer sees it. The targets link -fsanitize=fuzzer (tests/fuzz).
+  # No vptr check: it needs the C++ runtime in C programs that link
+  # librowguide.so.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything rowsim
+# builds (the Debian libraries stay uninstrumented); the first report ends
+# the process, so a test cannot pass over one.
+option(ROWSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ROWSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(ROWSIM_SANITIZED)
 endif()
 
 # Debian 12 packages, listed in .ci/debian-packages.txt. Bullet and OSMesa
@@ -45,4 +69,7 @@ add_subdirectory(sim)
 add_subdirectory(render)
 if(ROWSIM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(ROWSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

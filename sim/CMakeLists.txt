@@ -15,11 +15,25 @@ add_library(rowsim_scenario
   scenario/schema.cpp
   scenario/load.cpp
   core/csv_table.cpp
+  core/input_file.cpp
+  core/seed_text.cpp
   core/interrupt.cpp
+  core/fault_report.cpp
 )
 target_link_libraries(rowsim_scenario PUBLIC rowsim_core yaml-cpp nlohmann_json::nlohmann_json)
 # Relative model and mesh paths resolve against the repository's root.
 target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
+
+# Child processes, byte streams (pipes, TCP) and interruptible waits: the
+# co-simulation transports, and any program rowsim drives.
+add_library(rowsim_process
+  core/child_process.cpp
+  core/shell_words.cpp
+  core/interruptible_wait.cpp
+  core/tcp_connection.cpp
+  core/realtime_pacer.cpp
+)
+target_link_libraries(rowsim_process PUBLIC rowsim_core rowsim_scenario Threads::Threads)
 
 # The simulator: parts (hydraulics, sensor, driver, world) and the loop.
 add_library(rowsim_sim
@@ -33,6 +47,12 @@ add_library(rowsim_sim
   world/implement.cpp
   world/rig_models.cpp
   control/controller_plugin.cpp
+  control/controller_link.cpp
+  control/round_trip_statistics.cpp
+  control/in_process_link.cpp
+  control/wire_link.cpp
+  control/controller_spec.cpp
+  control/controller_factory.cpp
   run/field_stage.cpp
   run/rig_stage.cpp
   run/simulation.cpp
@@ -44,6 +64,11 @@ target_link_libraries(rowsim_sim PUBLIC
   rowsim_core rowsim_scenario rowsim_field rowsim_geometry rowsim_model rowsim_metrics
   rowguide::rowguide PkgConfig::BULLET Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE ${CMAKE_DL_LIBS})
+# isolate: hosts a controller library in rowguide-host, found next to rowsim
+# (both in the build's root) or where this build put it.
+target_link_libraries(rowsim_sim PUBLIC rowsim_process rowguide::rowguide_cosim)
+target_compile_definitions(rowsim_sim PRIVATE ROWGUIDE_HOST_PATH="$<TARGET_FILE:rowguide-host>")
+set_target_properties(rowguide-host PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The command-line tool: run, sweep, validate, bench, keys.
 find_package(Git QUIET)
@@ -65,6 +90,7 @@ add_library(rowsim_app
   app/sweep.cpp
   app/sweep_command.cpp
   app/bench_command.cpp
+  app/transport_bench.cpp
   app/validate_command.cpp
 )
 target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
@@ -72,4 +98,5 @@ target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_S
                                               ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(rowsim app/main.cpp)
 target_link_libraries(rowsim PRIVATE rowsim_app)
+add_dependencies(rowsim rowguide-host)
 set_target_properties(rowsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

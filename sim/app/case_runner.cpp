@@ -4,11 +4,19 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+
+#include "sim/app/output_folder.hpp"
+#include "sim/core/interrupt.hpp"
 
 namespace rowsim::app {
 namespace {
@@ -34,6 +42,9 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
+    // Its own process group: a terminal's Ctrl-C reaches the sweep alone,
+    // which forwards it to each case and its children (ffmpeg, gnuplot).
+    ::setpgid(0, 0);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, STDERR_FILENO);
@@ -43,7 +54,36 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
     ::execv(argv[0], argv.data());
     _exit(127);
   }
+  ::setpgid(pid, pid);  // also here, so the group exists before any signal is forwarded
   return pid;
+}
+
+// Forwards a signal to every running case's process group, waits for them
+// (killing those still alive after a grace period) and reaps them; their
+// partial folders lie inside the caller's staging folder.
+void stopCases(const std::map<pid_t, std::size_t>& running, int signal_number) {
+  for (const auto& [pid, index] : running) ::kill(-pid, signal_number);
+  constexpr auto kGrace = std::chrono::seconds(10);  // a case stops within one step
+  const auto deadline = std::chrono::steady_clock::now() + kGrace;
+  std::size_t left = running.size();
+  while (left > 0) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      if (running.count(pid)) --left;
+      continue;
+    }
+    if (pid < 0 && errno == ECHILD) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      for (const auto& [p, index] : running) ::kill(-p, SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::string describeExit(int status) {
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
+  return "exit code " + std::to_string(WEXITSTATUS(status));
 }
 
 std::string readFile(const std::filesystem::path& file) {
@@ -71,9 +111,18 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool 
       running[launch(exe, cases[next], logOf(next))] = next;
       ++next;
     }
+    if (const int signal_number = interruptSignal()) {
+      stopCases(running, signal_number);
+      throw Interrupted(signal_number);
+    }
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) throw std::runtime_error("waitpid failed");
+    // Polled, so a signal is noticed within a few milliseconds.
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid == 0 || (pid < 0 && errno == EINTR)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
+    if (pid < 0) throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const std::size_t i = it->second;
@@ -81,7 +130,11 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool 
     CaseResult& r = results[i];
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.log = readFile(logOf(i));
+    if (r.log.find_first_not_of(" \n") == std::string::npos) {
+      r.log = "the case printed nothing and ended with " + describeExit(status) + "\n";
+    }
     std::filesystem::remove(logOf(i));
+    OutputFolder::removeStalePartials(cases[i].out);  // a crashed case's staging folder
     const auto summary = cases[i].out / "summary.json";
     if (r.exit_code <= 1 && std::filesystem::exists(summary)) {
       r.summary = nlohmann::json::parse(readFile(summary), nullptr, false);

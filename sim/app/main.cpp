@@ -9,7 +9,9 @@
 #include "sim/app/run_command.hpp"
 #include "sim/app/sweep_command.hpp"
 #include "sim/app/validate_command.hpp"
+#include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/interrupt.hpp"
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
@@ -33,8 +35,13 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  rowsim::installInterruptHandlers();
+  rowsim::installFaultReporters();
+  CLI::App* const command = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
+  const std::string command_name = command ? command->get_name() : "run";
   // Every command's bad input and runtime errors end here: one line on
   // stderr (an InputError names the file, key and what is expected), exit 2.
+  // A signal ends here too, after the partial output has been removed.
   try {
     if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
     if (app.got_subcommand("bench")) return rowsim::app::benchCommand(bench);
@@ -45,6 +52,10 @@ int main(int argc, char** argv) {
     }
     // `rowsim` alone, like `rowsim run`, runs the built-in default scenario.
     return rowsim::app::runCommand(run);
+  } catch (const rowsim::Interrupted& e) {
+    std::cerr << "rowsim " << command_name << ": " << e.what()
+              << "; stopped, its partial output removed, nothing written\n";
+    return e.exitCode();
   } catch (const rowsim::InputError& e) {
     std::cerr << "rowsim: " << e.what() << "\n";
   } catch (const std::exception& e) {

@@ -10,6 +10,8 @@ Progress::Progress(std::string label, bool enabled)
     : label_(std::move(label)), enabled_(enabled && ::isatty(STDERR_FILENO) == 1),
       last_(std::chrono::steady_clock::now()) {}
 
+Progress::~Progress() { finish(); }
+
 void Progress::update(double fraction, double sim_time_s) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
@@ -21,10 +23,12 @@ void Progress::update(double fraction, double sim_time_s) {
                "==============================", kWidth - filled, "",
                static_cast<int>(fraction * 100 + 0.5), sim_time_s);
   std::fflush(stderr);
+  drawn_ = true;
 }
 
 void Progress::finish() {
-  if (!enabled_) return;
+  if (!drawn_) return;
+  drawn_ = false;
   std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size()) + 60, "");
   std::fflush(stderr);
 }

@@ -8,20 +8,28 @@
 #include "render/outputs/run_outputs.hpp"
 #include "sim/app/metrics_table.hpp"
 #include "sim/app/run_pipeline.hpp"
+#include "sim/control/controller_spec.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/seed_text.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace rowsim::app {
 
 scenario::Scenario prepareScenario(const RunRequest& request) {
-  scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
-                                                       : scenario::loadScenario(request.scenario_file);
-  if (request.seed) s.sim.seed = *request.seed;
-  if (!request.controller_library.empty()) {
-    s.controller.library = std::filesystem::absolute(request.controller_library).string();
+  if (request.scenario_given && request.scenario_file.empty()) {
+    throw InputError(std::string("rowsim run"),
+                     "the scenario file argument is empty; give a file, or no argument at all "
+                     "for the built-in default");
   }
-  if (request.render) s.render.enabled = true;
+  scenario::Scenario s = request.scenario_given ? scenario::loadScenario(request.scenario_file)
+                                                : scenario::defaultScenario();
   for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
+  if (request.seed) s.sim.seed = parseSeed(*request.seed, "--seed");
+  if (!request.controller_library.empty()) {
+    control::applyControllerSpec(s.controller, request.controller_library);
+  }
+  if (request.realtime) s.sim.realtime = true;
+  if (request.render) s.render.enabled = true;
   scenario::validateScenario(s);
   return s;
 }
@@ -29,11 +37,15 @@ scenario::Scenario prepareScenario(const RunRequest& request) {
 void addRunCommand(CLI::App& app, RunRequest& request) {
   CLI::App* run = app.add_subcommand("run", "Run one scenario headless and write its results");
   run->add_option("scenario", request.scenario_file,
-                  "scenario file (YAML); without one, the built-in soybean run at 1.0 m/s");
+                  "scenario file (YAML); without one, the built-in soybean run at 1.0 m/s")
+      ->each([&request](const std::string&) { request.scenario_given = true; });
   run->add_option("--out", request.out_dir, "output folder (default out/<scenario name>)");
   run->add_option("--seed", request.seed, "master seed (overrides sim.seed)");
   run->add_option("--controller", request.controller_library,
-                  "controller plugin library implementing rowguide.h (default: built-in rowguide)");
+                  "LIB.so (in-process), isolate:LIB.so, exec:COMMAND or connect:HOST:PORT "
+                  "(default: built-in rowguide; docs/cosim-protocol.md)");
+  run->add_flag("--realtime", request.realtime,
+                "pace simulated time to the wall clock (hardware in the loop; sets sim.realtime)");
   run->add_option("--set", request.sets, "override a scenario key, e.g. --set tractor.speed_m_s=1.5");
   run->add_flag("--render", request.render, "also render video.mp4 and PNG stills (OSMesa)");
   run->add_flag("--quiet", request.quiet, "no progress or summary on the terminal");

@@ -5,6 +5,8 @@
 
 #include "sim/app/output_folder.hpp"
 #include "sim/app/progress.hpp"
+#include "sim/core/fault_report.hpp"
+#include "sim/core/interrupt.hpp"
 #include "sim/run/outputs.hpp"
 #include "sim/scenario/load.hpp"
 
@@ -39,7 +41,8 @@ std::vector<std::string> checkExpectations(const scenario::Scenario& s, const nl
 
 RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
                       const RunOptions& options) {
-  OutputFolder folder(out_dir);
+  OutputFolder folder(out_dir, "run");
+  const PendingResults pending("run " + s.name);
   run::Simulation sim(s);
   std::vector<std::unique_ptr<run::RunObserver>> observers;
   if (options.observers) observers = options.observers(sim, folder.staging());
@@ -48,6 +51,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   const auto start = std::chrono::steady_clock::now();
   double observed_s = 0;  // wall time spent in observers (rendering), not in the simulation
   while (!sim.finished()) {
+    throwIfInterrupted();
     sim.step();
     if (!observers.empty()) {
       const auto before = std::chrono::steady_clock::now();
@@ -72,9 +76,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   summary["scenario"] = scenario::scenarioToJson(s);
   summary["scenario_file"] = s.source.empty() ? std::string("(built-in default)") : s.source.string();
   summary["seed"] = s.sim.seed;
-  summary["controller"] = {{"library", s.controller.library.empty() ? "built-in rowguide"
-                                                                     : s.controller.library},
-                           {"config", sim.controllerConfig()}};
+  summary["controller"] = sim.controllerSummary();
   summary["metrics"] = metrics;
   summary["expectations"] = {{"passed", outcome.failed.empty()}, {"failed", outcome.failed}};
 
@@ -84,6 +86,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   if (s.sim.type == "field") run::writeStationsCsv(sim, dir / "stations.csv");
   if (options.report && options.write_report) options.write_report(sim, summary, dir);
   run::writeJson(summary, dir / "summary.json");
+  throwIfInterrupted();  // a signal during the report: still nothing complete
   folder.commit();
   outcome.folder = folder.target();
   return outcome;

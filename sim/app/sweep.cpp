@@ -1,8 +1,10 @@
 #include "sim/app/sweep.hpp"
 
-#include <algorithm>
-
 #include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <limits>
+#include <map>
 
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
@@ -11,7 +13,24 @@
 namespace rowsim::app {
 namespace {
 
+// One override as the file gives it: the value's node for the typed check
+// and its exact text, which is what the case runs and what sweep.csv shows.
+struct Setting {
+  std::string key;
+  std::string key_at;  // "file:line" of the key
+  YAML::Node value;
+  std::string text;
+};
+using Settings = std::vector<Setting>;
+
+struct GridKey {
+  std::string key;
+  std::string key_at;  // "file:line" of the key
+  Settings values;
+};
+
 std::string at(const std::filesystem::path& file, const YAML::Node& node) {
+  if (node.Mark().line < 0) return file.string();
   return file.string() + ":" + std::to_string(node.Mark().line + 1);
 }
 
@@ -20,81 +39,192 @@ std::string shortKey(const std::string& key) {
   return dot == std::string::npos ? key : key.substr(dot + 1);
 }
 
-std::vector<std::pair<std::string, std::string>> overrides(const std::filesystem::path& file,
-                                                           const YAML::Node& map) {
-  if (!map.IsMap()) throw InputError(at(file, map), "expected a mapping of scenario keys to values");
-  std::vector<std::pair<std::string, std::string>> out;
+const std::string& keyName(const std::filesystem::path& file, const YAML::Node& key_node) {
+  if (!key_node.IsScalar()) throw InputError(at(file, key_node), "keys must be plain names");
+  return key_node.Scalar();
+}
+
+// yaml-cpp keeps both of two equal keys in a mapping; a sweep means one.
+void requireUniqueKeys(const std::filesystem::path& file, const YAML::Node& map,
+                       const std::string& context) {
+  std::map<std::string, int> lines;
   for (const auto& item : map) {
-    const std::string key = item.first.as<std::string>();
-    if (!scenario::findKey(key)) {
-      throw InputError(at(file, item.first), "unknown scenario key '" + key + "' (see `rowsim keys`)");
+    const std::string& key = keyName(file, item.first);
+    const auto [first, is_new] = lines.emplace(key, item.first.Mark().line + 1);
+    if (!is_new) {
+      throw InputError(at(file, item.first),
+                       "key '" + key + "' is given twice " + context + " (first at line " +
+                           std::to_string(first->second) + "); give each key once");
     }
-    if (!item.second.IsScalar()) throw InputError(at(file, item.second), "key '" + key + "' needs one value");
-    out.emplace_back(key, item.second.Scalar());
   }
+}
+
+Setting setting(const std::filesystem::path& file, const YAML::Node& key_node,
+                const YAML::Node& value) {
+  const std::string& key = keyName(file, key_node);
+  if (!scenario::findKey(key)) {
+    throw InputError(at(file, key_node), "unknown scenario key '" + key + "' (see `rowsim keys`)");
+  }
+  if (!value.IsNull() && !value.IsScalar()) {
+    throw InputError(at(file, value), "key '" + key + "' needs one value, not " +
+                                          (value.IsSequence() ? "a list" : "a mapping"));
+  }
+  // A null value's mark is that of what follows it.
+  return {key, at(file, key_node), value, value.IsNull() ? "null" : value.Scalar()};
+}
+
+Settings overrides(const std::filesystem::path& file, const YAML::Node& map,
+                   const std::string& context) {
+  if (!map.IsMap()) {
+    throw InputError(at(file, map), "expected a mapping of scenario keys to values " + context);
+  }
+  requireUniqueKeys(file, map, context);
+  Settings out;
+  for (const auto& item : map) out.push_back(setting(file, item.first, item.second));
   return out;
+}
+
+// The text of a sweep's own key (name, description, base).
+std::string textOf(const std::filesystem::path& file, const YAML::Node& key_node,
+                   const YAML::Node& value) {
+  const std::string& key = key_node.Scalar();
+  if (!value.IsScalar()) {
+    throw InputError(at(file, value.IsNull() ? key_node : value),
+                     "key '" + key + "' needs one text value");
+  }
+  const std::string problem = scenario::textProblem(value.Scalar());
+  if (!problem.empty()) throw InputError(at(file, value), "key '" + key + "': the text " + problem);
+  return value.Scalar();
+}
+
+// The number of cases, saturated at the largest size_t.
+std::size_t caseCount(const std::vector<GridKey>& grid, std::size_t listed) {
+  std::size_t count = 1;
+  auto times = [&count](std::size_t n) {
+    count = n != 0 && count > std::numeric_limits<std::size_t>::max() / n
+                ? std::numeric_limits<std::size_t>::max()
+                : count * n;
+  };
+  for (const GridKey& g : grid) times(g.values.size());
+  if (listed != 0) times(listed);
+  return count;
 }
 
 }  // namespace
 
-SweepSpec loadSweep(const std::filesystem::path& file) {
+SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
   const YAML::Node root = scenario::readYamlFile(file, "sweep");
   if (!root.IsMap()) throw InputError(file, "expected a mapping with base and grid and/or cases");
+  requireUniqueKeys(file, root, "at the top level");
   SweepSpec spec;
   spec.source = std::filesystem::absolute(file);
   spec.name = file.stem().string();
-  std::vector<std::pair<std::string, std::string>> common;
-  std::vector<std::pair<std::string, std::vector<std::string>>> grid;
-  std::vector<std::vector<std::pair<std::string, std::string>>> listed;
+  bool named = false;
+  Settings common;
+  std::vector<GridKey> grid;
+  std::vector<Settings> listed;
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = keyName(file, item.first);
     if (key == "name") {
-      spec.name = item.second.as<std::string>();
+      spec.name = textOf(file, item.first, item.second);
+      const std::string problem = scenario::nameProblem(spec.name);
+      if (!problem.empty()) {
+        throw InputError(at(file, item.second),
+                         "key 'name': '" + spec.name + "' cannot name the sweep: " + problem);
+      }
+      named = true;
     } else if (key == "description") {
+      textOf(file, item.first, item.second);
     } else if (key == "base") {
-      spec.base = spec.source.parent_path() / item.second.as<std::string>();
+      spec.base = spec.source.parent_path() / textOf(file, item.first, item.second);
     } else if (key == "set") {
-      common = overrides(file, item.second);
+      common = overrides(file, item.second, "in 'set'");
     } else if (key == "grid") {
       if (!item.second.IsMap()) throw InputError(at(file, item.second), "grid: expected key: [values]");
+      requireUniqueKeys(file, item.second, "in 'grid'");
       for (const auto& g : item.second) {
-        const std::string k = g.first.as<std::string>();
-        if (!scenario::findKey(k)) throw InputError(at(file, g.first), "unknown scenario key '" + k + "'");
+        const std::string& k = keyName(file, g.first);
         if (!g.second.IsSequence() || g.second.size() == 0) {
-          throw InputError(at(file, g.second), "grid." + k + ": expected a list of values");
+          throw InputError(at(file, g.second.IsNull() ? g.first : g.second),
+                           "grid." + k + ": expected a list of values");
         }
-        std::vector<std::string> values;
-        for (const auto& v : g.second) values.push_back(v.Scalar());
-        grid.emplace_back(k, values);
+        GridKey entry{k, at(file, g.first), {}};
+        for (const auto& v : g.second) entry.values.push_back(setting(file, g.first, v));
+        grid.push_back(entry);
       }
     } else if (key == "cases") {
       if (!item.second.IsSequence()) throw InputError(at(file, item.second), "cases: expected a list");
-      for (const auto& c : item.second) listed.push_back(overrides(file, c));
+      for (const auto& c : item.second) {
+        listed.push_back(overrides(file, c, "in case " + std::to_string(listed.size() + 1)));
+      }
     } else {
       throw InputError(at(file, item.first),
                        "unknown key '" + key + "'; expected name, description, base, set, grid or cases");
     }
   }
+  if (!named) {
+    const std::string problem = scenario::nameProblem(spec.name);
+    if (!problem.empty()) {
+      throw InputError(file, "the sweep is named after its file, but '" + spec.name +
+                                 "' cannot name it: " + problem + "; add a `name:` key");
+    }
+  }
+  // A key in set and grid, or in grid and a case, would have one of its
+  // values silently replaced in every case it meets the other.
+  for (const GridKey& g : grid) {
+    for (const Setting& c : common) {
+      if (c.key == g.key) {
+        throw InputError(g.key_at,
+                         "key '" + g.key + "' is in both 'set' and 'grid'; give it in one");
+      }
+    }
+    for (std::size_t i = 0; i < listed.size(); ++i) {
+      for (const Setting& c : listed[i]) {
+        if (c.key == g.key) {
+          throw InputError(c.key_at, "key '" + c.key + "' is in both 'grid' and case " +
+                                         std::to_string(i + 1) + "; give it in one");
+        }
+      }
+    }
+  }
   if (spec.base.empty()) throw InputError(file, "missing 'base': the scenario the cases start from");
+  const std::size_t count = caseCount(grid, listed.size());
+  if (count > max_cases) {
+    const std::string shown = count == std::numeric_limits<std::size_t>::max()
+                                  ? "more than " + std::to_string(count)
+                                  : std::to_string(count);
+    throw InputError(file, "the sweep has " + shown + " cases, more than the limit of " +
+                               std::to_string(max_cases) + "; pass --max-cases " + shown +
+                               " to run them all");
+  }
   const scenario::Scenario base = scenario::loadScenario(spec.base);
+
+  // Every value read as its key's type from its YAML node, with its line.
+  scenario::Scenario probe = base;
+  auto checkValue = [&](const Setting& s) {
+    scenario::applyValue(probe, s.key, s.value, s.value.IsNull() ? s.key_at : at(file, s.value));
+  };
+  std::for_each(common.begin(), common.end(), checkValue);
+  for (const GridKey& g : grid) std::for_each(g.values.begin(), g.values.end(), checkValue);
+  for (const Settings& l : listed) std::for_each(l.begin(), l.end(), checkValue);
 
   // Every combination of the grid, then every listed case on top of each
   // (or the listed cases alone).
-  std::vector<std::vector<std::pair<std::string, std::string>>> combos{{}};
-  for (const auto& [k, values] : grid) {
-    spec.swept_keys.push_back(k);
-    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+  std::vector<Settings> combos{{}};
+  for (const GridKey& g : grid) {
+    spec.swept_keys.push_back(g.key);
+    std::vector<Settings> next;
     for (const auto& combo : combos) {
-      for (const auto& v : values) {
+      for (const Setting& v : g.values) {
         auto c = combo;
-        c.emplace_back(k, v);
+        c.push_back(v);
         next.push_back(c);
       }
     }
     combos = next;
   }
   if (!listed.empty()) {
-    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    std::vector<Settings> next;
     for (const auto& combo : combos) {
       for (const auto& l : listed) {
         auto c = combo;
@@ -104,25 +234,32 @@ SweepSpec loadSweep(const std::filesystem::path& file) {
     }
     combos = next;
     for (const auto& l : listed) {
-      for (const auto& [k, v] : l) {
-        if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), k) == spec.swept_keys.end()) {
-          spec.swept_keys.push_back(k);
+      for (const Setting& s : l) {
+        if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), s.key) ==
+            spec.swept_keys.end()) {
+          spec.swept_keys.push_back(s.key);
         }
       }
     }
   }
   for (const auto& combo : combos) {
     SweepCase c;
-    for (const auto& kv : common) c.sets.push_back(kv);
-    for (const auto& [k, v] : combo) {
-      c.sets.emplace_back(k, v);
-      c.label += (c.label.empty() ? "" : ",") + shortKey(k) + "=" + v;
+    for (const Setting& s : common) c.sets.emplace_back(s.key, s.text);
+    for (const Setting& s : combo) {
+      c.sets.emplace_back(s.key, s.text);
+      c.label += (c.label.empty() ? "" : ",") + shortKey(s.key) + "=" + s.text;
     }
     if (c.label.empty()) c.label = "base";
-    // Check the case now, so a bad value is an error before anything runs.
+    // The case as `rowsim run --set` will make it, checked before anything runs.
+    const std::string where =
+        file.string() + ": case " + std::to_string(spec.cases.size() + 1) + " (" + c.label + ")";
     scenario::Scenario check = base;
-    for (const auto& [k, v] : c.sets) scenario::applyOverride(check, k + "=" + v, spec.source.string());
-    scenario::validateScenario(check);
+    try {
+      for (const auto& [k, v] : c.sets) scenario::applyOverride(check, k + "=" + v, "--set " + k);
+      scenario::validateScenario(check);
+    } catch (const InputError& e) {
+      throw InputError(where, e.what());
+    }
     spec.cases.push_back(c);
   }
   return spec;

@@ -11,17 +11,23 @@
 //     - {rig.step_mm: 60}
 //
 // Every key and value is checked against the scenario schema before any
-// case runs.
+// case runs; a key may be given once in each mapping, and once across set
+// and grid, or grid and cases.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace rowsim::app {
 
+// More cases than this need the user's say-so (`--max-cases`).
+inline constexpr std::size_t kDefaultMaxSweepCases = 1000;
+
 struct SweepCase {
   std::string label;                                       // e.g. "deadband_mm=10,frequency_hz=0.025"
-  std::vector<std::pair<std::string, std::string>> sets;   // key, value as written
+  std::vector<std::pair<std::string, std::string>>
+      sets;  // key, value exactly as written (what runs)
 };
 
 struct SweepSpec {
@@ -32,7 +38,9 @@ struct SweepSpec {
   std::vector<SweepCase> cases;
 };
 
-// Throws InputError naming the file, line and key.
-SweepSpec loadSweep(const std::filesystem::path& file);
+// Throws InputError naming the file, line and key, also when the sweep has
+// more than `max_cases` cases.
+SweepSpec loadSweep(const std::filesystem::path& file,
+                    std::size_t max_cases = kDefaultMaxSweepCases);
 
 }  // namespace rowsim::app

@@ -70,6 +70,13 @@ nlohmann::json bodeData(const SweepSpec& spec, const std::vector<CaseResult>& re
 
 void writeSweepCsv(const SweepSpec& spec, const std::vector<CaseResult>& results,
                    const std::filesystem::path& file) {
+  // RFC 4180: a field holding a comma, quote, CR or LF is quoted, its quotes doubled.
+  auto field = [](const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+  };
   std::vector<std::string> metric_names;
   std::set<std::string> seen;
   for (const auto& r : results) {
@@ -80,8 +87,8 @@ void writeSweepCsv(const SweepSpec& spec, const std::vector<CaseResult>& results
   }
   std::ofstream out(file);
   out << "case,exit_code";
-  for (const auto& k : spec.swept_keys) out << "," << k;
-  for (const auto& k : metric_names) out << "," << k;
+  for (const auto& k : spec.swept_keys) out << "," << field(k);
+  for (const auto& k : metric_names) out << "," << field(k);
   out << "\n";
   for (std::size_t i = 0; i < results.size(); ++i) {
     out << i << "," << results[i].exit_code;
@@ -90,7 +97,7 @@ void writeSweepCsv(const SweepSpec& spec, const std::vector<CaseResult>& results
       for (const auto& [key, v] : spec.cases[i].sets) {
         if (key == k) value = v;
       }
-      out << "," << value;
+      out << "," << field(value);
     }
     for (const auto& k : metric_names) {
       out << ",";
@@ -147,14 +154,16 @@ void addSweepCommand(CLI::App& app, SweepRequest& request) {
   sweep->add_option("sweep", request.file, "sweep file (YAML)")->required();
   sweep->add_option("--out", request.out_dir, "output folder (default out/<sweep name>)");
   sweep->add_option("-j,--jobs", request.jobs, "cases run at once")->check(CLI::Range(1, 256));
+  sweep->add_option("--max-cases", request.max_cases, "run a sweep of up to this many cases")
+      ->check(CLI::PositiveNumber);
   sweep->add_flag("--quiet", request.quiet, "no progress on the terminal");
 }
 
 int sweepCommand(const SweepRequest& request) {
-  const SweepSpec spec = loadSweep(request.file);
+  const SweepSpec spec = loadSweep(request.file, request.max_cases);
   const std::filesystem::path out =
       request.out_dir.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(request.out_dir);
-  OutputFolder folder(out);
+  OutputFolder folder(out, "sweep");
   std::vector<Case> cases;
   for (std::size_t i = 0; i < spec.cases.size(); ++i) {
     std::string name = std::to_string(i);

@@ -1,10 +1,13 @@
 #pragma once
-// `rowsim sweep SWEEP.yaml [--out DIR] [-j N]`: every case of a sweep in
+// `rowsim sweep SWEEP.yaml [--out DIR] [-j N] [--max-cases N]`: every case of a sweep in
 // parallel, one folder per case, and DIR/sweep.csv, DIR/sweep.json with
 // every case's parameters and metrics; for crank sweeps over frequency also
 // the Bode data, the -3 dB bandwidth and bode.png.
 
+#include <cstddef>
 #include <string>
+
+#include "sim/app/sweep.hpp"
 
 namespace CLI {
 class App;
@@ -16,6 +19,7 @@ struct SweepRequest {
   std::string file;
   std::string out_dir;   // empty: out/<sweep name>
   int jobs = 1;
+  std::size_t max_cases = kDefaultMaxSweepCases;  // more cases are refused
   bool quiet = false;
 };
 

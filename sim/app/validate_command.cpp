@@ -435,7 +435,7 @@ void addValidateCommand(CLI::App& app, ValidateRequest& request) {
 }
 
 int validateCommand(const ValidateRequest& request) {
-  OutputFolder folder(request.out_dir);
+  OutputFolder folder(request.out_dir, "validate");
   Validation v(request, folder.staging());
   addExperiments(v, request);
   if (!request.quiet) std::cerr << "validate: " << v.cases().size() << " runs, " << request.jobs << " at a time\n";

@@ -4,9 +4,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 
 #include "sim/core/input_error.hpp"
+#include "sim/core/input_file.hpp"
 
 namespace rowsim {
 namespace {
@@ -32,8 +33,7 @@ double Table2::at(double x_value) const {
 }
 
 Table2 readTable2(const std::filesystem::path& file, const std::string& columns) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "cannot open the CSV file (expected columns: " + columns + ")");
+  std::istringstream in(readInputFile(file, "a CSV file (expected columns: " + columns + ")"));
   Table2 table;
   std::string line;
   int line_number = 0;

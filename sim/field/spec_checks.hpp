@@ -30,4 +30,14 @@ inline void requireFraction(const std::string& field, double value) {
   requireThat(value >= 0.0 && value <= 1.0, field, "within [0, 1]", value);
 }
 
+// The terrain grid's size limit, also checked by the scenario with its own
+// key names: 2^28 float samples are 1 GiB; anything larger is a unit mistake.
+inline constexpr double kMaxTerrainSamples = 268435456.0;
+
+// Samples needed from `min_m` to reach `max_m`; the tolerance keeps an exact
+// multiple of the spacing (26 m / 5 mm) from gaining a sample to rounding.
+inline double samplesToCover(double min_m, double max_m, double spacing_m) {
+  return std::ceil((max_m - min_m) / spacing_m - 1e-9) + 1.0;
+}
+
 }  // namespace rowsim::field

@@ -10,15 +10,6 @@
 namespace rowsim::field {
 namespace {
 
-// 2^28 float samples are 1 GiB; anything larger is a unit mistake.
-constexpr double kMaxSamples = 268435456.0;
-
-// Samples needed from `min_m` to reach `max_m`; the tolerance keeps an exact
-// multiple of the spacing (26 m / 5 mm) from gaining a sample to rounding.
-double samplesToCover(double min_m, double max_m, double spacing_m) {
-  return std::ceil((max_m - min_m) / spacing_m - 1e-9) + 1.0;
-}
-
 void checkSpec(const TerrainSpec& spec) {
   requireFinite("TerrainSpec.x_min_m", spec.x_min_m);
   requireFinite("TerrainSpec.y_min_m", spec.y_min_m);
@@ -29,7 +20,7 @@ void checkSpec(const TerrainSpec& spec) {
   requirePositive("TerrainSpec.spacing_m", spec.spacing_m);
   const double samples = samplesToCover(spec.x_min_m, spec.x_max_m, spec.spacing_m) *
                          samplesToCover(spec.y_min_m, spec.y_max_m, spec.spacing_m);
-  requireThat(samples <= kMaxSamples, "TerrainSpec.spacing_m", "coarse enough for at most 2^28 grid samples",
+  requireThat(samples <= kMaxTerrainSamples, "TerrainSpec.spacing_m", "coarse enough for at most 2^28 grid samples",
               spec.spacing_m);
   requireNonNegative("TerrainSpec.roughness_rms_m", spec.roughness_rms_m);
   if (spec.roughness_rms_m > 0.0) {

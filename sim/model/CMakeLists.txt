@@ -9,4 +9,4 @@ add_library(rowsim_model
   console_log_capture.cpp)
 target_link_libraries(rowsim_model
   PUBLIC rowsim_core Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model)
+  PRIVATE urdfdom::urdfdom_model rowsim_geometry)

@@ -1,6 +1,7 @@
 #include "sim/model/mesh_path.hpp"
 
 #include "sim/core/input_error.hpp"
+#include "sim/geometry/triangle_mesh.hpp"
 
 namespace rowsim::model {
 
@@ -21,9 +22,18 @@ std::filesystem::path resolveMeshFile(const std::string& filename,
 
   const std::filesystem::path mesh_file =
       (std::filesystem::absolute(urdf_file).parent_path() / path_text).lexically_normal();
-  if (!std::filesystem::is_regular_file(mesh_file)) {
+  std::error_code lookup;  // set for a name the system cannot look up, e.g. one too long
+  if (!std::filesystem::is_regular_file(mesh_file, lookup)) {
     throw InputError(urdf_file, where + ": no such file '" + mesh_file.string() +
-                                    "' (paths are relative to the URDF's folder)");
+                                    "' (paths are relative to the URDF's folder)" +
+                                    (lookup ? ": " + lookup.message() : std::string()));
+  }
+  // Loaded once here, so that a corrupt mesh fails every run, not only a
+  // rendered one (the meshes are small).
+  try {
+    geometry::loadTriangleMesh(mesh_file);
+  } catch (const InputError& e) {
+    throw InputError(urdf_file, where + " does not load: " + e.what());
   }
   return mesh_file;
 }

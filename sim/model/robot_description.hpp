@@ -88,8 +88,9 @@ struct RobotDescription {
 // (or taken as absolute, also as file:// URIs) and must exist. Throws
 // InputError naming the file and what is wrong: a missing or unreadable file,
 // malformed XML (with line and column), anything urdfdom rejects or reports
-// as an error (its messages included), a missing mesh file (with the link),
-// a mass that is not positive, an inertia that no rigid body can have.
+// as an error (its messages included), a missing or unloadable mesh file
+// (with the link), a mass that is not positive, an inertia that no rigid body
+// can have.
 RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file);
 
 }  // namespace rowsim::model

@@ -5,6 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include "sim/control/controller_factory.hpp"
+#include "sim/control/controller_spec.hpp"
+#include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seeds.hpp"
 #include "sim/model/robot_description.hpp"
@@ -97,10 +100,11 @@ Simulation::Simulation(const scenario::Scenario& scenario)
   scanner_ = std::make_unique<sensor::LaserScanner>(
       laser, streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
   controller_config_ = run::controllerConfig(scenario_);
-  controller_ = std::make_unique<control::ControllerPlugin>(
-      scenario_.controller.library.empty() ? std::filesystem::path()
-                                           : scenario_.resolve(scenario_.controller.library),
-      controller_config_);
+  {
+    const FaultContext context("controller " + control::controllerName(scenario_.controller) +
+                               " (while it starts)");
+    controller_ = control::makeControllerLink(scenario_, controller_config_);
+  }
   recordTrace();
 }
 
@@ -146,6 +150,8 @@ void Simulation::step() {
     rig_series_.voltage_v.push_back(voltage_v_);
   }
   recordTrace();
+  // The last face is in: a controller in another process is told goodbye.
+  if (finished()) controller_->finish();
 }
 
 void Simulation::handleScan(const sensor::Scan& scan) {
@@ -157,7 +163,13 @@ void Simulation::handleScan(const sensor::Scan& scan) {
   }
   const rg_scan rg{rg_samples_.data(), static_cast<uint32_t>(rg_samples_.size()),
                    static_cast<uint32_t>(scan.face), scan.t_end_s};
-  const rg_command command = controller_->step(rg);
+  rg_command command{};
+  {
+    const FaultContext context("controller " + controller_->name() + " (face " +
+                               std::to_string(faces_.size()) + ")");
+    command = controller_->step(rg);
+  }
+  checkCommand(command, faces_.size(), scan.t_end_s);
   hydraulics::commandVoltage(valve_state_, scan.t_end_s, command.voltage_v);
   voltage_v_ = command.voltage_v;
 
@@ -190,6 +202,18 @@ void Simulation::handleScan(const sensor::Scan& scan) {
   faces_.push_back(row);
 }
 
+void Simulation::checkCommand(const rg_command& command, std::size_t face, double t_s) const {
+  const char* what = !std::isfinite(command.voltage_v)    ? "voltage_v"
+                     : !std::isfinite(command.target_y_m) ? "target_y_m"
+                                                          : nullptr;
+  if (what == nullptr) return;
+  std::ostringstream message;
+  message << "controller " << controller_->name() << " returned a non-finite " << what << " ("
+          << (what[0] == 'v' ? command.voltage_v : command.target_y_m) << ") at face " << face
+          << ", t = " << t_s << " s; the run is stopped, no results";
+  throw std::runtime_error(message.str());
+}
+
 void Simulation::recordTrace() {
   const double t = time_s();
   if (std::floor(t * scenario_.sim.trace_rate_hz + 1e-9) < static_cast<double>(next_trace_)) return;
@@ -210,5 +234,11 @@ void Simulation::recordTrace() {
 }
 
 nlohmann::json Simulation::metrics() const { return computeMetrics(*this); }
+
+nlohmann::json Simulation::controllerSummary() const {
+  nlohmann::json summary = controller_->summary();
+  summary["config"] = controller_config_;
+  return summary;
+}
 
 }  // namespace rowsim::run

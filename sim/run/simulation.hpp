@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/control/controller_plugin.hpp"
+#include "sim/control/controller_link.hpp"
 #include "sim/hydraulics/valve.hpp"
 #include "sim/run/records.hpp"
 #include "sim/run/stage.hpp"
@@ -64,12 +64,18 @@ class Simulation {
   const sensor::LaserScanner& scanner() const { return *scanner_; }
   double voltage_v() const { return voltage_v_; }
   const std::string& controllerConfig() const { return controller_config_; }
+  // For summary.json: the controller's transport and identity, its
+  // configuration string and the round-trip timing of its faces.
+  nlohmann::json controllerSummary() const;
   double dt_s() const { return dt_s_; }
   // The Bullet world itself, for benchmarks that time its work alone.
   world::PhysicsWorld& physics() { return world_; }
 
  private:
   void handleScan(const sensor::Scan& scan);
+  // Throws naming the controller, the face and the time when a command holds
+  // a non-finite number: it must never reach the valve or the results.
+  void checkCommand(const rg_command& command, std::size_t face, double t_s) const;
   void recordTrace();
 
   scenario::Scenario scenario_;
@@ -83,7 +89,7 @@ class Simulation {
   std::unique_ptr<world::Implement> implement_;
   std::unique_ptr<sensor::LaserScanner> scanner_;
   std::string controller_config_;
-  std::unique_ptr<control::ControllerPlugin> controller_;
+  std::unique_ptr<control::ControllerLink> controller_;
   hydraulics::ValveParams valve_params_;
   hydraulics::ValveState valve_state_;
   double cylinder_speed_m_s_ = 0;

@@ -2,21 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <iomanip>
+#include <map>
 #include <sstream>
 #include <type_traits>
 
+#include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/input_file.hpp"
+#include "sim/core/seed_text.hpp"
+#include "sim/field/spec_checks.hpp"
 #include "sim/scenario/schema.hpp"
 
 namespace rowsim::scenario {
 namespace {
+
+// The tractor's wheels run about this far either side of its centre [m].
+constexpr double kWheelHalfTrack_m = 0.7;
+constexpr std::size_t kMaxNameLength = 100;
 
 // "file:line" of a YAML node, 1-based as editors show it.
 std::string at(const std::string& where, const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
   if (mark.line < 0) return where;
   return where + ":" + std::to_string(mark.line + 1);
+}
+
+// What a node that is not one value holds, for messages.
+std::string shapeOf(const YAML::Node& node) {
+  return node.IsSequence() ? "a list" : node.IsMap() ? "a mapping" : "'" + node.Scalar() + "'";
 }
 
 // What a key accepts, for error messages and docs.
@@ -35,9 +50,10 @@ std::string expected(const KeySpec& spec) {
             out << "one of";
             for (const auto& c : spec.choices) out << " '" << c << "'";
           }
+        } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+          out << kSeedRule;  // the only 64-bit key is sim.seed
         } else {
-          constexpr bool integral = std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>;
-          out << (integral ? "an integer" : "a number") << " in [" << spec.min << ", "
+          out << (std::is_same_v<T, int> ? "an integer" : "a number") << " in [" << spec.min << ", "
               << spec.max << "]";
           if (std::string(spec.unit) != "-") out << " " << spec.unit;
           if constexpr (std::is_same_v<T, std::optional<double>>) out << ", or null for the default";
@@ -52,11 +68,18 @@ std::string expected(const KeySpec& spec) {
                               expected(spec) + " (" + spec.doc + ")");
 }
 
+// The one value a key needs, as written.
+const std::string& scalarOf(const YAML::Node& node, const std::string& where, const KeySpec& spec) {
+  if (node.IsNull()) fail(where, spec, "no value given");
+  if (!node.IsScalar()) fail(where, spec, shapeOf(node) + " where one value belongs");
+  return node.Scalar();
+}
+
 double number(const YAML::Node& node, const std::string& where, const KeySpec& spec) {
+  const std::string& text = scalarOf(node, where, spec);
   double value = 0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
-    fail(where, spec, "'" + (node.IsScalar() ? node.Scalar() : std::string("a non-scalar")) +
-                          "' is not a number");
+  if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+    fail(where, spec, "'" + text + "' is not a number");
   }
   if (value < spec.min || value > spec.max) {
     std::ostringstream got;
@@ -70,95 +93,219 @@ void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std:
   std::visit(
       [&](auto* value) {
         using T = std::remove_pointer_t<decltype(value)>;
-        if constexpr (std::is_same_v<T, bool>) {
-          bool b = false;
-          if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b)) {
-            fail(where, spec, "'" + (node.IsScalar() ? node.Scalar() : "a non-scalar") + "'");
-          }
-          *value = b;
-        } else if constexpr (std::is_same_v<T, std::string>) {
-          if (!node.IsScalar()) fail(where, spec, "a non-scalar value");
-          const std::string text = node.Scalar();
-          if (!spec.choices.empty() &&
-              std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
-            fail(where, spec, "'" + text + "'");
-          }
-          *value = text;
-        } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+        if constexpr (std::is_same_v<T, std::optional<double>>) {
           if (node.IsNull()) {
             value->reset();
           } else {
             *value = number(node, where, spec);
           }
+        } else if constexpr (std::is_same_v<T, bool>) {
+          bool b = false;
+          const std::string& text = scalarOf(node, where, spec);
+          if (!YAML::convert<bool>::decode(node, b)) fail(where, spec, "'" + text + "'");
+          *value = b;
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          const std::string& text = scalarOf(node, where, spec);
+          const std::string problem = textProblem(text);
+          if (!problem.empty()) fail(where, spec, "the text " + problem);
+          if (std::string(spec.key) == "name") {
+            const std::string bad_name = nameProblem(text);
+            if (!bad_name.empty()) {
+              throw InputError(where,
+                               "key 'name': '" + text + "' cannot name the scenario: " + bad_name);
+            }
+          }
+          if (!spec.choices.empty() &&
+              std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
+            fail(where, spec, "'" + text + "'");
+          }
+          *value = text;
+        } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+          *value = parseSeed(scalarOf(node, where, spec), where + ": key '" + spec.key + "'");
         } else {
           const double x = number(node, where, spec);
-          if constexpr (!std::is_same_v<T, double>) {
+          if constexpr (std::is_same_v<T, int>) {
             if (x != std::floor(x)) fail(where, spec, "'" + node.Scalar() + "' is not an integer");
           }
           *value = static_cast<T>(x);
-          if constexpr (std::is_same_v<T, std::uint64_t>) {
-            // Seeds above 2^53 do not survive the trip through a double.
-            std::uint64_t exact = 0;
-            if (YAML::convert<std::uint64_t>::decode(node, exact)) *value = exact;
-          }
         }
       },
       spec.ref(s));
 }
 
-void applyExpectations(Scenario& s, const YAML::Node& node, const std::string& where) {
-  if (!node.IsMap()) throw InputError(at(where, node), "'expect' must map metric names to {min, max}");
+// Every key met in one file by its full dotted name, with its line: a key
+// given twice (also once nested and once dotted) is an error, where yaml-cpp
+// would let the last one win.
+using SeenKeys = std::map<std::string, int>;
+
+void noteKey(SeenKeys& seen, const std::string& key, const YAML::Node& key_node,
+             const std::string& where) {
+  const auto [first, is_new] = seen.emplace(key, key_node.Mark().line + 1);
+  if (!is_new) {
+    throw InputError(at(where, key_node), "key '" + key + "' is given twice (first at line " +
+                                              std::to_string(first->second) +
+                                              "); give each key once");
+  }
+}
+
+const std::string& keyName(const YAML::Node& key_node, const std::string& where) {
+  if (!key_node.IsScalar()) throw InputError(at(where, key_node), "keys must be plain names");
+  return key_node.Scalar();
+}
+
+void applyExpectations(Scenario& s, const YAML::Node& node, const std::string& node_at,
+                       const std::string& where, SeenKeys& seen) {
+  if (!node.IsMap()) {
+    throw InputError(node_at,
+                     "'expect' must map metric names to {min, max} (e.g. expect: "
+                     "{tractor_rms_mm: {max: 60}})");
+  }
   for (const auto& item : node) {
-    const std::string metric = item.first.as<std::string>();
+    const std::string metric = keyName(item.first, where);
+    noteKey(seen, "expect." + metric, item.first, where);
     const YAML::Node& bound = item.second;
     if (!bound.IsMap()) {
-      throw InputError(at(where, bound), "expect." + metric + " must be a mapping with min and/or max");
+      throw InputError(at(where, bound.IsNull() ? item.first : bound),
+                       "expect." + metric + " must be a mapping with min and/or max");
     }
     Expectation e;
     for (const auto& b : bound) {
-      const std::string which = b.first.as<std::string>();
+      const std::string which = keyName(b.first, where);
+      const std::string name = "expect." + metric + "." + which;
+      noteKey(seen, name, b.first, where);
+      if (which != "min" && which != "max") {
+        throw InputError(at(where, b.first), "expect." + metric + ": unknown bound '" + which +
+                                                 "'; expected min or max");
+      }
       double v = 0;
       if (!b.second.IsScalar() || !YAML::convert<double>::decode(b.second, v)) {
-        throw InputError(at(where, b.second), "expect." + metric + "." + which + " must be a number");
+        throw InputError(at(where, b.second.IsNull() ? b.first : b.second),
+                         name + " must be a number");
       }
-      if (which == "min") {
-        e.min = v;
-      } else if (which == "max") {
-        e.max = v;
-      } else {
-        throw InputError(at(where, b.first),
-                         "expect." + metric + ": unknown bound '" + which + "'; expected min or max");
+      // yaml-cpp reads .nan and .inf as numbers: a NaN bound would always hold.
+      if (!std::isfinite(v)) {
+        throw InputError(at(where, b.second),
+                         name + " must be a finite number (got '" + b.second.Scalar() + "')");
       }
+      (which == "min" ? e.min : e.max) = v;
     }
     if (!e.min && !e.max) throw InputError(at(where, bound), "expect." + metric + " has no min or max");
     s.expect[metric] = e;
   }
 }
 
-void applyMap(Scenario& s, const YAML::Node& map, const std::string& prefix, const std::string& where) {
+bool isSection(const std::string& key) {
+  for (const KeySpec& spec : scenarioKeys()) {
+    if (std::string(spec.key).rfind(key + ".", 0) == 0) return true;
+  }
+  return false;
+}
+
+// "sim: {seed: 1}": the section's first key that is not text, with its default.
+std::string sectionExample(const std::string& section) {
+  const nlohmann::json defaults = scenarioToJson(Scenario{});
+  for (const KeySpec& spec : scenarioKeys()) {
+    const std::string key = spec.key;
+    if (key.rfind(section + ".", 0) != 0) continue;
+    const std::string leaf = key.substr(section.size() + 1);
+    const nlohmann::json& value = defaults.at(section).at(leaf);
+    if (!value.is_string()) return section + ": {" + leaf + ": " + value.dump() + "}";
+  }
+  return section + ": {...}";
+}
+
+void applyMap(Scenario& s, const YAML::Node& map, const std::string& prefix,
+              const std::string& where, SeenKeys& seen) {
   for (const auto& item : map) {
-    if (!item.first.IsScalar()) throw InputError(at(where, item.first), "keys must be plain names");
-    const std::string key = prefix + item.first.Scalar();
+    const std::string key = prefix + keyName(item.first, where);
+    noteKey(seen, key, item.first, where);
+    // A null value has the mark of what follows it: name the key's line.
+    const std::string value_at = at(where, item.second.IsNull() ? item.first : item.second);
     if (key == "expect") {
-      applyExpectations(s, item.second, where);
+      applyExpectations(s, item.second, value_at, where, seen);
       continue;
     }
     if (const KeySpec* spec = findKey(key)) {
-      assign(s, *spec, item.second, at(where, item.second));
+      assign(s, *spec, item.second, value_at);
       continue;
     }
-    if (item.second.IsMap()) {
-      bool is_section = false;
-      for (const KeySpec& spec : scenarioKeys()) {
-        if (std::string(spec.key).rfind(key + ".", 0) == 0) is_section = true;
+    if (isSection(key)) {
+      if (!item.second.IsMap()) {
+        throw InputError(value_at, "'" + key +
+                                       "' is a section: expected a mapping of its keys (e.g. " +
+                                       sectionExample(key) + ")");
       }
-      if (is_section) {
-        applyMap(s, item.second, key + ".", where);
-        continue;
-      }
+      applyMap(s, item.second, key + ".", where, seen);
+      continue;
     }
     throw InputError(at(where, item.first),
                      "unknown key '" + key + "' (see docs/scenarios.md or `rowsim keys`)");
+  }
+}
+
+// Offset of the first byte that breaks UTF-8 (RFC 3629: no overlong forms,
+// no surrogates, nothing above U+10FFFF), or npos.
+std::size_t firstInvalidUtf8(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(i);
+    if (lead < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    unsigned char second_min = 0x80, second_max = 0xBF;
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) second_min = 0xA0;  // overlong
+      if (lead == 0xED) second_max = 0x9F;  // surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) second_min = 0x90;  // overlong
+      if (lead == 0xF4) second_max = 0x8F;  // above U+10FFFF
+    } else {
+      return i;
+    }
+    if (i + length > text.size() || byte(i + 1) < second_min || byte(i + 1) > second_max) return i;
+    for (std::size_t k = 2; k < length; ++k) {
+      if ((byte(i + k) & 0xC0) != 0x80) return i;
+    }
+    i += length;
+  }
+  return std::string::npos;
+}
+
+std::string hexByte(char c) {
+  char text[8];
+  std::snprintf(text, sizeof text, "0x%02x", static_cast<unsigned char>(c));
+  return text;
+}
+
+// The replayed track must keep the wheels on the generated terrain and cover
+// the measured run: beyond its ends the table holds its end values.
+void checkReplayTrack(const Scenario& s) {
+  const std::filesystem::path file = s.resolve(s.driver.track_csv);
+  const Table2 track = readTable2(file, "distance_m, lateral_offset_m");
+  std::ostringstream problem;
+  if (track.x.front() > 0.0 || track.x.back() < s.tractor.run_length_m) {
+    problem << "driver.track_csv: distance_m runs from " << track.x.front() << " to "
+            << track.x.back() << " m, but the measured run is 0 to " << s.tractor.run_length_m
+            << " m (tractor.run_length_m); the track must cover it";
+    throw InputError(file, problem.str());
+  }
+  const double limit_m = 0.5 * s.field.width_m - kWheelHalfTrack_m;
+  for (std::size_t i = 0; i < track.x.size(); ++i) {
+    const double centre_m = track.y[i] - s.sensorLateralOffset_m();
+    if (std::abs(centre_m) > limit_m) {
+      problem << "driver.track_csv: lateral_offset_m " << track.y[i] << " at distance_m "
+              << track.x[i] << " puts the tractor's wheels off the field: its centre would be "
+              << centre_m << " m from the target line (sensor.lateral_offset_mm included), "
+              << "at most field.width_m / 2 - " << kWheelHalfTrack_m << " m = " << limit_m << " m";
+      throw InputError(file, problem.str());
+    }
   }
 }
 
@@ -192,26 +339,38 @@ void applyYaml(Scenario& s, const YAML::Node& root, const std::string& where) {
   if (!root.IsMap()) {
     throw InputError(where, "expected a mapping of scenario keys at the top level");
   }
-  applyMap(s, root, "", where);
+  SeenKeys seen;
+  applyMap(s, root, "", where, seen);
+}
+
+void applyValue(Scenario& s, const std::string& key, const YAML::Node& value,
+                const std::string& where) {
+  const KeySpec* spec = findKey(key);
+  if (!spec) throw InputError(where, "unknown key '" + key + "' (see `rowsim keys`)");
+  assign(s, *spec, value, where);
 }
 
 YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "cannot open the " + what + " file");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) {
+  const std::string text = readInputFile(file, "a " + what + " file (YAML)");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(file, "the " + what + " file is empty");
   }
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text.str());
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1),
                      "invalid YAML: " + e.msg);
   }
-  if (root.IsNull()) throw InputError(file, "the " + what + " file holds no keys");
-  return root;
+  // yaml-cpp's Load would silently drop every document after the first.
+  if (documents.size() > 1) {
+    throw InputError(at(file.string(), documents[1]), "a second YAML document (after '---'); a " +
+                                                          what + " file holds one document");
+  }
+  if (documents.empty() || documents.front().IsNull()) {
+    throw InputError(file, "the " + what + " file holds no keys");
+  }
+  return documents.front();
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
@@ -221,6 +380,13 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.source = std::filesystem::absolute(file);
   s.base_dir = s.source.parent_path();
   applyYaml(s, root, file.string());
+  if (!root["name"]) {
+    const std::string problem = nameProblem(s.name);
+    if (!problem.empty()) {
+      throw InputError(file, "the scenario is named after its file, but '" + s.name +
+                                 "' cannot name it: " + problem + "; add a `name:` key");
+    }
+  }
   validateScenario(s);
   return s;
 }
@@ -234,13 +400,54 @@ void applyOverride(Scenario& s, const std::string& assignment, const std::string
   const std::string text = assignment.substr(eq + 1);
   const KeySpec* spec = findKey(key);
   if (!spec) throw InputError(where, "unknown key '" + key + "' (see `rowsim keys`)");
+  // Text is taken as written (read as YAML, "c=d # e" would lose its
+  // comment-like end and differ from what a sweep recorded); a seed has its
+  // own rule.
+  const ValueRef ref = spec->ref(s);
+  const bool as_written =
+      std::holds_alternative<std::string*>(ref) || std::holds_alternative<std::uint64_t*>(ref);
   YAML::Node value;
-  try {
-    value = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(where, "key '" + key + "': cannot parse '" + text + "': " + e.msg);
+  if (as_written) {
+    value = YAML::Node(text);
+  } else {
+    try {
+      value = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw InputError(where, "key '" + key + "': cannot parse '" + text + "': " + e.msg);
+    }
   }
   assign(s, *spec, value, where);
+}
+
+std::string textProblem(const std::string& text) {
+  if (text.find('\0') != std::string::npos) return "holds a NUL character";
+  const std::size_t bad = firstInvalidUtf8(text);
+  if (bad != std::string::npos) {
+    return "is not valid UTF-8 (byte " + hexByte(text[bad]) + " at offset " + std::to_string(bad) +
+           ")";
+  }
+  return "";
+}
+
+std::string nameProblem(const std::string& name) {
+  const std::string rule = "a name must be 1 to " + std::to_string(kMaxNameLength) +
+                           " letters, digits, '.', '_' or '-', not '.' or '..' (it names the "
+                           "output folder)";
+  if (name.empty()) return "it is empty; " + rule;
+  if (name == "." || name == "..") return "'" + name + "' is a folder of its own; " + rule;
+  if (name.size() > kMaxNameLength) {
+    return "it is " + std::to_string(name.size()) + " characters long; " + rule;
+  }
+  for (const char c : name) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '.' || c == '_' || c == '-';
+    if (plain) continue;
+    const std::string shown = c == ' '              ? std::string("a space")
+                              : c > ' ' && c < 0x7f ? "'" + std::string(1, c) + "'"
+                                                    : "the byte " + hexByte(c);
+    return "it holds " + shown + "; " + rule;
+  }
+  return "";
 }
 
 void validateScenario(const Scenario& s) {
@@ -257,7 +464,7 @@ void validateScenario(const Scenario& s) {
   // The terrain is centred on the target line; the tractor's wheels run
   // about 0.7 m either side of the frame centre, which is offset from the
   // sensor by the lateral offset.
-  require(std::abs(s.sensorLateralOffset_m()) + 0.7 <= 0.5 * s.field.width_m,
+  require(std::abs(s.sensorLateralOffset_m()) + kWheelHalfTrack_m <= 0.5 * s.field.width_m,
           "field.width_m is too narrow for the tractor's wheels with this sensor.lateral_offset_mm "
           "(needs |offset| + 0.7 m <= width/2)");
   const double needed_m = s.tractor.run_up_m + s.tractor.run_length_m + 4.0;
@@ -265,8 +472,25 @@ void validateScenario(const Scenario& s) {
           "field.length_m must be at least tractor.run_up_m + tractor.run_length_m + 4 m "
           "(the tractor's length and the sensor's lead) = " +
               std::to_string(needed_m) + " m");
+  if (s.sim.type == "field") {
+    // The terrain generator's limit, checked here to name the scenario key.
+    const double spacing_m = s.field.grid_mm * 1e-3;
+    const double samples =
+        field::samplesToCover(0.0, s.field.length_m, spacing_m) *
+        field::samplesToCover(-0.5 * s.field.width_m, 0.5 * s.field.width_m, spacing_m);
+    if (samples > field::kMaxTerrainSamples) {
+      std::ostringstream grid;
+      grid << "field.grid_mm " << s.field.grid_mm << " mm is too fine for a " << s.field.length_m
+           << " m x " << s.field.width_m << " m field: " << std::fixed << std::setprecision(0)
+           << samples << " terrain samples, at most " << field::kMaxTerrainSamples
+           << " (2^28, 1 GiB); use a coarser field.grid_mm or a smaller field.length_m or "
+              "field.width_m";
+      throw InputError(where, grid.str());
+    }
+  }
   require(s.driver.mode != "replay" || !s.driver.track_csv.empty(),
           "driver.mode 'replay' needs driver.track_csv");
+  if (s.sim.type == "field" && s.driver.mode == "replay") checkReplayTrack(s);
   require(s.rig.motion != "trajectory" || !s.rig.trajectory_csv.empty(),
           "rig.motion 'trajectory' needs rig.trajectory_csv");
   require(s.render.width_px % 2 == 0 && s.render.height_px % 2 == 0,

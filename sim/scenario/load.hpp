@@ -1,7 +1,8 @@
 #pragma once
 // Scenario files (YAML) in, typed Scenario out. Strict: invalid YAML, an
-// empty file, an unknown key, a value of the wrong type or outside its range
-// is an InputError naming the file, the line and the key.
+// empty file, a second YAML document, a key given twice, an unknown key, a
+// value of the wrong type or outside its range is an InputError naming the
+// file, the line and the key.
 
 #include <filesystem>
 #include <string>
@@ -18,16 +19,31 @@ Scenario defaultScenario();
 
 Scenario loadScenario(const std::filesystem::path& file);
 
-// A YAML file's root node; InputError for a missing, empty or invalid file
-// (`what` names the kind of file in the message, e.g. "scenario").
+// A YAML file's root node; InputError for a missing, unreadable, empty or
+// invalid file and for one holding more than one YAML document (`what` names
+// the kind of file in the message, e.g. "scenario").
 YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what);
 
-// Applies a YAML mapping of scenario keys (nested or dotted) on top of `s`.
-// `where` names the source in errors (a file, "--set", a sweep case).
+// Applies a YAML mapping of scenario keys (nested or dotted) on top of `s`;
+// each key may be given once. `where` names the source in errors (a file).
 void applyYaml(Scenario& s, const YAML::Node& root, const std::string& where);
 
-// Applies one "dotted.key=value" override (the value is parsed as YAML).
+// Applies one key's value as a YAML node ("file:line" in `where`).
+void applyValue(Scenario& s, const std::string& key, const YAML::Node& value,
+                const std::string& where);
+
+// Applies one "dotted.key=value" override. A text key takes the value exactly
+// as written and sim.seed follows parseSeed; other values are read as YAML
+// (a number, true/false, null).
 void applyOverride(Scenario& s, const std::string& assignment, const std::string& where);
+
+// Why `text` cannot be a text value (not UTF-8, or holding a NUL: it goes
+// into summary.json); empty if it can.
+std::string textProblem(const std::string& text);
+
+// Why `name` cannot name a scenario or sweep (it names the output folder);
+// empty if it can.
+std::string nameProblem(const std::string& name);
 
 // Checks that hold between keys (e.g. range_min < range_max); throws InputError.
 void validateScenario(const Scenario& s);

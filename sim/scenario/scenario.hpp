@@ -22,6 +22,7 @@ struct SimParams {
   double physics_rate_hz = 1000; // fixed Bullet step rate [Hz]
   double trace_rate_hz = 100;    // rate of trace.csv rows [Hz]
   double station_spacing_m = 0.2; // metric stations along the travel [m] (the thesis's 0.2 m)
+  bool realtime = false;         // pace simulated time to the wall clock (hardware in the loop)
 };
 
 // The field: soil, the line-marker groove or the soybean rows.
@@ -107,6 +108,11 @@ struct SensorParams {
 // The controller: built-in rowguide or a plugin library, and its settings.
 struct ControllerParams {
   std::string library;          // empty: built-in rowguide; else a .so implementing rowguide.h
+  std::string transport = "in-process"; // in-process, isolate, exec or connect (docs/cosim-protocol.md)
+  std::string command;          // exec: the controller's command line, split like a shell would
+  std::string address;          // connect: HOST:PORT of a controller listening on TCP
+  double reply_timeout_s = 5;   // wall time a wire controller has for any reply [s]
+  double startup_timeout_s = 10; // wall time it has to start (connect) and answer the hello [s]
   int moving_average = 3;       // faces averaged [-]
   double deadband_mm = 10;      // dead band half-width [mm]
   double gain_v_per_mm = 0.06;  // proportional gain [V/mm]

@@ -24,6 +24,9 @@ std::vector<KeySpec> makeKeys() {
       ROWSIM_KEY("sim.trace_rate_hz", sim.trace_rate_hz, "Hz", 1, 10000, "rate of trace.csv rows"),
       ROWSIM_KEY("sim.station_spacing_m", sim.station_spacing_m, "m", 0.01, 5,
                  "metric stations along the travel (thesis: 0.2 m)"),
+      ROWSIM_KEY("sim.realtime", sim.realtime, "-", 0, 0,
+                 "pace simulated time to the wall clock at every face (hardware in the loop); "
+                 "replies later than the face period are reported"),
 
       ROWSIM_CHOICE("field.target", field.target, (std::vector<std::string>{"groove", "row"}),
                     "groove: line-marker V-groove; row: soybean rows"),
@@ -128,6 +131,20 @@ std::vector<KeySpec> makeKeys() {
 
       ROWSIM_KEY("controller.library", controller.library, "path", 0, 0,
                  "controller plugin .so (empty: built-in rowguide)"),
+      ROWSIM_CHOICE("controller.transport", controller.transport,
+                    (std::vector<std::string>{"in-process", "isolate", "exec", "connect"}),
+                    "in-process: the library in rowsim; isolate: the library in a rowguide-host "
+                    "child process; exec: controller.command; connect: controller.address "
+                    "(docs/cosim-protocol.md)"),
+      ROWSIM_KEY("controller.command", controller.command, "-", 0, 0,
+                 "exec: the controller's command line, split like a shell would (no shell), "
+                 "run in rowsim's working directory"),
+      ROWSIM_KEY("controller.address", controller.address, "-", 0, 0,
+                 "connect: HOST:PORT of a controller listening on TCP"),
+      ROWSIM_KEY("controller.reply_timeout_s", controller.reply_timeout_s, "s", 0.01, 3600,
+                 "wall time an isolate/exec/connect controller has for any reply; then exit 2"),
+      ROWSIM_KEY("controller.startup_timeout_s", controller.startup_timeout_s, "s", 0.01, 3600,
+                 "wall time it has to start (or accept the connection) and answer the hello"),
       ROWSIM_KEY("controller.moving_average", controller.moving_average, "-", 1, 9,
                  "faces in the moving average"),
       ROWSIM_KEY("controller.deadband_mm", controller.deadband_mm, "mm", 0, 100,

@@ -28,3 +28,32 @@ add_dependencies(scenario_cli_test rowguide_shared)
 add_dependencies(scenario_cli_test rowsim)
 include(GoogleTest)
 gtest_discover_tests(scenario_cli_test TEST_PREFIX scenario.cli. PROPERTIES LABELS scenario)
+
+# Strict input: every bad scenario, sweep, model or track is exit 2 at once.
+add_executable(scenario_strict_input_test strict_input_test.cpp run_helpers.cpp)
+target_link_libraries(scenario_strict_input_test PRIVATE GTest::gtest_main
+                                                         nlohmann_json::nlohmann_json)
+target_compile_definitions(scenario_strict_input_test PRIVATE
+  ROWSIM_EXE="$<TARGET_FILE:rowsim>"
+  ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SCENARIO_OUT_DIR="${scenario_out}")
+add_dependencies(scenario_strict_input_test rowsim)
+gtest_discover_tests(scenario_strict_input_test TEST_PREFIX scenario.strict.
+                     PROPERTIES LABELS scenario)
+
+# Nothing the user made is ever deleted; interrupted and failed runs leave
+# nothing that looks complete; a misbehaving plugin cannot fake a result.
+add_executable(scenario_safety_test output_safety_test.cpp run_helpers.cpp)
+target_link_libraries(scenario_safety_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(scenario_safety_test PRIVATE
+  ROWSIM_EXE="$<TARGET_FILE:rowsim>"
+  ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SCENARIO_OUT_DIR="${scenario_out}"
+  FAULT_PLUGIN_NAN="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_nan.so"
+  FAULT_PLUGIN_EXIT="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_exit.so"
+  FAULT_PLUGIN_CRASH="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_segfault.so")
+add_dependencies(scenario_safety_test rowsim ${ROWSIM_FAULT_PLUGINS})
+gtest_discover_tests(scenario_safety_test TEST_PREFIX scenario.safety.
+                     PROPERTIES LABELS scenario TIMEOUT 120)

@@ -40,7 +40,9 @@ rowsim_sim_test(rowsim_scenario_tests
   csv_table_test.cpp
   LIBS rowsim_scenario)
 
-# The command-line tool's parts.
+# The command-line tool's parts; the shipped scenarios are read from the source tree.
 rowsim_sim_test(rowsim_app_tests
   output_folder_test.cpp
+  sweep_file_test.cpp
   LIBS rowsim_app)
+target_compile_definitions(rowsim_app_tests PRIVATE ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,16 +1,20 @@
 // Tests of sim/app/output_folder: a run's folder appears whole or not at
-// all. A committed folder replaces an older one whole; an uncommitted one
+// all. A committed folder replaces an older rowsim output whole; anything
+// rowsim did not make is refused and left as it was; an uncommitted folder
 // leaves neither the target nor its staging folder behind.
 
 #include "sim/app/output_folder.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+
+#include "sim/core/input_error.hpp"
 
 namespace rowsim::app {
 namespace {
@@ -42,12 +46,26 @@ class OutputFolderTest : public ::testing::Test {
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
 
+  // A complete rowsim output at `target` holding summary.json = text.
+  static void makeOutput(const fs::path& target, const std::string& text) {
+    OutputFolder out(target, "run");
+    writeFile(out.staging() / "summary.json", text);
+    out.commit();
+  }
+  static std::string host() {
+    char name[256] = {0};
+    ::gethostname(name, sizeof name - 1);
+    return name;
+  }
+
   fs::path parent_;
 };
 
+const std::string kMarker = OutputFolder::markerName();
+
 TEST_F(OutputFolderTest, StagingIsBesideTheTargetAndHidden) {
   const fs::path target = parent_ / "run";
-  OutputFolder out(target);
+  OutputFolder out(target, "run");
   EXPECT_EQ(out.target(), target);
   EXPECT_EQ(out.staging().parent_path(), parent_);
   EXPECT_EQ(out.staging().filename().string().rfind(".run.partial-", 0), 0u);
@@ -58,41 +76,103 @@ TEST_F(OutputFolderTest, StagingIsBesideTheTargetAndHidden) {
 TEST_F(OutputFolderTest, CommitMovesTheFolderIntoPlace) {
   const fs::path target = parent_ / "nested" / "run";  // the parent is created too
   {
-    OutputFolder out(target);
+    OutputFolder out(target, "run");
     writeFile(out.staging() / "summary.json", "{}");
     fs::create_directory(out.staging() / "plots");
     writeFile(out.staging() / "plots" / "a.png", "png");
     out.commit();
   }
-  EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "plots"}));
+  EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "plots", kMarker}));
+  EXPECT_TRUE(OutputFolder::isComplete(target));
   EXPECT_EQ(readFile(target / "plots" / "a.png"), "png");
   EXPECT_EQ(entries(parent_ / "nested"), std::set<std::string>{"run"});  // no staging left
 }
 
-TEST_F(OutputFolderTest, CommittedFolderReplacesAnOlderOneWhole) {
+TEST_F(OutputFolderTest, CommittedFolderReplacesAnOlderOutputWhole) {
   const fs::path target = parent_ / "run";
-  fs::create_directories(target / "old_plots");
-  writeFile(target / "summary.json", "old");
-  writeFile(target / "stale.csv", "from the older run");
-  writeFile(target / "old_plots" / "b.png", "old");
   {
-    OutputFolder out(target);
+    OutputFolder out(target, "run");
+    fs::create_directories(out.staging() / "old_plots");
+    writeFile(out.staging() / "summary.json", "old");
+    writeFile(out.staging() / "stale.csv", "from the older run");
+    writeFile(out.staging() / "old_plots" / "b.png", "old");
+    out.commit();
+  }
+  {
+    OutputFolder out(target, "run");
     writeFile(out.staging() / "summary.json", "new");
     writeFile(out.staging() / "trace.csv", "t_s");
     out.commit();
   }
   // Only the new run's files: nothing of the older run survives beside them.
-  EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "trace.csv"}));
+  EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "trace.csv", kMarker}));
   EXPECT_EQ(readFile(target / "summary.json"), "new");
   // Neither the staging folder nor the older folder moved aside is left.
   EXPECT_EQ(entries(parent_), std::set<std::string>{"run"});
+}
+
+TEST_F(OutputFolderTest, AFolderRowsimDidNotMakeIsRefusedAndKept) {
+  const fs::path target = parent_ / "data";
+  fs::create_directories(target);
+  writeFile(target / "thesis.tex", "x");
+  EXPECT_THROW(OutputFolder(target, "run"), InputError);
+  EXPECT_EQ(readFile(target / "thesis.tex"), "x");
+  EXPECT_EQ(entries(parent_), std::set<std::string>{"data"});  // no staging folder either
+}
+
+TEST_F(OutputFolderTest, AUserFileAddedToAnOutputIsNeverDeleted) {
+  const fs::path target = parent_ / "run";
+  makeOutput(target, "old");
+  writeFile(target / "notes.txt", "my notes on this run");
+  try {
+    OutputFolder out(target, "run");
+    FAIL() << "a folder holding a file rowsim did not write was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("notes.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readFile(target / "notes.txt"), "my notes on this run");
+}
+
+TEST_F(OutputFolderTest, AFileASymlinkAndADeviceAreRefused) {
+  writeFile(parent_ / "afile.txt", "keep");
+  EXPECT_THROW(OutputFolder(parent_ / "afile.txt", "run"), InputError);
+  EXPECT_EQ(readFile(parent_ / "afile.txt"), "keep");
+
+  // A link to a complete output is still a link: never followed.
+  makeOutput(parent_ / "real", "old");
+  fs::create_directory_symlink(parent_ / "real", parent_ / "link");
+  EXPECT_THROW(OutputFolder(parent_ / "link", "run"), InputError);
+  EXPECT_TRUE(fs::is_symlink(parent_ / "link"));
+  EXPECT_EQ(readFile(parent_ / "real" / "summary.json"), "old");
+
+  EXPECT_THROW(OutputFolder("/dev/null", "run"), InputError);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_THROW(OutputFolder("/", "run"), InputError);
+}
+
+TEST_F(OutputFolderTest, StalePartialsOfDeadProcessesAreRemovedOthersKept) {
+  const pid_t dead = ::fork();
+  if (dead == 0) _exit(0);
+  ::waitpid(dead, nullptr, 0);  // reaped: no process has this id now
+  const std::string prefix = ".run.partial-" + host() + ".";
+  const fs::path stale = parent_ / (prefix + std::to_string(dead));
+  const fs::path live = parent_ / (prefix + std::to_string(::getppid()));
+  const fs::path other_host = parent_ / (".run.partial-elsewhere." + std::to_string(dead));
+  for (const auto& p : {stale, live, other_host}) fs::create_directories(p);
+  writeFile(stale / "trace.csv", "half a run");
+  {
+    OutputFolder out(parent_ / "run", "run");
+    EXPECT_FALSE(fs::exists(stale));
+    EXPECT_TRUE(fs::exists(live));        // its run may still be going
+    EXPECT_TRUE(fs::exists(other_host));  // a shared folder: not ours to judge
+  }
 }
 
 TEST_F(OutputFolderTest, DestroyedUncommittedFolderLeavesNothingBehind) {
   const fs::path target = parent_ / "run";
   fs::path staging;
   {
-    OutputFolder out(target);
+    OutputFolder out(target, "run");
     staging = out.staging();
     writeFile(out.staging() / "trace.csv", "half a run");
     // A failed run: out goes away without commit().
@@ -104,10 +184,9 @@ TEST_F(OutputFolderTest, DestroyedUncommittedFolderLeavesNothingBehind) {
 
 TEST_F(OutputFolderTest, DestroyedUncommittedFolderKeepsTheOlderRun) {
   const fs::path target = parent_ / "run";
-  fs::create_directories(target);
-  writeFile(target / "summary.json", "old");
+  makeOutput(target, "old");
   {
-    OutputFolder out(target);
+    OutputFolder out(target, "run");
     writeFile(out.staging() / "summary.json", "new, incomplete");
   }
   EXPECT_EQ(readFile(target / "summary.json"), "old");
@@ -115,7 +194,7 @@ TEST_F(OutputFolderTest, DestroyedUncommittedFolderKeepsTheOlderRun) {
 }
 
 TEST_F(OutputFolderTest, TrailingSlashNamesTheSameFolder) {
-  OutputFolder out(parent_.string() + "/run/");
+  OutputFolder out(parent_.string() + "/run/", "run");
   EXPECT_EQ(out.target(), parent_ / "run");
   out.commit();
   EXPECT_TRUE(fs::is_directory(parent_ / "run"));

@@ -5,8 +5,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "temp_folder_test.hpp"
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -14,10 +13,15 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
+#include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/input_file.hpp"
+#include "sim/core/seed_text.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/schema.hpp"
+#include "temp_folder_test.hpp"
 
 namespace rowsim::scenario {
 namespace {
@@ -29,6 +33,7 @@ using ::testing::Not;
 
 // Numbers that go through YAML text and back: exact for these values.
 constexpr double kExact = 0.0;
+const std::string kSeedRule = "seed must be an integer in [0, 18446744073709551615]";
 
 // A folder of its own per test, removed afterwards.
 class ScenarioFile : public test::TempFolderTest {
@@ -161,9 +166,8 @@ TEST_F(ScenarioFile, NonIntegerForAnIntegerKeyIsAnError) {
   const std::string message = loadError("field:\n  row_count: 2.5\n", "integer.yaml");
   EXPECT_THAT(message, AllOf(HasSubstr("integer.yaml:2"), HasSubstr("field.row_count"),
                              HasSubstr("not an integer"), HasSubstr("expected an integer")));
-  EXPECT_THAT(
-      loadError("sim.seed: 1.5\n", "seed.yaml"),
-      AllOf(HasSubstr("seed.yaml:1"), HasSubstr("sim.seed"), HasSubstr("expected an integer")));
+  EXPECT_THAT(loadError("sim.seed: 1.5\n", "seed.yaml"),
+              AllOf(HasSubstr("seed.yaml:1"), HasSubstr("sim.seed"), HasSubstr(kSeedRule)));
   // A whole number written with a decimal point is an integer.
   EXPECT_EQ(loadScenario(write("whole.yaml", "field.row_count: 5.0\n")).field.row_count, 5);
 }
@@ -173,9 +177,8 @@ TEST_F(ScenarioFile, OutOfRangeValueNamesTheRange) {
   EXPECT_THAT(message,
               AllOf(HasSubstr("range.yaml:2"), HasSubstr("tractor.speed_m_s"),
                     HasSubstr("out of range"), HasSubstr("expected a number in [0.1, 3.5]")));
-  EXPECT_THAT(
-      loadError("sim.seed: -1\n", "negative.yaml"),
-      AllOf(HasSubstr("negative.yaml:1"), HasSubstr("sim.seed"), HasSubstr("out of range")));
+  EXPECT_THAT(loadError("sim.seed: -1\n", "negative.yaml"),
+              AllOf(HasSubstr("negative.yaml:1"), HasSubstr("sim.seed"), HasSubstr(kSeedRule)));
   EXPECT_THAT(loadError("field.row_count: 8\n", "rows.yaml"),
               AllOf(HasSubstr("rows.yaml:1"), HasSubstr("field.row_count"),
                     HasSubstr("expected an integer in [1, 7]")));
@@ -227,6 +230,216 @@ TEST_F(ScenarioFile, LargeSeedsAreExact) {
   EXPECT_EQ(o.sim.seed, 12345678901234567891ull);
 }
 
+TEST_F(ScenarioFile, AKeyGivenTwiceIsAnError) {
+  EXPECT_THAT(loadError("tractor:\n  speed_m_s: 1.0\n  speed_m_s: 1.5\n", "twice.yaml"),
+              AllOf(HasSubstr("twice.yaml:3"), HasSubstr("'tractor.speed_m_s' is given twice"),
+                    HasSubstr("first at line 2")));
+  EXPECT_THAT(loadError("sim:\n  seed: 1\nsim:\n  type: rig\n", "sections.yaml"),
+              AllOf(HasSubstr("sections.yaml:3"), HasSubstr("'sim' is given twice")));
+  // Nested and dotted spell the same key, in either order.
+  EXPECT_THAT(loadError("sim: {seed: 1}\nsim.seed: 2\n", "nested_first.yaml"),
+              AllOf(HasSubstr("nested_first.yaml:2"), HasSubstr("'sim.seed' is given twice")));
+  EXPECT_THAT(loadError("sim.seed: 2\nsim: {seed: 1}\n", "dotted_first.yaml"),
+              AllOf(HasSubstr("dotted_first.yaml:2"), HasSubstr("'sim.seed' is given twice")));
+  EXPECT_THAT(
+      loadError("expect:\n  tractor_rms_mm: {max: 60, max: 70}\n", "bound.yaml"),
+      AllOf(HasSubstr("bound.yaml:2"), HasSubstr("'expect.tractor_rms_mm.max' is given twice")));
+  // A section and dotted keys of it may be mixed while no key repeats.
+  const Scenario mixed = loadScenario(write("mixed.yaml", "sim: {seed: 3}\nsim.type: rig\n"));
+  EXPECT_EQ(mixed.sim.seed, 3u);
+  EXPECT_EQ(mixed.sim.type, "rig");
+}
+
+TEST_F(ScenarioFile, ASecondYamlDocumentIsAnError) {
+  EXPECT_THAT(loadError("name: a\n---\ntractor.speed_m_s: 1.5\n", "two.yaml"),
+              AllOf(HasSubstr("two.yaml:3"), HasSubstr("a second YAML document")));
+  EXPECT_THAT(loadError("name: a\n---\n", "trailing.yaml"),
+              AllOf(HasSubstr("trailing.yaml"), HasSubstr("a second YAML document")));
+  // A leading document marker starts the one document.
+  EXPECT_NEAR(loadScenario(write("marked.yaml", "---\ntractor.speed_m_s: 1.5\n")).tractor.speed_m_s,
+              1.5, kExact);
+}
+
+TEST_F(ScenarioFile, ExpectBoundsMustBeFiniteNumbers) {
+  for (const std::string bound : {"{max: .nan}", "{max: .NaN}", "{max: .inf}", "{min: -.inf}"}) {
+    EXPECT_THAT(loadError("expect:\n  tractor_rms_mm: " + bound + "\n", "bound.yaml"),
+                AllOf(HasSubstr("bound.yaml:2"), HasSubstr("expect.tractor_rms_mm.m"),
+                      HasSubstr("must be a finite number")))
+        << bound;
+  }
+}
+
+TEST(SeedText, AcceptsDecimalDigitsUpTo2To64Minus1) {
+  EXPECT_EQ(parseSeed("0", "test"), 0u);
+  EXPECT_EQ(parseSeed("007", "test"), 7u);
+  EXPECT_EQ(parseSeed("18446744073709551615", "test"), 18446744073709551615ull);
+}
+
+TEST(SeedText, RefusesAnythingElseNamingWhereAndTheRule) {
+  for (const std::string text : {"", "-1", "+1", "1e3", "1.0", " 1", "1 ", "0x10", "one",
+                                 "18446744073709551616", "99999999999999999999"}) {
+    try {
+      parseSeed(text, "here");
+      ADD_FAILURE() << "'" << text << "' accepted";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("here: '" + text + "'"), HasSubstr(kSeedRule)));
+    }
+  }
+}
+
+TEST_F(ScenarioFile, SeedsFollowTheOneRuleInFilesAndOverrides) {
+  EXPECT_THAT(loadError("sim.seed: 99999999999999999999\n", "huge.yaml"),
+              AllOf(HasSubstr("huge.yaml:1"), HasSubstr("sim.seed"), HasSubstr(kSeedRule)));
+  EXPECT_THAT(loadError("sim:\n  seed: 1e3\n", "exponent.yaml"),
+              AllOf(HasSubstr("exponent.yaml:2"), HasSubstr(kSeedRule)));
+  EXPECT_EQ(loadScenario(write("max.yaml", "sim.seed: 18446744073709551615\n")).sim.seed,
+            18446744073709551615ull);
+  Scenario s;
+  for (const std::string text : {"-1", "99999999999999999999", "1.5", "", "2 # two"}) {
+    try {
+      applyOverride(s, "sim.seed=" + text, "--set sim.seed");
+      ADD_FAILURE() << "'" << text << "' accepted";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), AllOf(HasSubstr("--set sim.seed"), HasSubstr(kSeedRule)));
+    }
+  }
+  EXPECT_EQ(s.sim.seed, Scenario{}.sim.seed);
+}
+
+TEST_F(ScenarioFile, TextMustBeUtf8WithoutNul) {
+  EXPECT_THAT(loadError("description: \"a\\0b\"\n", "nul.yaml"),
+              AllOf(HasSubstr("nul.yaml:1"), HasSubstr("key 'description'"), HasSubstr("NUL")));
+  EXPECT_THAT(loadError("name: \"bad\xff\"\n", "byte.yaml"),
+              AllOf(HasSubstr("byte.yaml:1"), HasSubstr("key 'name'"),
+                    HasSubstr("not valid UTF-8 (byte 0xff at offset 3)")));
+  EXPECT_THAT(loadError("description: \"\xc0\xaf\"\n", "overlong.yaml"),
+              HasSubstr("not valid UTF-8"));
+  EXPECT_THAT(loadError("description: \"\xed\xa0\x80\"\n", "surrogate.yaml"),
+              HasSubstr("not valid UTF-8"));
+  EXPECT_THAT(loadError("controller.extra: \"a=\xe2\x82\"\n", "cut.yaml"),
+              AllOf(HasSubstr("key 'controller.extra'"), HasSubstr("not valid UTF-8")));
+  const std::string text = "Sojabohnen \xc3\xa4, \xe5\xa4\xa7\xe8\xb1\x86 \xf0\x9f\x8c\xb1";
+  EXPECT_EQ(loadScenario(write("utf8.yaml", "description: \"" + text + "\"\n")).description, text);
+  Scenario s;
+  EXPECT_THROW(applyOverride(s, "description=a\xff", "--set"), InputError);
+}
+
+TEST_F(ScenarioFile, ANameMustBeAPlainFileName) {
+  const std::vector<std::string> bad = {
+      "a/b", "..", ".", "with space", "''", "caf\xc3\xa9", std::string(101, 'x')};
+  for (const std::string& name : bad) {
+    EXPECT_THAT(loadError("name: " + name + "\n", "name.yaml"),
+                AllOf(HasSubstr("name.yaml:1"), HasSubstr("key 'name'"),
+                      HasSubstr("letters, digits, '.', '_' or '-'")))
+        << name;
+  }
+  for (const std::string& name :
+       {std::string("line_marker_0.5"), std::string("a-b.c_D9"), std::string(100, 'x')}) {
+    EXPECT_EQ(loadScenario(write("name.yaml", "name: " + name + "\n")).name, name);
+  }
+}
+
+TEST_F(ScenarioFile, AStemThatCannotNameTheScenarioAsksForANameKey) {
+  EXPECT_THAT(loadError("sim.seed: 2\n", "my run.yaml"),
+              AllOf(HasSubstr("my run.yaml"), HasSubstr("'my run'"), HasSubstr("a space"),
+                    HasSubstr("add a `name:` key")));
+  EXPECT_EQ(loadScenario(write("my run.yaml", "name: my_run\n")).name, "my_run");
+}
+
+TEST_F(ScenarioFile, OnlyARegularFileOfBoundedSizeIsRead) {
+  auto message = [](const fs::path& file) -> std::string {
+    try {
+      loadScenario(file);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_THAT(message(dir_), AllOf(HasSubstr(dir_.string()), HasSubstr("is a directory")));
+  EXPECT_THAT(message("/dev/zero"), HasSubstr("/dev/zero: is a character device"));
+  EXPECT_THAT(message("/dev/urandom"), HasSubstr("/dev/urandom: is a character device"));
+  const fs::path fifo = dir_ / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_THAT(message(fifo), AllOf(HasSubstr("fifo.yaml"), HasSubstr("is a FIFO")));
+  // Sparse files: the limit itself is read, one byte more is refused.
+  const fs::path at_limit = write("at_limit.yaml", "");
+  fs::resize_file(at_limit, kMaxInputFileBytes);
+  EXPECT_EQ(readInputFile(at_limit, "a test file").size(), kMaxInputFileBytes);
+  const fs::path above = write("above.yaml", "name: x\n");
+  fs::resize_file(above, kMaxInputFileBytes + 1);
+  EXPECT_THAT(message(above), AllOf(HasSubstr("above.yaml"), HasSubstr("larger than 16 MiB")));
+  // The CSV tables a scenario names go through the same reader.
+  try {
+    readTable2("/dev/zero", "t_s, target_y_m");
+    ADD_FAILURE() << "/dev/zero read as a table";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("character device"), HasSubstr("t_s, target_y_m")));
+  }
+}
+
+TEST_F(ScenarioFile, ASectionWithoutAMappingSaysSo) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sim: 5\n", "sim"}, {"tractor: [1, 2]\n", "tractor"}, {"sim:\n", "sim"}};
+  for (const auto& [text, section] : cases) {
+    EXPECT_THAT(loadError(text, "section.yaml"),
+                AllOf(HasSubstr("section.yaml:1"),
+                      HasSubstr("'" + section + "' is a section: expected a mapping of its keys"),
+                      Not(HasSubstr("unknown key"))))
+        << text;
+  }
+  EXPECT_THAT(loadError("sim: 5\n"), HasSubstr("(e.g. sim: {seed: 1})"));
+}
+
+TEST_F(ScenarioFile, AKeyWithoutAValueSaysNoValueGiven) {
+  EXPECT_THAT(loadError("tractor.speed_m_s:\n", "empty.yaml"),
+              AllOf(HasSubstr("empty.yaml:1"), HasSubstr("tractor.speed_m_s"),
+                    HasSubstr("no value given"), HasSubstr("expected a number in [0.1, 3.5] m/s")));
+  // The key's own line, not the next key's.
+  EXPECT_THAT(loadError("tractor:\n  speed_m_s:\nsim.seed: 1\n", "nested.yaml"),
+              AllOf(HasSubstr("nested.yaml:2"), HasSubstr("no value given")));
+  for (const std::string key : {"description", "sim.seed", "render.enabled", "field.row_count"}) {
+    EXPECT_THAT(loadError(key + ":\n"), AllOf(HasSubstr(key), HasSubstr("no value given"))) << key;
+  }
+  // An optional key's empty value is null: its default.
+  EXPECT_FALSE(loadScenario(write("null.yaml", "sensor.lateral_offset_mm:\n"))
+                   .sensor.lateral_offset_mm.has_value());
+}
+
+TEST_F(ScenarioFile, AGridTooFineNamesTheScenarioKey) {
+  EXPECT_THAT(loadError("field: {grid_mm: 1, length_m: 200, width_m: 10}\n", "grid.yaml"),
+              AllOf(HasSubstr("grid.yaml"), HasSubstr("field.grid_mm 1 mm is too fine"),
+                    HasSubstr("2^28"), Not(HasSubstr("TerrainSpec"))));
+  // The default field at the finest grid is within the limit, and a rig has no terrain.
+  EXPECT_NO_THROW(loadScenario(write("fine.yaml", "field.grid_mm: 1\n")));
+  EXPECT_NO_THROW(loadScenario(
+      write("rig.yaml", "sim.type: rig\nfield: {grid_mm: 1, length_m: 200, width_m: 10}\n")));
+}
+
+TEST_F(ScenarioFile, AReplayedTrackMustStayOnTheFieldAndCoverTheRun) {
+  const std::string replay = "driver: {mode: replay, track_csv: track.csv}\n";
+  write("track.csv", "distance_m,lateral_offset_m\n-5,0\n10,2.4\n30,0\n");
+  EXPECT_THAT(
+      loadError(replay, "off.yaml"),
+      AllOf(HasSubstr("track.csv"), HasSubstr("driver.track_csv"),
+            HasSubstr("lateral_offset_m 2.4 at distance_m 10"), HasSubstr("off the field")));
+  write("track.csv", "distance_m,lateral_offset_m\n-5,0\n5,0\n");
+  EXPECT_THAT(loadError(replay, "short.yaml"),
+              AllOf(HasSubstr("track.csv"), HasSubstr("driver.track_csv"),
+                    HasSubstr("measured run is 0 to 20 m"), HasSubstr("tractor.run_length_m")));
+  write("track.csv", "distance_m,lateral_offset_m\n1,0\n30,0\n");
+  EXPECT_THAT(loadError(replay, "late.yaml"), HasSubstr("must cover it"));
+  // Groove: the sensor over the frame centre, so the centre may stray up to
+  // width / 2 - 0.7 m = 0.5 m either side.
+  const std::string groove = replay + "field.target: groove\n";
+  write("track.csv", "distance_m,lateral_offset_m\n0,-0.5\n20,0.5\n");
+  EXPECT_NO_THROW(loadScenario(write("edge.yaml", groove)));
+  write("track.csv", "distance_m,lateral_offset_m\n0,-0.5\n20,0.51\n");
+  EXPECT_THAT(loadError(groove, "beyond.yaml"), HasSubstr("off the field"));
+  // Row: the sensor 0.3 m left of the centre, so the track may reach 0.8 m left.
+  write("track.csv", "distance_m,lateral_offset_m\n0,-0.2\n20,0.8\n");
+  EXPECT_NO_THROW(loadScenario(write("row.yaml", replay)));
+}
+
 TEST(ScenarioOverride, GoodAssignmentsSetTheKey) {
   Scenario s;
   applyOverride(s, "tractor.speed_m_s=1.5", "--set");
@@ -245,6 +458,21 @@ TEST(ScenarioOverride, GoodAssignmentsSetTheKey) {
   // The value may contain '=' (free text passed through to the controller).
   applyOverride(s, "controller.extra=lost_target=hold", "--set");
   EXPECT_EQ(s.controller.extra, "lost_target=hold");
+}
+
+TEST(ScenarioOverride, TextIsTakenAsWritten) {
+  Scenario s;
+  applyOverride(s, "description=c=d # e", "--set");
+  EXPECT_EQ(s.description, "c=d # e");
+  applyOverride(s, "description='quoted' [1, 2]", "--set");
+  EXPECT_EQ(s.description, "'quoted' [1, 2]");
+  applyOverride(s, "controller.library=", "--set");
+  EXPECT_EQ(s.controller.library, "");
+  // A name set on the command line is checked as in a file.
+  EXPECT_THROW(applyOverride(s, "name=a/b", "--set name=a/b"), InputError);
+  EXPECT_THROW(applyOverride(s, "name=..", "--set name=.."), InputError);
+  applyOverride(s, "name=my.run-2", "--set");
+  EXPECT_EQ(s.name, "my.run-2");
 }
 
 TEST(ScenarioOverride, BadAssignmentsNameTheSourceAndKey) {

@@ -1,0 +1,4 @@
+# a negative seed
+name: negative_seed
+sim:
+  seed: -1

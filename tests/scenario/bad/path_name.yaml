@@ -1,0 +1,2 @@
+# a name that would put the output folder elsewhere
+name: ../escape

@@ -1,0 +1,3 @@
+# a section given a number
+name: section_number
+sim: 5

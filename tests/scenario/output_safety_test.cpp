@@ -1,0 +1,281 @@
+// rowsim never loses a user's work: an output path is replaced only when it
+// is a complete rowsim output; SIGINT/SIGTERM and crashes leave nothing that
+// looks complete, and the next run clears what a killed one left; a
+// controller plugin that returns NaN, calls exit() or crashes cannot make a
+// run look successful.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "run_helpers.hpp"
+
+namespace rowsim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kShortRun = "run --set tractor.run_length_m=4 --quiet --no-report";
+// Long enough (several seconds of wall time) to be interrupted half-way.
+const std::vector<std::string> kLongRun{"run",   "--set", "tractor.run_length_m=120", "--set",
+                                        "field.length_m=130", "--quiet", "--no-report"};
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Entries whose name holds ".partial-" anywhere below `dir`.
+std::vector<fs::path> partialsBelow(const fs::path& dir) {
+  std::vector<fs::path> found;
+  if (!fs::exists(dir)) return found;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (contains(e.path().filename().string(), ".partial-")) found.push_back(e.path());
+  }
+  return found;
+}
+
+// `NAME/out` in a fresh folder of this test's own, so that the partial
+// folders of tests running beside it are never seen.
+fs::path scratch(const std::string& name) {
+  const fs::path root = freshDir(name);
+  fs::create_directories(root);
+  return root / "out";
+}
+
+// A rowsim process started in the background, its output into a log file.
+struct Background {
+  pid_t pid = -1;
+  fs::path log;
+};
+
+Background spawnRowsim(const std::vector<std::string>& arguments, const fs::path& log) {
+  std::vector<std::string> args{ROWSIM_EXE};
+  args.insert(args.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  Background b;
+  b.log = log;
+  b.pid = ::fork();
+  if (b.pid == 0) {
+    std::FILE* out = std::fopen(log.c_str(), "w");
+    if (out != nullptr) {
+      ::dup2(::fileno(out), STDOUT_FILENO);
+      ::dup2(::fileno(out), STDERR_FILENO);
+    }
+    ::execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return b;
+}
+
+// Waits at most `limit` for the process; returns its wait status, or kills
+// it and fails the test when it does not end.
+int waitFor(const Background& b, std::chrono::seconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  int status = 0;
+  while (::waitpid(b.pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(b.pid, SIGKILL);
+      ::waitpid(b.pid, &status, 0);
+      ADD_FAILURE() << "rowsim did not end within " << limit.count() << " s";
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return status;
+}
+
+// Waits until `predicate` holds (at most 60 s: the machine may be busy).
+template <typename Predicate>
+bool waitUntil(Predicate predicate) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!predicate()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// True when some live process's command line mentions `text`.
+bool aProcessMentions(const std::string& text) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = readFile(e.path() / "cmdline");
+    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+    if (contains(cmdline, text) && std::stoi(name) != ::getpid()) return true;
+  }
+  return false;
+}
+
+TEST(OutputSafety, AFolderOfTheUsersIsRefusedAndKept) {
+  const fs::path data = scratch("safety_user_folder");
+  fs::create_directories(data);
+  std::ofstream(data / "thesis.tex") << "x";
+  const CommandResult r = runRowsim(kShortRun + " --out " + data.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, data.string())) << r.output;
+  EXPECT_TRUE(contains(r.output, "not a complete rowsim output folder")) << r.output;
+  EXPECT_EQ(readFile(data / "thesis.tex"), "x");
+  EXPECT_EQ(std::distance(fs::directory_iterator(data), fs::directory_iterator()), 1);
+}
+
+TEST(OutputSafety, TheCurrentFolderIsRefused) {
+  const fs::path here = scratch("safety_dot");
+  fs::create_directories(here);
+  fs::copy_file(fs::path(ROWSIM_SOURCE_DIR) / "scenarios/field/soybean_1.0.yaml", here / "s.yaml");
+  const CommandResult r = runRowsim("run " + (here / "s.yaml").string() +
+                                    " --set tractor.run_length_m=4 --quiet --no-report --out " +
+                                    here.string() + "/.");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(fs::exists(here / "s.yaml"));
+}
+
+TEST(OutputSafety, AFileALinkAndADeviceAreRefused) {
+  const fs::path dir = scratch("safety_not_folders");
+  fs::create_directories(dir);
+  std::ofstream(dir / "afile.txt") << "keep";
+  CommandResult r = runRowsim(kShortRun + " --out " + (dir / "afile.txt").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(readFile(dir / "afile.txt"), "keep");
+
+  ASSERT_EQ(runRowsim(kShortRun + " --out " + (dir / "real").string()).exit_code, 0);
+  fs::create_directory_symlink(dir / "real", dir / "link");
+  r = runRowsim(kShortRun + " --out " + (dir / "link").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "symbolic link")) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir / "link"));
+
+  r = runRowsim(kShortRun + " --out /dev/null");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
+TEST(OutputSafety, AnOlderRowsimOutputIsReplaced) {
+  const fs::path out = scratch("safety_rerun");
+  ASSERT_EQ(runRowsim(kShortRun + " --seed 3 --out " + out.string()).exit_code, 0);
+  const std::string first = readFile(out / "trace.csv");
+  const CommandResult r = runRowsim(kShortRun + " --seed 4 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(readFile(out / "trace.csv"), first);
+  EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
+}
+
+void expectInterruptedRunLeavesNothing(int signal_number, int exit_code, const std::string& name) {
+  const fs::path out = scratch(name);
+  std::vector<std::string> args = kLongRun;
+  args.insert(args.end(), {"--out", out.string()});
+  const Background b = spawnRowsim(args, out.string() + ".log");
+  ASSERT_TRUE(waitUntil([&] { return !partialsBelow(out.parent_path()).empty(); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(b.pid, signal_number);
+  const int status = waitFor(b, std::chrono::seconds(60));
+  const std::string log = readFile(b.log);
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), exit_code) << log;
+  EXPECT_TRUE(contains(log, "interrupted by")) << log;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
+}
+
+TEST(OutputSafety, SigintStopsARunAndRemovesItsPartialFolder) {
+  expectInterruptedRunLeavesNothing(SIGINT, 130, "safety_sigint");
+}
+
+TEST(OutputSafety, SigtermStopsARunAndRemovesItsPartialFolder) {
+  expectInterruptedRunLeavesNothing(SIGTERM, 143, "safety_sigterm");
+}
+
+TEST(OutputSafety, SigtermStopsASweepAndItsCases) {
+  const fs::path out = scratch("safety_sweep_sigterm");
+  const Background b = spawnRowsim(
+      {"sweep", std::string(SCENARIO_TEST_DIR) + "/reduced_frequency_response.yaml", "-j", "2",
+       "--quiet", "--out", out.string()},
+      out.string() + ".log");
+  // Wait until a case is running inside the sweep's staging folder.
+  ASSERT_TRUE(waitUntil([&] {
+    for (const auto& p : partialsBelow(out.parent_path())) {
+      if (p.parent_path().filename() == "cases") return true;
+    }
+    return false;
+  }));
+  ::kill(b.pid, SIGTERM);
+  const int status = waitFor(b, std::chrono::seconds(60));
+  const std::string log = readFile(b.log);
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 143) << log;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
+  EXPECT_FALSE(aProcessMentions(out.string())) << "a case outlived its sweep";
+}
+
+TEST(OutputSafety, AKilledRunNeverLooksCompleteAndTheNextRunClearsIt) {
+  const fs::path out = scratch("safety_sigkill");
+  std::vector<std::string> args = kLongRun;
+  args.insert(args.end(), {"--out", out.string()});
+  const Background b = spawnRowsim(args, out.string() + ".log");
+  ASSERT_TRUE(waitUntil([&] { return !partialsBelow(out.parent_path()).empty(); }));
+  ::kill(b.pid, SIGKILL);
+  waitFor(b, std::chrono::seconds(60));
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(partialsBelow(out.parent_path()).empty());  // SIGKILL cannot clean up...
+  const CommandResult r = runRowsim(kShortRun + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(partialsBelow(out.parent_path()).empty());  // ...the next run does
+}
+
+TEST(PluginFaults, ANonFiniteVoltageIsExitTwoNamingThePlugin) {
+  const fs::path out = scratch("safety_nan_plugin");
+  const CommandResult r =
+      runRowsim(kShortRun + " --controller " FAULT_PLUGIN_NAN " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, FAULT_PLUGIN_NAN)) << r.output;
+  EXPECT_TRUE(contains(r.output, "non-finite voltage_v")) << r.output;
+  EXPECT_TRUE(contains(r.output, "at face 3, t = ")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(PluginFaults, ExitInsideAPluginIsNeverSuccess) {
+  const fs::path out = scratch("safety_exit_plugin");
+  const CommandResult r =
+      runRowsim(kShortRun + " --controller " FAULT_PLUGIN_EXIT " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "exit() was called inside controller " FAULT_PLUGIN_EXIT))
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(PluginFaults, ACrashInsideAPluginNamesItAndLeavesNothingComplete) {
+  const fs::path out = scratch("safety_crash_plugin");
+  const Background b = spawnRowsim({"run", "--set", "tractor.run_length_m=4", "--quiet",
+                                    "--no-report", "--controller", FAULT_PLUGIN_CRASH, "--out",
+                                    out.string()},
+                                   out.string() + ".log");
+  const int status = waitFor(b, std::chrono::seconds(60));
+  const std::string log = readFile(b.log);
+#if defined(ROWSIM_SANITIZED)
+  // AddressSanitizer reports the crash itself, with the plugin in its stack.
+  EXPECT_TRUE(contains(log, "SEGV")) << log;
+  EXPECT_NE(status, 0);
+#else
+  ASSERT_TRUE(WIFSIGNALED(status)) << log;
+  EXPECT_EQ(WTERMSIG(status), SIGSEGV);
+  EXPECT_TRUE(contains(log, "crashed with SIGSEGV inside controller " FAULT_PLUGIN_CRASH)) << log;
+#endif
+  EXPECT_FALSE(fs::exists(out));
+  // What the crash left behind is cleared by the next run to the same place.
+  ASSERT_EQ(runRowsim(kShortRun + " --out " + out.string()).exit_code, 0);
+  EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
+}
+
+}  // namespace
+}  // namespace rowsim::test

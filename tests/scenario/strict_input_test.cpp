@@ -1,0 +1,272 @@
+// Strict input through the real command line: every way a scenario, sweep,
+// model or track can be wrong is exit 2 before anything runs, with a message
+// naming the file, the line where known, the key and what is expected, and
+// no output folder. A sweep records exactly what its cases run.
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_helpers.hpp"
+
+namespace rowsim::test {
+namespace {
+
+const std::string kBad = std::string(SCENARIO_TEST_DIR) + "/bad";
+const std::string kSeedRule = "seed must be an integer in [0, 18446744073709551615]";
+const std::string kSectionHint = "is a section: expected a mapping of its keys";
+
+struct StrictCase {
+  const char* name;
+  std::string arguments;
+  std::vector<std::string> message_parts;  // all must appear in the message
+};
+
+void PrintTo(const StrictCase& input, std::ostream* os) { *os << input.name; }
+
+class StrictInput : public ::testing::TestWithParam<StrictCase> {};
+
+TEST_P(StrictInput, IsExitTwoWithAClearMessageAndNoFolder) {
+  const auto out = freshDir(std::string("strict_") + GetParam().name);
+  const CommandResult r = runRowsim(GetParam().arguments + " --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const auto& part : GetParam().message_parts) {
+    EXPECT_NE(r.output.find(part), std::string::npos)
+        << "'" << part << "' missing from: " << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out)) << "refused input must not leave an output folder";
+}
+
+std::string run(const std::string& bad_file) { return "run " + kBad + "/" + bad_file; }
+std::string sweep(const std::string& bad_file) { return "sweep " + kBad + "/" + bad_file; }
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, StrictInput,
+    ::testing::Values(
+        // 1. A key given twice, in any spelling, and a second document.
+        StrictCase{"duplicate_key",
+                   run("duplicate_key.yaml"),
+                   {"duplicate_key.yaml:5", "'tractor.speed_m_s' is given twice", "line 4"}},
+        StrictCase{"two_sections",
+                   run("two_sections.yaml"),
+                   {"two_sections.yaml:7", "'sim' is given twice", "line 3"}},
+        StrictCase{"nested_and_dotted",
+                   run("nested_and_dotted.yaml"),
+                   {"nested_and_dotted.yaml:4", "'sim.seed' is given twice", "line 3"}},
+        StrictCase{"two_documents",
+                   run("two_documents.yaml"),
+                   {"two_documents.yaml:4", "a second YAML document"}},
+        StrictCase{"duplicate_grid_key",
+                   sweep("duplicate_grid_key_sweep.yaml"),
+                   {"duplicate_grid_key_sweep.yaml:6", "'controller.deadband_mm' is given twice",
+                    "in 'grid'"}},
+        StrictCase{
+            "duplicate_case_key",
+            sweep("duplicate_case_key_sweep.yaml"),
+            {"duplicate_case_key_sweep.yaml:6", "'rig.step_mm' is given twice", "in case 2"}},
+        // 2. Expectation bounds are finite numbers.
+        StrictCase{"nan_bound",
+                   run("nan_bound.yaml"),
+                   {"nan_bound.yaml:4", "expect.tractor_rms_mm.max", "finite number"}},
+        StrictCase{"inf_bound",
+                   run("inf_bound.yaml"),
+                   {"inf_bound.yaml:4", "expect.tractor_rms_mm.min", "finite number"}},
+        // 3. One seed rule in files and in --set.
+        StrictCase{"negative_seed",
+                   run("negative_seed.yaml"),
+                   {"negative_seed.yaml:4", "sim.seed", "'-1'", kSeedRule}},
+        StrictCase{"huge_seed",
+                   run("huge_seed.yaml"),
+                   {"huge_seed.yaml:4", "sim.seed", "99999999999999999999", kSeedRule}},
+        StrictCase{"set_negative_seed", "run --set sim.seed=-1", {"--set", "sim.seed", kSeedRule}},
+        StrictCase{"set_huge_seed",
+                   "run --set sim.seed=99999999999999999999",
+                   {"--set", "sim.seed", kSeedRule}},
+        StrictCase{"set_exponent_seed", "run --set sim.seed=1e3", {"sim.seed", kSeedRule}},
+        StrictCase{"seed_option_negative", "run --seed -1", {"--seed", kSeedRule}},
+        StrictCase{"seed_option_huge", "run --seed 99999999999999999999", {"--seed", kSeedRule}},
+        // 4. Text is UTF-8 without NUL; a name is a plain file name.
+        StrictCase{"nul_description",
+                   run("nul_description.yaml"),
+                   {"nul_description.yaml:3", "description", "NUL"}},
+        StrictCase{"invalid_utf8_name",
+                   run("invalid_utf8_name.yaml"),
+                   {"invalid_utf8_name.yaml:2", "key 'name'", "not valid UTF-8"}},
+        StrictCase{"path_name",
+                   run("path_name.yaml"),
+                   {"path_name.yaml:2", "key 'name'", "'/'", "letters, digits"}},
+        StrictCase{"set_path_name", "run --set name=a/b", {"--set", "key 'name'", "'/'"}},
+        StrictCase{"set_dot_dot_name", "run --set name=..", {"key 'name'", "'..'"}},
+        // 5. Only a regular file of bounded size is read.
+        StrictCase{"directory", "run " + kBad, {kBad, "is a directory"}},
+        StrictCase{"dev_zero", "run /dev/zero", {"/dev/zero", "character device"}},
+        StrictCase{"dev_urandom", "run /dev/urandom", {"/dev/urandom", "character device"}},
+        StrictCase{"sweep_dev_zero", "sweep /dev/zero", {"/dev/zero", "character device"}},
+        StrictCase{"track_dev_zero",
+                   "run --set driver.mode=replay --set driver.track_csv=/dev/zero",
+                   {"/dev/zero", "character device", "CSV"}},
+        // 6. Messages say the real problem.
+        StrictCase{"section_number",
+                   run("section_number.yaml"),
+                   {"section_number.yaml:3", "'sim' " + kSectionHint, "sim: {seed: 1}"}},
+        StrictCase{"section_list",
+                   run("section_list.yaml"),
+                   {"section_list.yaml:3", "'tractor' " + kSectionHint}},
+        StrictCase{"section_empty",
+                   run("section_empty.yaml"),
+                   {"section_empty.yaml:3", "'sim' " + kSectionHint}},
+        StrictCase{"no_value",
+                   run("no_value.yaml"),
+                   {"no_value.yaml:3", "tractor.speed_m_s", "no value given", "expected a number"}},
+        StrictCase{"grid_too_fine",
+                   "run --set field.grid_mm=1 --set field.length_m=200 --set field.width_m=10",
+                   {"field.grid_mm", "too fine", "2^28"}},
+        // 7. Too many sweep cases need --max-cases.
+        StrictCase{"too_many_cases",
+                   sweep("too_many_cases_sweep.yaml"),
+                   {"too_many_cases_sweep.yaml", "1089 cases", "--max-cases 1089"}},
+        StrictCase{"max_cases_option",
+                   sweep("two_cases_sweep.yaml") + " --max-cases 1",
+                   {"two_cases_sweep.yaml", "2 cases", "limit of 1"}},
+        // 8. A corrupt mesh fails the model's load, headless.
+        StrictCase{"corrupt_tractor_mesh",
+                   "run --set tractor.urdf=" + kBad + "/corrupt_mesh.urdf",
+                   {"corrupt_mesh.urdf", "link 'chassis'", "corrupt_mesh.obj", "does not load"}},
+        StrictCase{"corrupt_implement_mesh",
+                   "run --set implement.urdf=" + kBad + "/corrupt_mesh.urdf",
+                   {"corrupt_mesh.urdf", "link 'chassis'", "corrupt_mesh.obj"}},
+        // 9. A replayed track must stay on the field and cover the run.
+        StrictCase{
+            "track_off_field",
+            "run --set driver.mode=replay --set driver.track_csv=" + kBad + "/off_field_track.csv",
+            {"off_field_track.csv", "driver.track_csv", "off the field", "field.width_m"}},
+        StrictCase{
+            "track_too_short",
+            "run --set driver.mode=replay --set driver.track_csv=" + kBad + "/short_track.csv",
+            {"short_track.csv", "driver.track_csv", "tractor.run_length_m", "cover"}}),
+    [](const ::testing::TestParamInfo<StrictCase>& info) { return std::string(info.param.name); });
+
+// Cases that need a file made at run time.
+class StrictInputFile : public ::testing::Test {
+ protected:
+  // A folder per test: ctest runs them in parallel.
+  void SetUp() override {
+    name_ = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = freshDir("strict_files_" + name_);
+    std::filesystem::create_directories(dir_);
+  }
+  void expectRefused(const std::string& arguments, const std::vector<std::string>& parts) {
+    const auto out = freshDir("strict_file_out_" + name_);
+    const CommandResult r = runRowsim(arguments + " --quiet --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    for (const auto& part : parts) {
+      EXPECT_NE(r.output.find(part), std::string::npos)
+          << "'" << part << "' missing from: " << r.output;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  std::string name_;
+  std::filesystem::path dir_;
+};
+
+TEST_F(StrictInputFile, AFifoIsRefusedAtOnce) {
+  const auto fifo = dir_ / "scenario.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  expectRefused("run " + fifo.string(), {fifo.string(), "FIFO"});
+}
+
+TEST_F(StrictInputFile, AFileAbove16MiBIsRefused) {
+  const auto big = dir_ / "big.yaml";
+  { std::ofstream(big) << "name: big\n"; }
+  std::filesystem::resize_file(big, (16u << 20) + 1);  // sparse: no 16 MiB written
+  expectRefused("run " + big.string(), {big.string(), "larger than 16 MiB"});
+}
+
+TEST_F(StrictInputFile, AStemThatCannotNameTheScenarioAsksForANameKey) {
+  const auto file = dir_ / "my run.yaml";
+  { std::ofstream(file) << "tractor.run_length_m: 4\n"; }
+  expectRefused("run '" + file.string() + "'", {"my run.yaml", "a space", "add a `name:` key"});
+}
+
+// Splits RFC 4180 CSV text into rows of fields.
+std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        rows.back().back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        rows.back().back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      rows.back().emplace_back();
+    } else if (c == '\n') {
+      rows.emplace_back(1);
+    } else {
+      rows.back().back() += c;
+    }
+  }
+  if (rows.back().size() == 1 && rows.back().front().empty()) rows.pop_back();
+  return rows;
+}
+
+// --seed wins over sim.seed wherever it was given, as its help says.
+TEST(StrictSeed, TheSeedOptionOverridesSimSeed) {
+  const auto by_key = freshDir("strict_seed_key");
+  const auto by_option = freshDir("strict_seed_option");
+  ASSERT_EQ(runRowsim("run --set tractor.run_length_m=4 --quiet --no-report --set sim.seed=5 "
+                      "--seed 6 --out " + by_option.string())
+                .exit_code,
+            0);
+  ASSERT_EQ(runRowsim("run --set tractor.run_length_m=4 --quiet --no-report --seed 6 --out " +
+                      by_key.string())
+                .exit_code,
+            0);
+  EXPECT_EQ(readJson(by_option / "summary.json")["seed"], 6);
+  EXPECT_EQ(readFile(by_option / "trace.csv"), readFile(by_key / "trace.csv"));
+}
+
+TEST(StrictSweep, RecordsExactlyWhatItsCasesRun) {
+  const auto dir = freshDir("strict_sweep_values");
+  std::filesystem::create_directories(dir);
+  const std::vector<std::string> descriptions = {"a,b", "c=d # e", "say \"hi\""};
+  {
+    std::ofstream file(dir / "text_values.yaml");
+    file << "name: text_values\n"
+         << "base: " << ROWSIM_SOURCE_DIR << "/scenarios/indoor/step_base.yaml\n"
+         << "set: {rig.duration_s: 2}\n"
+         << "grid:\n  description: ['a,b', 'c=d # e', 'say \"hi\"']\n";
+  }
+  const auto out = dir / "out";
+  const CommandResult r = runRowsim("sweep " + (dir / "text_values.yaml").string() +
+                                    " -j 2 --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = parseCsv(readFile(out / "sweep.csv"));
+  ASSERT_EQ(rows.size(), descriptions.size() + 1);
+  ASSERT_GE(rows[0].size(), 3u);
+  EXPECT_EQ(rows[0][2], "description");
+  const nlohmann::json sweep_json = readJson(out / "sweep.json");
+  for (std::size_t i = 0; i < descriptions.size(); ++i) {
+    EXPECT_EQ(rows[i + 1].size(), rows[0].size()) << "row " << i + 1 << " has shifted columns";
+    EXPECT_EQ(rows[i + 1][2], descriptions[i]);
+    EXPECT_EQ(sweep_json["cases"][i]["parameters"]["description"], descriptions[i]);
+    const auto folder = out / sweep_json["cases"][i]["folder"].get<std::string>();
+    EXPECT_EQ(readJson(folder / "summary.json")["scenario"]["description"], descriptions[i])
+        << "the case must run the value the sweep records";
+  }
+}
+
+}  // namespace
+}  // namespace rowsim::test
