@@ -84,11 +84,18 @@ set_target_properties(rowguide_shared PROPERTIES
   SOVERSION 1)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(rowguide_version_script ${PROJECT_SOURCE_DIR}/src/rowguide.map)
-  target_link_options(rowguide_shared PRIVATE
-    "LINKER:--version-script=${rowguide_version_script}"
-    "LINKER:--no-undefined")
+  target_link_options(rowguide_shared PRIVATE "LINKER:--version-script=${rowguide_version_script}")
+  # clang's sanitizer runtimes come with the executable, not with the library.
+  if(NOT ROWSIM_FUZZ)
+    target_link_options(rowguide_shared PRIVATE "LINKER:--no-undefined")
+  endif()
   set_target_properties(rowguide_shared PROPERTIES LINK_DEPENDS ${rowguide_version_script})
 endif()
+
+# The co-simulation protocol's codec and rowguide-host (cosim/), and the
+# protocol clients written without it (clients/).
+add_subdirectory(cosim)
+add_subdirectory(clients/c)
 
 if(ROWGUIDE_BUILD_TESTS)
   if(PROJECT_IS_TOP_LEVEL)
@@ -99,7 +106,7 @@ endif()
 
 if(ROWGUIDE_INSTALL)
   include(CMakePackageConfigHelpers)
-  install(TARGETS rowguide rowguide_shared EXPORT rowguideTargets
+  install(TARGETS rowguide rowguide_shared rowguide_cosim rowguide-host EXPORT rowguideTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -44,9 +44,11 @@ std::vector<report::MetricRow> metricRows(const nlohmann::json& summary) {
       if (b.contains("min")) e << ">= " << b["min"].get<double>() << " ";
       if (b.contains("max")) e << "<= " << b["max"].get<double>();
       row.expectation = e.str();
-      const bool is_failed = std::any_of(failed.begin(), failed.end(), [&](const nlohmann::json& f) {
-        return f.get<std::string>().rfind(name + " ", 0) == 0;
-      });
+      // C++17 lambdas cannot capture a structured binding, only a reference made from one.
+      const bool is_failed =
+          std::any_of(failed.begin(), failed.end(), [&metric = name](const nlohmann::json& f) {
+            return f.get<std::string>().rfind(metric + " ", 0) == 0;
+          });
       row.verdict = is_failed ? "fail" : "pass";
     }
     rows.push_back(row);

@@ -12,6 +12,7 @@
 #include "render/scene/scene_renderer.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
+#include "sim/app/transport_bench.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/load.hpp"
@@ -110,9 +111,24 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
   bench->add_option("scenario", request.scenario_file, "scenario (default: soybean rows at 0.5 m/s, 20 m)");
   bench->add_option("--repeat", request.repeat, "best of this many runs")->check(CLI::Range(1, 100));
   bench->add_flag("--render", request.render, "also time rendering (a chase frame, the whole run at 30 fps)");
+  bench->add_flag("--transports", request.transports,
+                  "compare the controller transports: in-process, isolate:, exec: Python reference");
+  bench->add_option("--controller", request.controllers,
+                    "compare these controller specs (repeatable) with the in-process rowguide");
 }
 
 int benchCommand(const BenchRequest& request) {
+  if (request.transports || !request.controllers.empty()) {
+    const scenario::Scenario s = request.scenario_file.empty()
+                                     ? scenario::defaultScenario()
+                                     : scenario::loadScenario(request.scenario_file);
+    std::vector<std::string> specs = request.controllers;
+    if (request.transports) {
+      for (const std::string& spec : standardTransports()) specs.push_back(spec);
+    }
+    benchTransports(s, specs, request.repeat);
+    return 0;
+  }
   scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
                                                        : scenario::loadScenario(request.scenario_file);
   if (request.scenario_file.empty()) {

@@ -5,8 +5,12 @@
 // over the bare Bullet work it needs (the same number of steps and rays
 // timed alone). With --render: the cost of one 1280x720 chase-camera frame
 // of the soybean field, and of the whole run rendered to video at 30 fps.
+// With --transports or --controller SPEC...: only the controller transports
+// side by side (default scenario: the built-in soybean run at 1.0 m/s, as
+// `rowsim run` runs it).
 
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -18,6 +22,8 @@ struct BenchRequest {
   std::string scenario_file;  // empty: soybean rows at 0.5 m/s
   int repeat = 3;             // best of this many
   bool render = false;        // also time rendering: one chase frame, and the whole run at 30 fps
+  bool transports = false;    // compare the standard transports instead (transport_bench.hpp)
+  std::vector<std::string> controllers;  // compare these controller specs instead
 };
 
 void addBenchCommand(CLI::App& app, BenchRequest& request);

@@ -1,0 +1,20 @@
+#pragma once
+// The controller link a scenario asks for (controller.transport and
+// controller.library / command / address, reply timeout, sim.realtime).
+
+#include <memory>
+#include <string>
+
+#include "sim/control/controller_link.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace rowsim::control {
+
+// Loads, starts or connects to the controller and, for the wire transports,
+// completes the handshake. `config` is the rowguide.h configuration string.
+// Throws InputError for keys that do not fit together or a controller that
+// cannot be started, ControllerFault for a failed connection or handshake.
+std::unique_ptr<ControllerLink> makeControllerLink(const scenario::Scenario& s,
+                                                   const std::string& config);
+
+}  // namespace rowsim::control
