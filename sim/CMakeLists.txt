@@ -20,7 +20,8 @@ add_library(rowsim_scenario
   core/interrupt.cpp
   core/fault_report.cpp
 )
-target_link_libraries(rowsim_scenario PUBLIC rowsim_core yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(rowsim_scenario PUBLIC rowsim_core rowsim_metrics yaml-cpp
+                                             nlohmann_json::nlohmann_json)
 # Relative model and mesh paths resolve against the repository's root.
 target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -42,6 +43,7 @@ add_library(rowsim_sim
   sensor/laser_scanner.cpp
   driver/weave.cpp
   driver/driver.cpp
+  driver/throttle.cpp
   world/physics_world.cpp
   world/tractor.cpp
   world/implement.cpp
@@ -56,6 +58,7 @@ add_library(rowsim_sim
   run/field_stage.cpp
   run/rig_stage.cpp
   run/simulation.cpp
+  run/part_params.cpp
   run/metrics.cpp
   run/station_sampler.cpp
   run/outputs.cpp
@@ -83,6 +86,7 @@ endif()
 add_library(rowsim_app
   app/run_command.cpp
   app/run_pipeline.cpp
+  app/expectations.cpp
   app/output_folder.cpp
   app/progress.cpp
   app/metrics_table.cpp
@@ -92,6 +96,7 @@ add_library(rowsim_app
   app/bench_command.cpp
   app/transport_bench.cpp
   app/validate_command.cpp
+  app/validation_references.cpp
 )
 target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
 target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}"

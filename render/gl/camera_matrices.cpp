@@ -5,10 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/core/units.hpp"
+
 namespace rowsim::render {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 // Below this, |forward x up| leaves the image's roll undefined: up_W is
 // (nearly) along the line of sight. sin(0.06 deg) is about 1e-3.
@@ -56,7 +57,7 @@ Eigen::Matrix4f viewFromWorld(const Camera& camera) {
 }
 
 Eigen::Matrix4f clipFromView(const Camera& camera, float aspect) {
-  const float focal = 1.0f / std::tan(0.5f * camera.fov_y_deg * kPi / 180.0f);
+  const float focal = 1.0f / std::tan(0.5f * camera.fov_y_deg * kPiF / 180.0f);
   const float n = camera.near_m;
   const float f = camera.far_m;
   Eigen::Matrix4f P = Eigen::Matrix4f::Zero();

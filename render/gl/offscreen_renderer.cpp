@@ -13,11 +13,11 @@
 #include "render/gl/overlay_vertices.hpp"
 #include "render/gl/shader_program.hpp"
 #include "render/gl/shader_sources.hpp"
+#include "sim/core/units.hpp"
 
 namespace rowsim::render {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 // Overlays are moved towards the eye by this many of their own half sizes
 // before the depth test. A dot of radius r lying on a surface seen at a
@@ -181,7 +181,7 @@ struct OffscreenRenderer::Impl {
     setUniform(overlay_program.uniform("u_view_from_world"), view_from_world);
     setUniform(overlay_program.uniform("u_clip_from_view"), clip_from_view);
     const float metres_per_px_at_unit_depth =
-        2.0f * std::tan(0.5f * camera.fov_y_deg * kPi / 180.0f) / static_cast<float>(height_px);
+        2.0f * std::tan(0.5f * camera.fov_y_deg * kPiF / 180.0f) / static_cast<float>(height_px);
     glUniform1f(overlay_program.uniform("u_metres_per_px_at_unit_depth"),
                 metres_per_px_at_unit_depth);
     const GLint half_size = overlay_program.uniform("u_half_size_px");

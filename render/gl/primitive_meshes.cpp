@@ -6,10 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/core/units.hpp"
+
 namespace rowsim::render {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 void requirePositiveLength(float value_m, const char* what) {
   if (!(value_m > 0.0f) || !std::isfinite(value_m)) {
@@ -74,7 +75,7 @@ MeshData cylinderMesh(float radius_m, float length_m, int segments) {
   const float half_length_m = 0.5f * length_m;
   const auto radial = [&](int k) {
     const float angle_rad =
-        2.0f * kPi * static_cast<float>(k % segments) / static_cast<float>(segments);
+        2.0f * kPiF * static_cast<float>(k % segments) / static_cast<float>(segments);
     return Eigen::Vector3f(std::cos(angle_rad), std::sin(angle_rad), 0.0f);
   };
   const auto segmentCount = static_cast<std::uint32_t>(segments);
@@ -124,9 +125,9 @@ MeshData sphereMesh(float radius_m, int segments, int rings) {
   // Latitude rings 1..rings-1 from the north pole down; ring r's vertex k is
   // at 1 + (r - 1) * segments + k.
   for (int ring = 1; ring < rings; ++ring) {
-    const float polar_rad = kPi * static_cast<float>(ring) / static_cast<float>(rings);
+    const float polar_rad = kPiF * static_cast<float>(ring) / static_cast<float>(rings);
     for (int k = 0; k < segments; ++k) {
-      const float azimuth_rad = 2.0f * kPi * static_cast<float>(k) / static_cast<float>(segments);
+      const float azimuth_rad = 2.0f * kPiF * static_cast<float>(k) / static_cast<float>(segments);
       const Eigen::Vector3f n(std::sin(polar_rad) * std::cos(azimuth_rad),
                               std::sin(polar_rad) * std::sin(azimuth_rad), std::cos(polar_rad));
       addVertex(mesh, radius_m * n, n);

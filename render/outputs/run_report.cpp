@@ -8,6 +8,7 @@
 #include "render/plot/figure_writer.hpp"
 #include "render/plot/thesis_figures.hpp"
 #include "render/report/report.hpp"
+#include "sim/metrics/metric_table.hpp"
 
 namespace rowsim::render {
 namespace {
@@ -19,21 +20,16 @@ std::string formatNumber(const nlohmann::json& v) {
   return out.str();
 }
 
-// The unit a metric's name carries (its suffix), for the table.
+// The metric's unit from the metric table; a dimensionless one is a blank cell.
 std::string unitOf(const std::string& name) {
-  static const std::pair<const char*, const char*> kSuffixes[] = {
-      {"_mm_s", "mm/s"}, {"_mm", "mm"}, {"_s", "s"}, {"_db", "dB"}, {"_deg", "deg"}, {"_hz", "Hz"}};
-  for (const auto& [suffix, unit] : kSuffixes) {
-    const std::string s(suffix);
-    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) return unit;
-  }
-  return "";
+  const metrics::MetricSpec* spec = metrics::findMetric(name);
+  return spec == nullptr || std::string(spec->unit) == "-" ? "" : spec->unit;
 }
 
 std::vector<report::MetricRow> metricRows(const nlohmann::json& summary) {
   const nlohmann::json& metrics = summary.at("metrics");
   const nlohmann::json& expect = summary.at("scenario").at("expect");
-  const nlohmann::json failed = summary.at("expectations").at("failed");
+  const nlohmann::json failures = summary.at("expectations").at("failures");
   std::vector<report::MetricRow> rows;
   for (const auto& [name, value] : metrics.items()) {
     if (!value.is_number()) continue;
@@ -46,8 +42,8 @@ std::vector<report::MetricRow> metricRows(const nlohmann::json& summary) {
       row.expectation = e.str();
       // C++17 lambdas cannot capture a structured binding, only a reference made from one.
       const bool is_failed =
-          std::any_of(failed.begin(), failed.end(), [&metric = name](const nlohmann::json& f) {
-            return f.get<std::string>().rfind(metric + " ", 0) == 0;
+          std::any_of(failures.begin(), failures.end(), [&metric = name](const nlohmann::json& f) {
+            return f.at("metric") == metric;
           });
       row.verdict = is_failed ? "fail" : "pass";
     }

@@ -7,10 +7,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim/core/units.hpp"
+
 namespace rowsim::plot {
 namespace {
 
-constexpr double kMmPerM = 1000.0;
 constexpr double kThinLine = 1.2;
 constexpr double kThickLine = 2.8;
 constexpr const char* kTargetColour = "#555555";
@@ -42,7 +43,7 @@ void requireSeries(const std::string& what, const std::vector<double>& x,
 std::vector<double> toMm(const std::vector<double>& values_m) {
   std::vector<double> mm(values_m.size());
   std::transform(values_m.begin(), values_m.end(), mm.begin(),
-                 [](double m) { return m * kMmPerM; });
+                 [](double m) { return mToMm(m); });
   return mm;
 }
 

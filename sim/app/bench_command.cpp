@@ -14,6 +14,7 @@
 #include "sim/app/run_pipeline.hpp"
 #include "sim/app/transport_bench.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/run/part_params.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/sensor/polygon_mirror.hpp"
@@ -54,10 +55,10 @@ Timing measure(const scenario::Scenario& s) {
   for (std::int64_t i = 0; i < t.steps; ++i) world.step(bare.dt_s());
   const auto b = Clock::now();
   const Eigen::Isometry3d X_WS = bare.implement().X_W_S();
-  sensor::PolygonMirrorParams mirror;
-  mirror.speed_rad_s = s.sensor.mirror_rpm * 2.0 * 3.14159265358979323846 / 60.0;
+  const sensor::LaserParams laser = run::laserParams(s.sensor);
+  const sensor::PolygonMirrorParams& mirror = laser.mirror;
   const double face_s = sensor::faceDuration_s(mirror);
-  const double reach_m = s.sensor.range_max_mm * 1e-3 * 1.2;
+  const double reach_m = laser.range_max_m * 1.2;
   double sink = 0;  // keeps the casts from being optimised away
   for (std::int64_t i = 0; i < t.rays; ++i) {
     const sensor::Beam beam = sensor::beamAt(mirror, face_s * (0.3 + 0.4 * static_cast<double>(i % 64) / 64.0));

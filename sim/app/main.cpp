@@ -1,5 +1,5 @@
 // rowsim: co-simulation testbed for automatic row guidance of
-// tractor-mounted implements. Subcommands: run, sweep, validate, bench, keys.
+// tractor-mounted implements. Subcommands: run, sweep, validate, bench, keys, metrics.
 
 #include <iostream>
 
@@ -12,6 +12,7 @@
 #include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/interrupt.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
   rowsim::app::ValidateRequest validate;
   rowsim::app::addValidateCommand(app, validate);
   CLI::App* keys = app.add_subcommand("keys", "Print every scenario key as a Markdown table");
+  CLI::App* metrics =
+      app.add_subcommand("metrics", "Print every metric a run reports as a Markdown table");
 
   try {
     app.parse(argc, argv);
@@ -48,6 +51,10 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
     if (keys->parsed()) {
       std::cout << rowsim::scenario::keysMarkdown();
+      return 0;
+    }
+    if (metrics->parsed()) {
+      std::cout << rowsim::metrics::metricsMarkdown();
       return 0;
     }
     // `rowsim` alone, like `rowsim run`, runs the built-in default scenario.

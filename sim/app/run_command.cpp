@@ -67,8 +67,8 @@ int runCommand(const RunRequest& request) {
   if (!request.quiet) {
     std::cout << metricsTable(outcome.summary) << "wrote " << outcome.folder.string() << "\n";
   }
-  for (const std::string& failure : outcome.failed) {
-    std::cerr << "expectation failed: " << failure << "\n";
+  for (const ExpectationFailure& failure : outcome.failed) {
+    std::cerr << "expectation failed: " << failure.sentence() << "\n";
   }
   return outcome.failed.empty() ? 0 : 1;
 }

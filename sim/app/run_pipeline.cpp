@@ -1,12 +1,12 @@
 #include "sim/app/run_pipeline.hpp"
 
 #include <chrono>
-#include <sstream>
 
 #include "sim/app/output_folder.hpp"
 #include "sim/app/progress.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/interrupt.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/run/outputs.hpp"
 #include "sim/scenario/load.hpp"
 
@@ -16,28 +16,9 @@
 
 namespace rowsim::app {
 
-std::string rowsimVersion() { return ROWSIM_VERSION; }
+namespace metric = metrics::metric;
 
-std::vector<std::string> checkExpectations(const scenario::Scenario& s, const nlohmann::json& metrics) {
-  std::vector<std::string> failed;
-  for (const auto& [name, bound] : s.expect) {
-    std::ostringstream what;
-    if (!metrics.contains(name) || !metrics[name].is_number()) {
-      what << name << " was not measured";
-      failed.push_back(what.str());
-      continue;
-    }
-    const double value = metrics[name].get<double>();
-    if (bound.min && value < *bound.min) {
-      what << name << " = " << value << " is below its minimum " << *bound.min;
-      failed.push_back(what.str());
-    } else if (bound.max && value > *bound.max) {
-      what << name << " = " << value << " is above its maximum " << *bound.max;
-      failed.push_back(what.str());
-    }
-  }
-  return failed;
-}
+std::string rowsimVersion() { return ROWSIM_VERSION; }
 
 RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
                       const RunOptions& options) {
@@ -66,8 +47,8 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   for (auto& o : observers) o->finish(sim);
 
   nlohmann::json metrics = sim.metrics();
-  metrics["wall_time_s"] = wall_s;
-  metrics["real_time_factor"] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
+  metrics[metric::kWallTime.name] = wall_s;
+  metrics[metric::kRealTimeFactor.name] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
 
   RunOutcome outcome;
   outcome.failed = checkExpectations(s, metrics);
@@ -78,7 +59,14 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   summary["seed"] = s.sim.seed;
   summary["controller"] = sim.controllerSummary();
   summary["metrics"] = metrics;
-  summary["expectations"] = {{"passed", outcome.failed.empty()}, {"failed", outcome.failed}};
+  nlohmann::json sentences = nlohmann::json::array();
+  nlohmann::json failures = nlohmann::json::array();
+  for (const ExpectationFailure& f : outcome.failed) {
+    sentences.push_back(f.sentence());
+    failures.push_back(f.toJson());
+  }
+  summary["expectations"] = {
+      {"passed", outcome.failed.empty()}, {"failed", sentences}, {"failures", failures}};
 
   const std::filesystem::path& dir = folder.staging();
   run::writeTraceCsv(sim, dir / "trace.csv");

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/app/expectations.hpp"
 #include "sim/run/run_observer.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -33,15 +34,12 @@ struct RunOptions {
 
 struct RunOutcome {
   nlohmann::json summary;                  // what summary.json holds
-  std::vector<std::string> failed;         // expectations that did not hold, as sentences
+  std::vector<ExpectationFailure> failed;  // expectations that did not hold
   std::filesystem::path folder;            // the complete output folder
 };
 
 RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
                       const RunOptions& options);
-
-// Checks the scenario's expect block against metrics.
-std::vector<std::string> checkExpectations(const scenario::Scenario& s, const nlohmann::json& metrics);
 
 std::string rowsimVersion();
 

@@ -14,6 +14,7 @@
 #include "sim/app/case_runner.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/sweep.hpp"
+#include "sim/app/validation_references.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/metrics/bode.hpp"
 #include "sim/run/outputs.hpp"
@@ -61,8 +62,9 @@ nlohmann::json bodeData(const SweepSpec& spec, const std::vector<CaseResult>& re
     series.push_back({group.empty() ? "rowsim" : group, points, bw});
   }
   if (!series.empty() && series.front().points.size() >= 2) {
-    // Figure 6.30's reading: -3 dB reached at 0.25 Hz with a 56 deg lag.
-    const plot::BodeSeries thesis{"thesis (fig. 6.30): -3 dB at 0.25 Hz, 56 deg", {{0.25, -3.0, 56.0}}, std::nullopt};
+    // Figure 6.30's reading, from the thesis reference file.
+    const ThesisBodePoint reading = thesisBodePoint(loadReferences(thesisReferencesFile()).rows);
+    const plot::BodeSeries thesis{reading.label, {reading.point}, std::nullopt};
     plot::writeFigure(plot::bodeFigure(spec.name + ": frequency response", series, {thesis}), dir / "bode");
   }
   return out;

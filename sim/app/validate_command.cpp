@@ -16,7 +16,10 @@
 #include "sim/app/case_runner.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
+#include "sim/app/sweep.hpp"
+#include "sim/app/validation_references.hpp"
 #include "sim/metrics/bode.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/metrics/series.hpp"
 #include "sim/run/outputs.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -28,20 +31,13 @@
 namespace rowsim::app {
 namespace {
 
-const std::filesystem::path kData = ROWSIM_DATA_DIR;
-const std::vector<double> kFrequencies_hz = {0.025, 0.033, 0.040, 0.050, 0.060, 0.080,
-                                             0.100, 0.170, 0.200, 0.250, 0.330};
-const double kSpeeds_m_s[3] = {0.5, 1.0, 1.5};
-const char* kSpeedNames[3] = {"0.5", "1.0", "1.5"};
+namespace metric = metrics::metric;
 
-std::string fmt(double v, int precision = 3) {
-  std::ostringstream out;
-  out << std::setprecision(precision) << v;
-  return out.str();
-}
+std::string fmt(double v, int precision = 3) { return shortNumber(v, precision); }
 
 // One line of the table: a measured quantity against the thesis.
 struct Row {
+  std::string id;  // the reference row's, scenarios/validation/thesis_references.yaml
   std::string experiment;
   std::string quantity;
   std::string thesis;
@@ -56,10 +52,11 @@ class Validation {
       : request_(request), dir_(dir) {}
 
   // K seeds of one scenario with overrides, under runs/<key>/<seed>.
-  void add(const std::string& key, const std::filesystem::path& scenario, std::vector<std::string> sets,
-           int seeds) {
+  void add(const std::string& key, const std::filesystem::path& scenario,
+           std::vector<std::string> sets, int seeds) {
     for (int seed = 1; seed <= seeds; ++seed) {
-      Case c{key + "#" + std::to_string(seed), scenario, sets, dir_ / "runs" / key / std::to_string(seed)};
+      Case c{key + "#" + std::to_string(seed), scenario, sets,
+             dir_ / "runs" / key / std::to_string(seed)};
       c.sets.push_back("sim.seed=" + std::to_string(seed));
       c.report = seed == 1;
       by_key_[key].push_back(cases_.size());
@@ -86,36 +83,32 @@ class Validation {
     const auto v = values(key, metric);
     return v.empty() ? std::nan("") : metrics::spread(v).mean;
   }
-  std::string meanSpread(const std::string& key, const std::string& metric, double scale = 1.0) const {
+  std::string meanSpread(const std::string& key, const std::string& metric,
+                         double scale = 1.0) const {
     const auto v = values(key, metric);
     if (v.empty()) return "not measured";
     const metrics::Spread s = metrics::spread(v);
-    return fmt(s.mean * scale) + " ± " + fmt(s.stddev * scale, 2) + " (n=" + std::to_string(s.count) + ")";
+    return fmt(s.mean * scale) + " ± " + fmt(s.stddev * scale, 2) +
+           " (n=" + std::to_string(s.count) + ")";
   }
   std::filesystem::path firstRun(const std::string& key) const { return dir_ / "runs" / key / "1"; }
 
-  // A band on the mean over seeds.
-  void band(const std::string& experiment, const std::string& quantity, const std::string& key,
-            const std::string& metric, const std::string& thesis, double lo, double hi) {
-    const double m = mean(key, metric);
-    rows_.push_back({experiment, quantity, thesis, meanSpread(key, metric),
-                     "[" + fmt(lo) + ", " + fmt(hi) + "]", std::isfinite(m) && m >= lo && m <= hi ? "pass" : "FAIL"});
+  // A reference row's verdict, with what rowsim measured as shown.
+  void add(const ReferenceRow& ref, const std::string& rowsim, bool pass) {
+    rows_.push_back({ref.id, ref.experiment, ref.quantity, ref.thesisShown(), rowsim,
+                     ref.bandShown(), pass ? "pass" : "FAIL"});
   }
-  void check(const std::string& experiment, const std::string& quantity, const std::string& thesis,
-             const std::string& rowsim, const std::string& band, bool pass) {
-    rows_.push_back({experiment, quantity, thesis, rowsim, band, pass ? "pass" : "FAIL"});
+  void report(const ReferenceRow& ref, const std::string& rowsim) {
+    rows_.push_back(
+        {ref.id, ref.experiment, ref.quantity, ref.thesisShown(), rowsim, "—", "report"});
   }
-  void report(const std::string& experiment, const std::string& quantity, const std::string& thesis,
-              const std::string& rowsim) {
-    rows_.push_back({experiment, quantity, thesis, rowsim, "—", "report"});
-  }
-
   const std::vector<Row>& rows() const { return rows_; }
   std::vector<std::string> extra_markdown;  // further tables (Bode, figure 6.5 grid, beyond)
   std::vector<std::string> plots;           // under plots/
 
   bool anyFailed() const {
-    bool failed = std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.verdict == "FAIL"; });
+    bool failed =
+        std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.verdict == "FAIL"; });
     for (const CaseResult& r : results_) failed = failed || r.exit_code > 1;
     return failed;
   }
@@ -124,7 +117,8 @@ class Validation {
   void copyPlot(const std::filesystem::path& from, const std::string& name) {
     std::error_code ec;
     std::filesystem::create_directories(dir_ / "plots");
-    std::filesystem::copy_file(from, dir_ / "plots" / name, std::filesystem::copy_options::overwrite_existing, ec);
+    std::filesystem::copy_file(from, dir_ / "plots" / name,
+                               std::filesystem::copy_options::overwrite_existing, ec);
     if (!ec) plots.push_back(name);
   }
   const std::filesystem::path& dir() const { return dir_; }
@@ -138,91 +132,130 @@ class Validation {
   std::vector<Row> rows_;
 };
 
-std::string key2(const char* a, const std::string& b) { return std::string(a) + "_" + b; }
-
-void addExperiments(Validation& v, const ValidateRequest& r) {
-  const auto indoor = kData / "scenarios" / "indoor";
-  const auto field = kData / "scenarios" / "field";
-  const int K = r.seeds;
-  const int few = std::min(K, 3);
-  for (const char* st : {"60", "100", "140"}) {
-    v.add(key2("step", st), indoor / (std::string("step_") + st + "mm.yaml"), {}, K);
-  }
-  for (int n : {1, 3, 5}) {
-    for (int d : {10, 15, 20, 25}) {
-      for (const char* st : {"60", "100", "140"}) {
-        v.add("grid_N" + std::to_string(n) + "_D" + std::to_string(d) + "_" + st, indoor / "step_base.yaml",
-              {"controller.moving_average=" + std::to_string(n), "controller.deadband_mm=" + std::to_string(d),
-               std::string("rig.step_mm=") + st},
-              few);
+// The values of one swept key over a sweep's cases, in first-seen order.
+std::vector<std::string> sweptValues(const SweepSpec& sweep, const std::string& key) {
+  std::vector<std::string> values;
+  for (const SweepCase& c : sweep.cases) {
+    for (const auto& [k, value] : c.sets) {
+      if (k == key && std::find(values.begin(), values.end(), value) == values.end()) {
+        values.push_back(value);
       }
     }
   }
-  for (int d : {10, 20}) {
-    for (double f : kFrequencies_hz) {
-      v.add("crank_D" + std::to_string(d) + "_" + fmt(f), indoor / "crank_base.yaml",
-            {"controller.deadband_mm=" + std::to_string(d), "rig.frequency_hz=" + fmt(f)}, K);
-    }
+  return values;
+}
+
+std::string setOf(const SweepCase& c, const std::string& key) {
+  for (const auto& [k, value] : c.sets) {
+    if (k == key) return value;
   }
-  for (int h : {300, 400, 500}) {
-    v.add("static_h" + std::to_string(h), indoor / "static_detection.yaml",
-          {"sensor.mount_height_mm=" + std::to_string(h)}, K);
+  throw std::out_of_range("sweep case " + c.label + " does not set " + key);
+}
+
+std::vector<std::string> caseSets(const SweepCase& c) {
+  std::vector<std::string> sets;
+  for (const auto& [key, value] : c.sets) sets.push_back(key + "=" + value);
+  return sets;
+}
+
+// Figure 6.5's N x D grid and table 6.1's frequencies, as the sweep files give them.
+struct Grids {
+  SweepSpec step_grid;
+  SweepSpec frequency_response;
+  std::vector<std::string> moving_averages;  // N, as written
+  std::vector<std::string> deadbands_mm;     // D of the step grid, as written
+  std::vector<std::string> steps_mm;         // step distances, as written
+  std::vector<int> crank_deadbands_mm;       // D of the crank runs; the first is the reference
+  std::vector<double> frequencies_hz;
+};
+
+Grids loadGrids(const ThesisReferences& refs) {
+  Grids g{loadSweep(refs.step_grid), loadSweep(refs.frequency_response), {}, {}, {}, {}, {}};
+  g.moving_averages = sweptValues(g.step_grid, "controller.moving_average");
+  g.deadbands_mm = sweptValues(g.step_grid, "controller.deadband_mm");
+  g.steps_mm = sweptValues(g.step_grid, "rig.step_mm");
+  for (const auto& d : sweptValues(g.frequency_response, "controller.deadband_mm")) {
+    g.crank_deadbands_mm.push_back(std::stoi(d));
   }
-  for (const char* sp : kSpeedNames) {
-    v.add(key2("groove", sp), field / (std::string("line_marker_") + sp + ".yaml"), {}, K);
-    v.add(key2("soybean", sp), field / (std::string("soybean_") + sp + ".yaml"), {}, K);
+  for (const auto& f : sweptValues(g.frequency_response, "rig.frequency_hz")) {
+    g.frequencies_hz.push_back(std::stod(f));
+  }
+  return g;
+}
+
+std::string gridKey(const std::string& n, const std::string& d, const std::string& step) {
+  return "grid_N" + n + "_D" + d + "_" + step;
+}
+std::string crankKey(int deadband_mm, double frequency_hz) {
+  return "crank_D" + std::to_string(deadband_mm) + "_" + fmt(frequency_hz);
+}
+
+void addExperiments(Validation& v, const ValidateRequest& r, const ThesisReferences& refs,
+                    const Grids& grids) {
+  const int K = r.seeds;
+  const int few = std::min(K, 3);  // the 36-case grid: at most three seeds
+  for (const ReferenceRun& run : refs.runs) v.add(run.key, run.scenario, run.sets, K);
+  for (const SweepCase& c : grids.step_grid.cases) {
+    const std::string key = gridKey(setOf(c, "controller.moving_average"),
+                                    setOf(c, "controller.deadband_mm"), setOf(c, "rig.step_mm"));
+    v.add(key, grids.step_grid.base, caseSets(c), few);
+  }
+  for (const SweepCase& c : grids.frequency_response.cases) {
+    const std::string key = crankKey(std::stoi(setOf(c, "controller.deadband_mm")),
+                                     std::stod(setOf(c, "rig.frequency_hz")));
+    v.add(key, grids.frequency_response.base, caseSets(c), K);
   }
   if (!r.no_beyond) {
+    const auto field = std::filesystem::path(ROWSIM_DATA_DIR) / "scenarios" / "field";
     for (const char* sp : {"2.0", "2.5", "3.0"}) {
-      v.add(key2("beyond_groove", sp), field / "line_marker_1.5.yaml", {std::string("tractor.speed_m_s=") + sp}, few);
-      v.add(key2("beyond_soybean", sp), field / "soybean_1.5.yaml", {std::string("tractor.speed_m_s=") + sp}, few);
+      const std::string speed = std::string("tractor.speed_m_s=") + sp;
+      v.add(std::string("beyond_groove_") + sp, field / "line_marker_1.5.yaml", {speed}, few);
+      v.add(std::string("beyond_soybean_") + sp, field / "soybean_1.5.yaml", {speed}, few);
     }
   }
 }
 
-void stepRows(Validation& v) {
-  const std::pair<const char*, std::pair<double, double>> steps[] = {
-      {"60", {1.0, 60}}, {"100", {1.4, 74}}, {"140", {1.4, 100}}};
-  for (const auto& [st, thesis] : steps) {
-    const std::string key = key2("step", st);
-    const std::string exp = std::string("step ") + st + " mm (table 6.2, N=3, D=10)";
-    v.band(exp, "controller delay [s]", key, "controller_delay_s", "0.22", 0.17, 0.27);
-    v.band(exp, "valve dead time [s]", key, "dead_time_s", "0.07", 0.05, 0.09);
-    v.band(exp, "settling time [s]", key, "settling_time_s", fmt(thesis.first), thesis.first - 0.3, thesis.first + 0.3);
-    v.band(exp, "cylinder speed [mm/s]", key, "cylinder_speed_mm_s", fmt(thesis.second), 0.75 * thesis.second,
-           1.25 * thesis.second);
-    v.copyPlot(v.firstRun(key) / "step_response.png", std::string("step_") + st + "mm.png");
+// The report plot `image` of each reference run that has one and no
+// overrides, under the name of its scenario file (step_60mm.png).
+void copyPlots(Validation& v, const ThesisReferences& refs, const std::string& image) {
+  for (const ReferenceRun& run : refs.runs) {
+    const std::filesystem::path from = v.firstRun(run.key) / image;
+    if (run.sets.empty() && std::filesystem::exists(from)) {
+      v.copyPlot(from, run.scenario.stem().string() + ".png");
+    }
   }
-  const double s60 = v.mean("step_60", "cylinder_speed_mm_s");
-  const double s100 = v.mean("step_100", "cylinder_speed_mm_s");
-  const double s140 = v.mean("step_140", "cylinder_speed_mm_s");
-  v.check("steps (table 6.2)", "larger steps move faster", "60 < 74 < 100 mm/s",
-          fmt(s60) + " < " + fmt(s100) + " < " + fmt(s140), "increasing", s60 < s100 && s100 < s140);
 }
 
-void gridRows(Validation& v) {
+// Figure 6.5's table; returns the best N-D pair ("N=3, D=10").
+std::string gridTable(Validation& v, const Grids& g) {
   // One figure of merit for time and error together: the response time plus
   // the time the cylinder's slowest speed (at the valve's 1 V) needs to
   // cover the residual error.
   const scenario::HydraulicsParams valve;
   const double slowest_mm_s = valve.speed_per_volt_mm_s * valve.v_min_v;
   std::ostringstream md;
-  md << "### Figure 6.5 grid: response time (controller delay + dead time + settling) [s] / residual error [mm] / "
-        "score = time + error / " << fmt(slowest_mm_s) << " mm/s [s], mean over the three steps\n\n"
-        "| N \\ D | 10 mm | 15 mm | 20 mm | 25 mm |\n| --- | --- | --- | --- | --- |\n";
+  md << "### Figure 6.5 grid: response time (controller delay + dead time + settling) [s] / "
+        "residual error [mm] / score = time + error / "
+     << fmt(slowest_mm_s) << " mm/s [s], mean over the three steps\n\n| N \\ D |";
+  for (const auto& d : g.deadbands_mm) md << " " << d << " mm |";
+  md << "\n| --- |";
+  for (std::size_t i = 0; i < g.deadbands_mm.size(); ++i) md << " --- |";
+  md << "\n";
   double best = 1e9;
   std::string best_pair;
-  for (int n : {1, 3, 5}) {
+  for (const auto& n : g.moving_averages) {
     md << "| " << n << " |";
-    for (int d : {10, 15, 20, 25}) {
+    for (const auto& d : g.deadbands_mm) {
       double time = 0, error = 0;
-      int count = 0;
-      for (const char* st : {"60", "100", "140"}) {
-        const std::string key = "grid_N" + std::to_string(n) + "_D" + std::to_string(d) + "_" + st;
-        const double t = v.mean(key, "controller_delay_s") + v.mean(key, "dead_time_s") + v.mean(key, "settling_time_s");
+      std::size_t count = 0;
+      for (const auto& st : g.steps_mm) {
+        const std::string key = gridKey(n, d, st);
+        const double t = v.mean(key, metric::kControllerDelay.name) +
+                         v.mean(key, metric::kDeadTime.name) +
+                         v.mean(key, metric::kSettlingTime.name);
         if (std::isfinite(t)) {
           time += t;
-          error += v.mean(key, "residual_error_mm");
+          error += v.mean(key, metric::kResidualError.name);
           ++count;
         }
       }
@@ -234,172 +267,204 @@ void gridRows(Validation& v) {
       error /= count;
       const double score = time + error / slowest_mm_s;
       md << " " << fmt(time) << " / " << fmt(error, 2) << " / " << fmt(score) << " |";
-      if (count == 3 && score < best) {
+      if (count == g.steps_mm.size() && score < best) {
         best = score;
-        best_pair = "N=" + std::to_string(n) + ", D=" + std::to_string(d);
+        best_pair = "N=" + n + ", D=" + d;
       }
     }
     md << "\n";
   }
   v.extra_markdown.push_back(md.str());
-  v.check("figure 6.5 grid", "best step response (shortest response time + error)", "N=3, D=10", best_pair,
-          "N=3, D=10", best_pair == "N=3, D=10");
+  return best_pair;
 }
 
-void frequencyRows(Validation& v) {
-  std::vector<plot::BodeSeries> series;
+// Table 6.1's table; returns the Bode points per crank dead band [mm].
+std::map<int, std::vector<metrics::BodePoint>> frequencyTable(Validation& v, const Grids& g) {
   std::map<int, std::vector<metrics::BodePoint>> points;
   std::ostringstream md;
-  md << "### Frequency response (table 6.1), mean over seeds\n\n| f [Hz] | gain D=10 [dB] | lag D=10 [deg] | "
-        "stairs/cycle D=10 | gain D=20 [dB] | lag D=20 [deg] | stairs/cycle D=20 |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-  for (double f : kFrequencies_hz) {
+  md << "### Frequency response (table 6.1), mean over seeds\n\n| f [Hz] |";
+  for (const int d : g.crank_deadbands_mm) {
+    md << " gain D=" << d << " [dB] | lag D=" << d << " [deg] | stairs/cycle D=" << d << " |";
+  }
+  md << "\n| --- |";
+  for (std::size_t i = 0; i < 3 * g.crank_deadbands_mm.size(); ++i) md << " --- |";
+  md << "\n";
+  for (const double f : g.frequencies_hz) {
     md << "| " << fmt(f) << " |";
-    for (int d : {10, 20}) {
-      const std::string key = "crank_D" + std::to_string(d) + "_" + fmt(f);
-      const double g = v.mean(key, "gain_db");
-      const double p = v.mean(key, "phase_lag_deg");
-      md << " " << fmt(g) << " | " << fmt(p) << " | " << fmt(v.mean(key, "stairs_per_cycle")) << " |";
-      if (std::isfinite(g) && std::isfinite(p)) points[d].push_back({f, g, p});
+    for (const int d : g.crank_deadbands_mm) {
+      const std::string key = crankKey(d, f);
+      const double gain = v.mean(key, metric::kGain.name);
+      const double lag = v.mean(key, metric::kPhaseLag.name);
+      md << " " << fmt(gain) << " | " << fmt(lag) << " | "
+         << fmt(v.mean(key, metric::kStairsPerCycle.name)) << " |";
+      if (std::isfinite(gain) && std::isfinite(lag)) points[d].push_back({f, gain, lag});
     }
     md << "\n";
   }
   v.extra_markdown.push_back(md.str());
-  const auto& p10 = points[10];
-  if (p10.size() < 3) {
-    v.check("frequency response", "Bode data", "11 frequencies", "missing", "—", false);
-    return;
+  return points;
+}
+
+void bodePlot(Validation& v, const Grids& g,
+              const std::map<int, std::vector<metrics::BodePoint>>& points,
+              const ThesisReferences& refs) {
+  std::vector<plot::BodeSeries> series;
+  for (const int d : g.crank_deadbands_mm) {
+    const auto it = points.find(d);
+    if (it == points.end() || it->second.empty()) continue;
+    series.push_back({"rowsim, D = " + std::to_string(d) + " mm", it->second,
+                      metrics::bandwidth3dB(it->second)});
   }
-  const metrics::Bandwidth bw = metrics::bandwidth3dB(p10);
-  double bandwidth = bw.bandwidth_3db_hz;
-  std::string shown = fmt(bandwidth);
-  if (bw.beyond_measured_range) {
-    // Not reached within the thesis's frequencies: extend the last two
-    // points' slope in log f to -3 dB.
-    const auto& a = p10[p10.size() - 2];
-    const auto& b = p10.back();
-    const double slope = (b.gain_db - a.gain_db) / (std::log10(b.frequency_hz) - std::log10(a.frequency_hz));
-    bandwidth = slope < 0 ? b.frequency_hz * std::pow(10.0, (-3.0 - b.gain_db) / slope) : INFINITY;
-    shown = "> 0.33 (not reached; extrapolated " + fmt(bandwidth) + ")";
-  }
-  v.check("frequency response D=10 (fig. 6.30)", "-3 dB bandwidth [Hz]", "0.25", shown, "[0.18, 0.35]",
-          bw.found && bandwidth >= 0.18 && bandwidth <= 0.35);
-  v.band("frequency response D=10 (fig. 6.30)", "phase lag at 0.25 Hz [deg]", "crank_D10_0.25", "phase_lag_deg", "56",
-         44, 68);
-  v.report("frequency response D=10 (fig. 6.30)", "gain at 0.25 Hz [dB]", "-3 (edge of the band)",
-           v.meanSpread("crank_D10_0.25", "gain_db"));
-  bool falls = true, grows = true;
-  for (std::size_t i = 1; i < p10.size(); ++i) {
-    falls = falls && p10[i].gain_db < p10[i - 1].gain_db + 0.2;  // the dead band's ripple at low f
-    grows = grows && p10[i].phase_lag_deg > p10[i - 1].phase_lag_deg;
-  }
-  v.check("frequency response D=10", "gain falls with frequency", "falls", falls ? "falls" : "does not fall",
-          "non-increasing (0.2 dB ripple)", falls);
-  v.check("frequency response D=10", "phase lag grows with frequency", "grows", grows ? "grows" : "does not grow",
-          "increasing", grows);
-  auto lagAt = [&](double f) {
-    for (const auto& p : p10) {
-      if (std::abs(p.frequency_hz - f) < 1e-9) return p.phase_lag_deg;
-    }
-    return std::nan("");
-  };
-  const double below = (lagAt(0.1) - lagAt(0.025)) / std::log10(0.1 / 0.025);
-  const double above = (lagAt(0.33) - lagAt(0.1)) / std::log10(0.33 / 0.1);
-  v.check("frequency response D=10", "lag steeper above 0.1 Hz [deg/decade]", "sharply above 0.1 Hz",
-          fmt(below) + " below, " + fmt(above) + " above", "above >= 2 x below", above >= 2.0 * below);
-  double lag10 = 0, lag20 = 0;
-  for (const auto& p : points[10]) lag10 += p.phase_lag_deg / points[10].size();
-  for (const auto& p : points[20]) lag20 += p.phase_lag_deg / std::max<std::size_t>(points[20].size(), 1);
-  v.check("frequency response", "D=20 lags more than D=10 (mean lag) [deg]", "larger with D=20",
-          fmt(lag20) + " vs " + fmt(lag10), "D=20 > D=10", lag20 > lag10);
-  bool stairs_low = true, none_high = true;
-  std::string low_text, high_text;
-  for (double f : kFrequencies_hz) {
-    const double s = v.mean("crank_D10_" + fmt(f), "stairs_per_cycle");
-    if (f < 0.1 - 1e-9) {
-      stairs_low = stairs_low && s > 2.0;
-      low_text += fmt(s, 2) + " ";
-    } else if (f >= 0.17 - 1e-9) {
-      none_high = none_high && s <= 2.0;
-      high_text += fmt(s, 2) + " ";
-    }
-  }
-  v.check("staircase D=10", "stops per cycle below 0.1 Hz", "staircase", low_text,
-          "> 2 (more than the two reversals)", stairs_low);
-  v.check("staircase D=10", "stops per cycle from 0.17 Hz", "none (valve stays open)", high_text,
-          "<= 2 (reversals only)", none_high);
-  series.push_back({"rowsim, D = 10 mm", points[10], bw});
-  series.push_back({"rowsim, D = 20 mm", points[20], metrics::bandwidth3dB(points[20])});
-  const plot::BodeSeries thesis{"thesis (fig. 6.30): -3 dB at 0.25 Hz, 56 deg", {{0.25, -3.0, 56.0}}, std::nullopt};
+  const ThesisBodePoint reading = thesisBodePoint(refs.rows);
+  const plot::BodeSeries thesis{reading.label, {reading.point}, std::nullopt};
   std::filesystem::create_directories(v.dir() / "plots");
-  plot::writeFigure(plot::bodeFigure("Frequency response: rowsim against the thesis", series, {thesis}),
-                    v.dir() / "plots" / "bode");
+  plot::writeFigure(
+      plot::bodeFigure("Frequency response: rowsim against the thesis", series, {thesis}),
+      v.dir() / "plots" / "bode");
   v.plots.push_back("bode.png");
 }
 
-void detectionRows(Validation& v) {
-  for (int h : {300, 400, 500}) {
-    v.band("detection, static indoor (ch. 4)", "detection RMS, sensor at " + std::to_string(h) + " mm [mm]",
-           "static_h" + std::to_string(h), "detection_rms_mm", "<= 5.7", 0, 5.7);
-  }
-  for (int i = 0; i < 3; ++i) {
-    v.band("detection, groove in the field (ch. 4)", std::string("detection RMS at ") + kSpeedNames[i] + " m/s [mm]",
-           key2("groove", kSpeedNames[i]), "detection_rms_mm", "< 20", 0, 20);
-  }
-  const double g05 = v.mean("groove_0.5", "detection_rms_mm");
-  const double g15 = v.mean("groove_1.5", "detection_rms_mm");
-  v.check("detection, groove in the field (ch. 4)", "not growing with speed (1.5 / 0.5 m/s)", "independent of speed",
-          fmt(g15 / g05), "[0.67, 1.5]", g15 / g05 >= 0.67 && g15 / g05 <= 1.5);
-  v.band("detection, soybean (ch. 4)", "detection RMS at 0.5 m/s [mm]", "soybean_0.5", "detection_rms_mm", "17",
-         17 * 0.7, 17 * 1.3);
-  v.report("detection, soybean (ch. 4)", "detection RMS at 1.0 m/s [mm]", "between 17 and 29",
-           v.meanSpread("soybean_1.0", "detection_rms_mm"));
-  v.band("detection, soybean (ch. 4)", "detection RMS at 1.5 m/s [mm]", "soybean_1.5", "detection_rms_mm", "29",
-         29 * 0.7, 29 * 1.3);
-  const double s05 = v.mean("soybean_0.5", "detection_rms_mm");
-  const double s15 = v.mean("soybean_1.5", "detection_rms_mm");
-  v.check("detection, soybean (ch. 4)", "grows with speed", "17 -> 29 mm", fmt(s05) + " -> " + fmt(s15),
-          "1.5 m/s > 0.5 m/s", s15 > s05);
+// What the checks need beyond the runs' means.
+struct Measured {
+  std::string best_grid_pair;
+  std::vector<metrics::BodePoint> reference;  // Bode points of the first crank dead band
+  std::vector<metrics::BodePoint> wider;      // of the last
+  int reference_deadband_mm;
+  std::vector<double> frequencies_hz;
+};
+
+bool inBand(const ReferenceRow& ref, double value) {
+  return std::isfinite(value) && value >= *ref.band_min && value <= *ref.band_max;
 }
 
-void fieldRows(Validation& v) {
-  const double tractor_groove[3] = {43.3, 50.8, 66.7};
-  const double implement_groove[3] = {13.1, 14.5, 19.4};
-  const double tractor_soy[3] = {59.7, 43.7, 47.8};
-  for (int i = 0; i < 3; ++i) {
-    const std::string g = key2("groove", kSpeedNames[i]);
-    const std::string exp = std::string("groove ") + kSpeedNames[i] + " m/s (table 6.3)";
-    v.band(exp, "tractor centre RMS [mm]", g, "tractor_rms_mm", fmt(tractor_groove[i]), 0.85 * tractor_groove[i],
-           1.15 * tractor_groove[i]);
-    v.band(exp, "implement centre RMS [mm]", g, "implement_rms_mm", fmt(implement_groove[i]),
-           0.75 * implement_groove[i], 1.25 * implement_groove[i]);
-    v.band(exp, "implement largest error [mm]", g, "implement_max_mm", "<= about 37", 0, 40);
-    v.band(exp, "implement / tractor RMS", g, "implement_to_tractor_rms_ratio", "about 0.3", 0.2, 0.4);
-    v.copyPlot(v.firstRun(g) / "field_run.png", std::string("line_marker_") + kSpeedNames[i] + ".png");
+double lagAt(const std::vector<metrics::BodePoint>& points, double f_hz) {
+  for (const auto& p : points) {
+    if (std::abs(p.frequency_hz - f_hz) < 1e-9) return p.phase_lag_deg;
   }
-  for (int i = 0; i < 3; ++i) {
-    const std::string s = key2("soybean", kSpeedNames[i]);
-    const std::string exp = std::string("soybean ") + kSpeedNames[i] + " m/s (table 6.4)";
-    v.band(exp, "tractor centre RMS [mm]", s, "tractor_rms_mm", fmt(tractor_soy[i]), 0.85 * tractor_soy[i],
-           1.15 * tractor_soy[i]);
-    v.report(exp, "implement centre RMS [mm] (prediction)", "withheld", v.meanSpread(s, "implement_rms_mm"));
-    v.report(exp, "implement largest error [mm] (prediction)", "withheld", v.meanSpread(s, "implement_max_mm"));
-    v.copyPlot(v.firstRun(s) / "field_run.png", std::string("soybean_") + kSpeedNames[i] + ".png");
+  return std::nan("");
+}
+
+// The frequency-response checks; false when the row's check is not one of them.
+bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
+  const auto& p = m.reference;
+  if (ref.check == "bandwidth") {
+    const metrics::Bandwidth bw = metrics::bandwidth3dB(p);
+    double bandwidth = bw.bandwidth_3db_hz;
+    std::string shown = fmt(bandwidth);
+    if (bw.beyond_measured_range) {
+      // Not reached within the thesis's frequencies: extend the last two
+      // points' slope in log f to -3 dB.
+      bandwidth = metrics::extrapolatedBandwidth3dB(p);
+      shown =
+          "> " + fmt(p.back().frequency_hz) + " (not reached; extrapolated " + fmt(bandwidth) + ")";
+    }
+    v.add(ref, shown, bw.found && inBand(ref, bandwidth));
+  } else if (ref.check == "gain_falls") {
+    bool falls = true;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      // The dead band's ripple at low frequency [dB].
+      falls = falls && p[i].gain_db < p[i - 1].gain_db + ref.parameter("ripple_db");
+    }
+    v.add(ref, falls ? "falls" : "does not fall", falls);
+  } else if (ref.check == "lag_grows") {
+    bool grows = true;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      grows = grows && p[i].phase_lag_deg > p[i - 1].phase_lag_deg;
+    }
+    v.add(ref, grows ? "grows" : "does not grow", grows);
+  } else if (ref.check == "lag_steeper_above") {
+    // Lag slopes [deg/decade] below and above the corner frequency.
+    const double corner_hz = ref.parameter("corner_hz");
+    const double low_hz = m.frequencies_hz.front();
+    const double high_hz = m.frequencies_hz.back();
+    const double below = (lagAt(p, corner_hz) - lagAt(p, low_hz)) / std::log10(corner_hz / low_hz);
+    const double above =
+        (lagAt(p, high_hz) - lagAt(p, corner_hz)) / std::log10(high_hz / corner_hz);
+    v.add(ref, fmt(below) + " below, " + fmt(above) + " above",
+          above >= ref.parameter("steeper_factor") * below);
+  } else if (ref.check == "wider_deadband_lags_more") {
+    double lag_reference = 0, lag_wider = 0;
+    for (const auto& q : m.reference) lag_reference += q.phase_lag_deg / m.reference.size();
+    for (const auto& q : m.wider) {
+      lag_wider += q.phase_lag_deg / std::max<std::size_t>(m.wider.size(), 1);
+    }
+    v.add(ref, fmt(lag_wider) + " vs " + fmt(lag_reference), lag_wider > lag_reference);
+  } else if (ref.check == "staircase_below" || ref.check == "staircase_from") {
+    // Stops per cycle beyond the two reversals mean a staircase.
+    const bool below = ref.check == "staircase_below";
+    const double limit_hz = ref.parameter(below ? "below_hz" : "from_hz");
+    const double reversals = ref.parameter("stairs_per_cycle");
+    bool pass = true;
+    std::string text;
+    for (const double f : m.frequencies_hz) {
+      const bool in_range = below ? f < limit_hz - 1e-9 : f >= limit_hz - 1e-9;
+      if (!in_range) continue;
+      const double s = v.mean(crankKey(m.reference_deadband_mm, f), metric::kStairsPerCycle.name);
+      pass = pass && (below ? s > reversals : s <= reversals);
+      text += fmt(s, 2) + " ";
+    }
+    v.add(ref, text, pass);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// One row of the reference file, evaluated as its `check` says.
+void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
+  if (ref.check == "band") {
+    v.add(ref, v.meanSpread(ref.run, ref.metric), inBand(ref, v.mean(ref.run, ref.metric)));
+  } else if (ref.check == "report") {
+    v.report(ref, v.meanSpread(ref.run, ref.metric));
+  } else if (ref.check == "increasing") {
+    std::string shown;
+    bool rising = true;
+    double previous = -INFINITY;
+    for (const std::string& run : ref.runs) {
+      const double x = v.mean(run, ref.metric);
+      shown += (shown.empty() ? "" : " < ") + fmt(x);
+      rising = rising && x > previous;
+      previous = x;
+    }
+    v.add(ref, shown, rising);
+  } else if (ref.check == "greater") {
+    const double low = v.mean(ref.runs.at(0), ref.metric);
+    const double high = v.mean(ref.runs.at(1), ref.metric);
+    v.add(ref, fmt(low) + " -> " + fmt(high), high > low);
+  } else if (ref.check == "ratio_band") {
+    const double ratio = v.mean(ref.runs.at(1), ref.metric) / v.mean(ref.runs.at(0), ref.metric);
+    v.add(ref, fmt(ratio), ratio >= *ref.band_min && ratio <= *ref.band_max);
+  } else if (ref.check == "best_grid_pair") {
+    const std::string expected =
+        "N=" + fmt(ref.parameter("moving_average")) + ", D=" + fmt(ref.parameter("deadband_mm"));
+    v.add(ref, m.best_grid_pair, m.best_grid_pair == expected);
+  } else if (m.reference.size() < 3) {
+    v.add(ref, "missing Bode data", false);
+  } else if (!evaluateBode(v, ref, m)) {
+    throw std::invalid_argument("thesis reference " + ref.id + ": unknown check '" + ref.check +
+                                "'");
   }
 }
 
-void beyondRows(Validation& v, double face_s) {
+// face_s: time between two scans [s]; reaction_s: the thesis's controller
+// delay plus dead time [s], the travel before the implement moves.
+void beyondRows(Validation& v, double face_s, double reaction_s) {
   std::ostringstream md;
-  md << "### Beyond the thesis: faster travel (weave of the 1.5 m/s runs)\n\n| target | speed [m/s] | implement RMS [mm] | "
-        "implement max [mm] | detection RMS [mm] | faces with target [-] | valve at rated flow [-] | scan spacing "
-        "[mm] | travel during delay + dead time [mm] |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  md << "### Beyond the thesis: faster travel (weave of the 1.5 m/s runs)\n\n| target | speed "
+        "[m/s] | implement RMS [mm] | implement max [mm] | detection RMS [mm] | faces with target "
+        "[-] | valve at rated flow [-] | scan spacing [mm] | travel during delay + dead time [mm] "
+        "|\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const char* target : {"groove", "soybean"}) {
     for (const char* sp : {"1.5", "2.0", "2.5", "3.0"}) {
-      const std::string key = std::string(sp) == "1.5" ? key2(target, sp) : std::string("beyond_") + target + "_" + sp;
+      const std::string key = std::string(sp) == "1.5" ? std::string(target) + "_" + sp
+                                                       : std::string("beyond_") + target + "_" + sp;
       const double speed = std::stod(sp);
-      md << "| " << target << " | " << sp << " | " << v.meanSpread(key, "implement_rms_mm") << " | "
-         << fmt(v.mean(key, "implement_max_mm")) << " | " << fmt(v.mean(key, "detection_rms_mm")) << " | "
-         << fmt(v.mean(key, "detection_found_fraction"), 2) << " | " << fmt(v.mean(key, "valve_saturated_fraction"), 2)
-         << " | " << fmt(speed * face_s * 1e3) << " | " << fmt(speed * 0.29 * 1e3) << " |\n";
+      md << "| " << target << " | " << sp << " | " << v.meanSpread(key, metric::kImplementRms.name)
+         << " | " << fmt(v.mean(key, metric::kImplementMax.name)) << " | "
+         << fmt(v.mean(key, metric::kDetectionRms.name)) << " | "
+         << fmt(v.mean(key, metric::kDetectionFoundFraction.name), 2) << " | "
+         << fmt(v.mean(key, metric::kValveSaturatedFraction.name), 2) << " | "
+         << fmt(speed * face_s * 1e3) << " | " << fmt(speed * reaction_s * 1e3) << " |\n";
     }
   }
   v.extra_markdown.push_back(md.str());
@@ -407,13 +472,16 @@ void beyondRows(Validation& v, double face_s) {
 
 std::string markdown(const Validation& v, const ValidateRequest& r) {
   std::ostringstream md;
-  md << "## Validation table\n\nGenerated by `rowsim validate --seeds " << r.seeds << " -j " << r.jobs
-     << (r.no_beyond ? " --no-beyond" : "") << "` (rowsim " << rowsimVersion()
-     << "). Each rowsim figure is the mean ± standard deviation over the seeds; a band applies to the mean.\n\n";
-  md << "| experiment | quantity | thesis | rowsim | band | verdict |\n| --- | --- | --- | --- | --- | --- |\n";
+  md << "## Validation table\n\nGenerated by `rowsim validate --seeds " << r.seeds << " -j "
+     << r.jobs << (r.no_beyond ? " --no-beyond" : "") << "` (rowsim " << rowsimVersion()
+     << "). Each rowsim figure is the mean ± standard deviation over the seeds; a band applies to "
+        "the mean.\n\n";
+  md << "| experiment | quantity | thesis | rowsim | band | verdict |\n| --- | --- | --- | --- | "
+        "--- | --- |\n";
   for (const Row& row : v.rows()) {
-    md << "| " << row.experiment << " | " << row.quantity << " | " << row.thesis << " | " << row.rowsim << " | "
-       << row.band << " | " << (row.verdict == "FAIL" ? "**FAIL**" : row.verdict) << " |\n";
+    md << "| " << row.experiment << " | " << row.quantity << " | " << row.thesis << " | "
+       << row.rowsim << " | " << row.band << " | "
+       << (row.verdict == "FAIL" ? "**FAIL**" : row.verdict) << " |\n";
   }
   md << "\n";
   for (const auto& extra : v.extra_markdown) md << extra << "\n";
@@ -425,39 +493,65 @@ std::string markdown(const Validation& v, const ValidateRequest& r) {
 }  // namespace
 
 void addValidateCommand(CLI::App& app, ValidateRequest& request) {
-  CLI::App* validate = app.add_subcommand("validate", "Reproduce the thesis's experiments and check the bands");
+  CLI::App* validate =
+      app.add_subcommand("validate", "Reproduce the thesis's experiments and check the bands");
   validate->add_option("--out", request.out_dir, "output folder (default out/validate)");
   validate->add_option("-j,--jobs", request.jobs, "runs at once")->check(CLI::Range(1, 256));
-  validate->add_option("--seeds", request.seeds, "seeds per experiment (the thesis bands apply to the mean)")
+  validate
+      ->add_option("--seeds", request.seeds,
+                   "seeds per experiment (the thesis bands apply to the mean)")
       ->check(CLI::Range(1, 100));
-  validate->add_flag("--no-beyond", request.no_beyond, "skip the runs beyond the thesis (2.0-3.0 m/s)");
+  validate->add_flag("--no-beyond", request.no_beyond,
+                     "skip the runs beyond the thesis (2.0-3.0 m/s)");
   validate->add_flag("--quiet", request.quiet, "no progress on the terminal");
 }
 
 int validateCommand(const ValidateRequest& request) {
   OutputFolder folder(request.out_dir, "validate");
   Validation v(request, folder.staging());
-  addExperiments(v, request);
-  if (!request.quiet) std::cerr << "validate: " << v.cases().size() << " runs, " << request.jobs << " at a time\n";
+  const ThesisReferences refs = loadReferences(thesisReferencesFile());
+  const Grids grids = loadGrids(refs);
+  addExperiments(v, request, refs, grids);
+  if (!request.quiet) {
+    std::cerr << "validate: " << v.cases().size() << " runs, " << request.jobs << " at a time\n";
+  }
   v.run();
   for (std::size_t i = 0; i < v.results().size(); ++i) {
     if (v.results()[i].exit_code > 1) {
       std::cerr << "run " << v.cases()[i].label << " failed:\n" << v.results()[i].log;
     }
   }
-  stepRows(v);
-  gridRows(v);
-  frequencyRows(v);
-  detectionRows(v);
-  fieldRows(v);
-  if (!request.no_beyond) beyondRows(v, 60.0 / 140.0 / 6.0);
+  copyPlots(v, refs, "step_response.png");
+  Measured m;
+  m.best_grid_pair = gridTable(v, grids);
+  const auto points = frequencyTable(v, grids);
+  m.reference_deadband_mm = grids.crank_deadbands_mm.front();
+  const auto reference = points.find(m.reference_deadband_mm);
+  if (reference != points.end()) m.reference = reference->second;
+  const auto wider = points.find(grids.crank_deadbands_mm.back());
+  if (wider != points.end()) m.wider = wider->second;
+  m.frequencies_hz = grids.frequencies_hz;
+  bodePlot(v, grids, points, refs);
+  copyPlots(v, refs, "field_run.png");
+  for (const ReferenceRow& ref : refs.rows) evaluate(v, ref, m);
+  if (!request.no_beyond) {
+    // The mirror: 140 rpm, six faces.
+    const double reaction_s = *referenceRow(refs.rows, "step_60mm.controller_delay").thesis +
+                              *referenceRow(refs.rows, "step_60mm.dead_time").thesis;
+    beyondRows(v, 60.0 / 140.0 / 6.0, reaction_s);
+  }
 
   const std::string md = markdown(v, request);
   std::ofstream(folder.staging() / "validation.md") << md;
   nlohmann::json json;
   for (const Row& row : v.rows()) {
-    json["rows"].push_back({{"experiment", row.experiment}, {"quantity", row.quantity}, {"thesis", row.thesis},
-                            {"rowsim", row.rowsim}, {"band", row.band}, {"verdict", row.verdict}});
+    json["rows"].push_back({{"id", row.id},
+                            {"experiment", row.experiment},
+                            {"quantity", row.quantity},
+                            {"thesis", row.thesis},
+                            {"rowsim", row.rowsim},
+                            {"band", row.band},
+                            {"verdict", row.verdict}});
   }
   json["seeds"] = request.seeds;
   json["rowsim_version"] = rowsimVersion();
@@ -466,12 +560,14 @@ int validateCommand(const ValidateRequest& request) {
   const bool failed = v.anyFailed();
   folder.commit();
   if (!request.quiet) {
-    std::cout << std::left << std::setw(42) << "experiment" << std::setw(46) << "quantity" << std::setw(14) << "thesis"
-              << std::setw(36) << "rowsim" << std::setw(18) << "band" << "verdict\n";
+    std::cout << std::left << std::setw(42) << "experiment" << std::setw(46) << "quantity"
+              << std::setw(14) << "thesis" << std::setw(36) << "rowsim" << std::setw(18) << "band"
+              << "verdict\n";
     for (const Row& row : v.rows()) {
       std::cout << std::left << std::setw(42) << row.experiment.substr(0, 41) << std::setw(46)
-                << row.quantity.substr(0, 45) << std::setw(14) << row.thesis.substr(0, 13) << std::setw(36)
-                << row.rowsim.substr(0, 35) << std::setw(18) << row.band.substr(0, 17) << row.verdict << "\n";
+                << row.quantity.substr(0, 45) << std::setw(14) << row.thesis.substr(0, 13)
+                << std::setw(36) << row.rowsim.substr(0, 35) << std::setw(18)
+                << row.band.substr(0, 17) << row.verdict << "\n";
     }
     std::cout << "wrote " << folder.target().string() << "/validation.md\n";
   }

@@ -14,6 +14,7 @@
 #include "sim/core/interrupt.hpp"
 #include "sim/core/shell_words.hpp"
 #include "sim/core/tcp_connection.hpp"
+#include "sim/core/units.hpp"
 
 #ifndef ROWGUIDE_HOST_PATH
 #error "ROWGUIDE_HOST_PATH must be defined by the build"
@@ -21,8 +22,6 @@
 
 namespace rowsim::control {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double facePeriod_s(const scenario::SensorParams& sensor) {
   return 60.0 / sensor.mirror_rpm / sensor.mirror_faces;
@@ -41,14 +40,14 @@ LinkSettings linkSettings(const scenario::Scenario& s) {
 rowguide::cosim::Hello hello(const scenario::Scenario& s, const std::string& config) {
   rowguide::cosim::Hello h;
   h.mirror_faces = static_cast<std::uint32_t>(s.sensor.mirror_faces);
-  h.mirror_speed_rad_s = s.sensor.mirror_rpm * 2.0 * kPi / 60.0;
-  h.mirror_inradius_m = s.sensor.mirror_inradius_mm * 1e-3;
+  h.mirror_speed_rad_s = rpmToRadPerS(s.sensor.mirror_rpm);
+  h.mirror_inradius_m = mmToM(s.sensor.mirror_inradius_mm);
   h.face_period_s = facePeriod_s(s.sensor);
   h.sample_rate_hz = s.sensor.sample_rate_hz;
-  h.scan_half_angle_rad = s.sensor.scan_half_angle_deg * kPi / 180.0;
-  h.range_min_m = s.sensor.range_min_mm * 1e-3;
-  h.range_max_m = s.sensor.range_max_mm * 1e-3;
-  h.mount_height_m = s.sensor.mount_height_mm * 1e-3;
+  h.scan_half_angle_rad = degToRad(s.sensor.scan_half_angle_deg);
+  h.range_min_m = mmToM(s.sensor.range_min_mm);
+  h.range_max_m = mmToM(s.sensor.range_max_mm);
+  h.mount_height_m = mmToM(s.sensor.mount_height_mm);
   h.reply_timeout_s = s.controller.reply_timeout_s;
   h.config = config;
   return h;

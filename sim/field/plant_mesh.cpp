@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/core/units.hpp"
+
 namespace rowsim::field {
 namespace {
 
@@ -20,7 +22,7 @@ void appendPrism(geometry::TriangleMesh& mesh, const Eigen::Vector3d& from_P, co
   const Eigen::Vector3d v = axis.cross(u);  // (u, v, axis) right-handed: faces wind outwards
   const auto first = static_cast<std::uint32_t>(mesh.vertices_m.size());
   for (int i = 0; i < sides; ++i) {
-    const double angle_rad = 2.0 * M_PI * i / sides;
+    const double angle_rad = 2.0 * kPi * i / sides;
     const Eigen::Vector3d radial = 0.5 * width_m * (std::cos(angle_rad) * u + std::sin(angle_rad) * v);
     mesh.vertices_m.push_back(from_P + radial);
     mesh.vertices_m.push_back(to_P + radial);

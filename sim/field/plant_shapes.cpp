@@ -3,34 +3,35 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/core/units.hpp"
+
 namespace rowsim::field {
 namespace {
-
-constexpr double kDeg_rad = M_PI / 180.0;
 
 // Soybean.
 constexpr double kSoybeanStemWidth_m = 0.003;
 constexpr double kUnifoliatePetioleFraction = 0.15;  // share of a unifoliate's reach taken by its petiole
 constexpr double kUnifoliateReachSpread = 0.05;      // relative spread of one leaf's reach about the plant's
-constexpr double kUnifoliatePitchMean_rad = 15.0 * kDeg_rad;
-constexpr double kUnifoliatePitchSd_rad = 8.0 * kDeg_rad;
-constexpr double kUnifoliatePitchMax_rad = 40.0 * kDeg_rad;
-constexpr double kOppositeSd_rad = 10.0 * kDeg_rad;  // deviation of the second leaf from exactly opposite
-constexpr double kRollSd_rad = 10.0 * kDeg_rad;
+constexpr double kUnifoliatePitchMean_rad = 15.0 * kRadPerDeg;
+constexpr double kUnifoliatePitchSd_rad = 8.0 * kRadPerDeg;
+constexpr double kUnifoliatePitchMax_rad = 40.0 * kRadPerDeg;
+// Deviation of the second leaf from exactly opposite.
+constexpr double kOppositeSd_rad = 10.0 * kRadPerDeg;
+constexpr double kRollSd_rad = 10.0 * kRadPerDeg;
 constexpr double kTrifoliateProbability = 0.7;      // share of plants already showing the first trifoliate
 constexpr double kTrifoliateLengthFraction = 0.45;  // its leaflet length, as a fraction of the unifoliate reach
-constexpr double kTrifoliatePitchMean_rad = 50.0 * kDeg_rad;
-constexpr double kTrifoliatePitchSd_rad = 10.0 * kDeg_rad;
-constexpr double kTrifoliatePitchMin_rad = 20.0 * kDeg_rad;
-constexpr double kTrifoliatePitchMax_rad = 75.0 * kDeg_rad;
-constexpr double kTrifoliateAzimuthSd_rad = 20.0 * kDeg_rad;
+constexpr double kTrifoliatePitchMean_rad = 50.0 * kRadPerDeg;
+constexpr double kTrifoliatePitchSd_rad = 10.0 * kRadPerDeg;
+constexpr double kTrifoliatePitchMin_rad = 20.0 * kRadPerDeg;
+constexpr double kTrifoliatePitchMax_rad = 75.0 * kRadPerDeg;
+constexpr double kTrifoliateAzimuthSd_rad = 20.0 * kRadPerDeg;
 
 // Weed.
 constexpr double kWeedStemWidth_m = 0.0015;
-constexpr double kWeedOppositeSd_rad = 20.0 * kDeg_rad;
-constexpr double kWeedPitchMean_rad = 25.0 * kDeg_rad;
-constexpr double kWeedPitchSd_rad = 10.0 * kDeg_rad;
-constexpr double kWeedPitchMax_rad = 50.0 * kDeg_rad;
+constexpr double kWeedOppositeSd_rad = 20.0 * kRadPerDeg;
+constexpr double kWeedPitchMean_rad = 25.0 * kRadPerDeg;
+constexpr double kWeedPitchSd_rad = 10.0 * kRadPerDeg;
+constexpr double kWeedPitchMax_rad = 50.0 * kRadPerDeg;
 
 double drawPitch(std::mt19937_64& rng, StandardNormal& normal, double mean_rad, double sd_rad, double min_rad,
                  double max_rad) {
@@ -56,13 +57,13 @@ PlantShape sampleSoybeanShape(double height_m, double canopy_width_m, double siz
                               StandardNormal& normal) {
   const double size = meanOneLogNormal(rng, normal, size_variation);
   const double reach_m = 0.5 * canopy_width_m * size;
-  const double pair_azimuth_rad = 2.0 * M_PI * uniform01(rng);
+  const double pair_azimuth_rad = 2.0 * kPi * uniform01(rng);
   PlantShape shape;
   shape.height_m = height_m * size;
   shape.stem_width_m = kSoybeanStemWidth_m;
   for (int side = 0; side < 2; ++side) {
     const double leaf_reach_m = reach_m * meanOneLogNormal(rng, normal, kUnifoliateReachSpread);
-    const double azimuth_rad = pair_azimuth_rad + side * M_PI + kOppositeSd_rad * normal(rng);
+    const double azimuth_rad = pair_azimuth_rad + side * kPi + kOppositeSd_rad * normal(rng);
     const double pitch_rad =
         drawPitch(rng, normal, kUnifoliatePitchMean_rad, kUnifoliatePitchSd_rad, 0.0, kUnifoliatePitchMax_rad);
     const double roll_rad = kRollSd_rad * normal(rng);
@@ -72,7 +73,7 @@ PlantShape sampleSoybeanShape(double height_m, double canopy_width_m, double siz
     // It comes out of the node between the unifoliates, on either side.
     const double side = uniform01(rng) < 0.5 ? -1.0 : 1.0;
     LeafShape leaf;
-    leaf.azimuth_rad = pair_azimuth_rad + side * 0.5 * M_PI + kTrifoliateAzimuthSd_rad * normal(rng);
+    leaf.azimuth_rad = pair_azimuth_rad + side * 0.5 * kPi + kTrifoliateAzimuthSd_rad * normal(rng);
     leaf.pitch_rad = drawPitch(rng, normal, kTrifoliatePitchMean_rad, kTrifoliatePitchSd_rad, kTrifoliatePitchMin_rad,
                                kTrifoliatePitchMax_rad);
     leaf.roll_rad = kRollSd_rad * normal(rng);
@@ -86,12 +87,12 @@ PlantShape sampleWeedShape(double height_m, double width_m, double size_variatio
                            StandardNormal& normal) {
   const double size = meanOneLogNormal(rng, normal, size_variation);
   const double reach_m = 0.5 * width_m * size;
-  const double pair_azimuth_rad = 2.0 * M_PI * uniform01(rng);
+  const double pair_azimuth_rad = 2.0 * kPi * uniform01(rng);
   PlantShape shape;
   shape.height_m = height_m * size;
   shape.stem_width_m = kWeedStemWidth_m;
   for (int side = 0; side < 2; ++side) {
-    const double azimuth_rad = pair_azimuth_rad + side * M_PI + kWeedOppositeSd_rad * normal(rng);
+    const double azimuth_rad = pair_azimuth_rad + side * kPi + kWeedOppositeSd_rad * normal(rng);
     const double pitch_rad = drawPitch(rng, normal, kWeedPitchMean_rad, kWeedPitchSd_rad, 0.0, kWeedPitchMax_rad);
     const double roll_rad = kRollSd_rad * normal(rng);
     shape.leaves.push_back(leafReaching(reach_m, 0.0, azimuth_rad, pitch_rad, roll_rad));

@@ -2,16 +2,18 @@
 
 #include <cmath>
 
+#include "sim/core/units.hpp"
 #include "sim/field/spec_checks.hpp"
 
 namespace rowsim::field {
 
 double TargetLine::y_m(double x_m) const {
-  return offset_y_m + meander_amplitude_m * std::sin(2.0 * M_PI * x_m / meander_wavelength_m + meander_phase_rad);
+  return offset_y_m +
+         meander_amplitude_m * std::sin(2.0 * kPi * x_m / meander_wavelength_m + meander_phase_rad);
 }
 
 double TargetLine::heading_rad(double x_m) const {
-  const double wavenumber_per_m = 2.0 * M_PI / meander_wavelength_m;
+  const double wavenumber_per_m = 2.0 * kPi / meander_wavelength_m;
   const double slope = meander_amplitude_m * wavenumber_per_m * std::cos(wavenumber_per_m * x_m + meander_phase_rad);
   return std::atan(slope);
 }

@@ -11,14 +11,15 @@
 
 namespace rowsim::hydraulics {
 
+// No defaults here: the scenario holds them (run::valveParams builds these).
 struct ValveParams {
-  double dead_time_s = 0.07;            // command -> flow dead time (hose compliance, spool travel) [s]
-  double spool_time_constant_s = 0.0;   // first-order spool lag after the dead time [s]; 0: none
-  double speed_per_volt_m_s = 0.030;    // cylinder speed per volt in the linear region [m/s/V]
-  double v_min_v = 1.0;                 // below this |voltage| the spool passes no flow [V]
-  double v_max_v = 8.0;                 // above this |voltage| the speed saturates [V]
-  double max_speed_m_s = 0.110;         // the valve's rated flow over the piston area [m/s]
-  double force_limit_n = 12300;         // relief pressure x annulus area [N]
+  double dead_time_s;            // command -> flow dead time (hose compliance, spool travel) [s]
+  double spool_time_constant_s;  // first-order spool lag after the dead time [s]; 0: none
+  double speed_per_volt_m_s;     // cylinder speed per volt in the linear region [m/s/V]
+  double v_min_v;                // below this |voltage| the spool passes no flow [V]
+  double v_max_v;                // above this |voltage| the speed saturates [V]
+  double max_speed_m_s;          // the valve's rated flow over the piston area [m/s]
+  double force_limit_n;          // relief pressure x annulus area [N]
 };
 
 struct ValveState {

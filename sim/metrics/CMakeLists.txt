@@ -6,6 +6,7 @@ add_library(rowsim_metrics
   dwell.cpp
   frequency_response.cpp
   input_checks.cpp
+  metric_table.cpp
   line_fit.cpp
   series.cpp
   sine_fit.cpp

@@ -69,4 +69,19 @@ Bandwidth bandwidth3dB(std::vector<BodePoint> points) {
   return result;
 }
 
+double extrapolatedBandwidth3dB(std::vector<BodePoint> points) {
+  std::sort(points.begin(), points.end(),
+            [](const BodePoint& a, const BodePoint& b) { return a.frequency_hz < b.frequency_hz; });
+  validate(points);
+  if (points.size() < 2) {
+    throw std::invalid_argument(kWhere + ": extrapolation needs at least two points");
+  }
+  const BodePoint& a = points[points.size() - 2];
+  const BodePoint& b = points.back();
+  const double slope_db_per_decade =
+      (b.gain_db - a.gain_db) / (std::log10(b.frequency_hz) - std::log10(a.frequency_hz));
+  if (!(slope_db_per_decade < 0)) return std::numeric_limits<double>::infinity();
+  return b.frequency_hz * std::pow(10.0, (kBandEdgeDb - b.gain_db) / slope_db_per_decade);
+}
+
 }  // namespace rowsim::metrics

@@ -37,4 +37,11 @@ struct Bandwidth {
 // set, non-finite values, a frequency <= 0 or two points at one frequency.
 Bandwidth bandwidth3dB(std::vector<BodePoint> points);
 
+// Where the gain would reach -3 dB above the measured range: the slope of
+// the two highest-frequency points in (log10 f, gain) extended to -3 dB
+// [Hz]. Infinity when the gain does not fall there. For a bandwidth that is
+// beyond_measured_range; same input rules as bandwidth3dB, and at least two
+// points.
+double extrapolatedBandwidth3dB(std::vector<BodePoint> points);
+
 }  // namespace rowsim::metrics

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/core/units.hpp"
 #include "sim/metrics/dwell.hpp"
 #include "sim/metrics/input_checks.hpp"
 #include "sim/metrics/line_fit.hpp"
@@ -13,8 +14,6 @@ namespace rowsim::metrics {
 namespace {
 
 const std::string kWhere = "rowsim::metrics::analyseCrank";
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kMmPerM = 1000.0;
 
 // An angle in degrees wrapped into [-180, 180).
 double wrapDegrees(double angle_deg) {
@@ -68,9 +67,9 @@ CrankMetrics analyseCrank(const std::vector<double>& t_s, const std::vector<doub
   CrankMetrics metrics{};
   metrics.frequency_hz = frequency_hz;
   metrics.gain_db = 20.0 * std::log10(implement.amplitude / target.amplitude);
-  metrics.phase_lag_deg = wrapDegrees((target.phase_rad - implement.phase_rad) * 180.0 / kPi);
-  metrics.target_full_amplitude_mm = 2.0 * target.amplitude * kMmPerM;
-  metrics.implement_full_amplitude_mm = 2.0 * implement.amplitude * kMmPerM;
+  metrics.phase_lag_deg = wrapDegrees(radToDeg(target.phase_rad - implement.phase_rad));
+  metrics.target_full_amplitude_mm = mToMm(2.0 * target.amplitude);
+  metrics.implement_full_amplitude_mm = mToMm(2.0 * implement.amplitude);
   metrics.cycles_used = cycles;
 
   const std::vector<double> speed = centredSpeed(t_s, implement_y_m, criteria.speed_window_s);

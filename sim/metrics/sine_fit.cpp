@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/core/units.hpp"
 #include "sim/metrics/input_checks.hpp"
 
 namespace rowsim::metrics {
@@ -31,7 +32,6 @@ SineFit fitSine(const std::vector<double>& t_s, const std::vector<double>& y, do
                                 ", " + std::to_string(t_end_s) + ") s");
   }
 
-  constexpr double kPi = 3.14159265358979323846;
   const double omega = 2.0 * kPi * frequency_hz;
   const Eigen::Index n = static_cast<Eigen::Index>(end - first);
   Eigen::MatrixXd design(n, 3);

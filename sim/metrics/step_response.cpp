@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/core/units.hpp"
 #include "sim/metrics/dwell.hpp"
 #include "sim/metrics/input_checks.hpp"
 #include "sim/metrics/line_fit.hpp"
@@ -15,7 +16,6 @@ namespace rowsim::metrics {
 namespace {
 
 const std::string kWhere = "rowsim::metrics::analyseStep";
-constexpr double kMmPerM = 1000.0;
 
 void validate(const StepTrace& trace, const StepCriteria& criteria) {
   detail::requireSize(kWhere, "t_s", trace.t_s, 3);
@@ -167,20 +167,20 @@ StepMetrics analyseStep(const StepTrace& trace, const StepCriteria& criteria) {
   const MotionStart start = findMotionStart(trace, on, target_after, criteria);
 
   StepMetrics metrics{};
-  metrics.step_distance_mm = step_distance_m * kMmPerM;
+  metrics.step_distance_mm = mToMm(step_distance_m);
   metrics.controller_delay_s = t[on] - trace.step_time_s;
   metrics.dead_time_s = start.time_s - t[on];
   if (const std::optional<Rest> rest = findRestInBand(trace, start.crossing, criteria)) {
     metrics.settled = true;
     metrics.settling_time_s = rest->settled_s - start.time_s;
-    metrics.residual_error_mm = std::abs(rest->mean_error_m) * kMmPerM;
+    metrics.residual_error_mm = mToMm(std::abs(rest->mean_error_m));
     metrics.cylinder_speed_mm_s = metrics.step_distance_mm / metrics.settling_time_s;
   } else {
     metrics.settled = false;
     metrics.settling_time_s = std::numeric_limits<double>::quiet_NaN();
     metrics.cylinder_speed_mm_s = std::numeric_limits<double>::quiet_NaN();
     metrics.residual_error_mm =
-        std::abs(trace.target_y_m.back() - trace.implement_y_m.back()) * kMmPerM;
+        mToMm(std::abs(trace.target_y_m.back() - trace.implement_y_m.back()));
   }
   return metrics;
 }

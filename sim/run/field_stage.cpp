@@ -10,7 +10,9 @@
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seeds.hpp"
+#include "sim/core/units.hpp"
 #include "sim/driver/driver.hpp"
+#include "sim/driver/throttle.hpp"
 #include "sim/driver/weave.hpp"
 #include "sim/field/plant_field.hpp"
 #include "sim/field/terrain.hpp"
@@ -26,8 +28,14 @@ namespace {
 
 constexpr double kStartX_m = 2.0;          // rear axle at the start: leaves room for the implement behind
 constexpr double kAcceleration_m_s2 = 0.5; // the driver pulls away gently
+// A run taking this many times its planned duration, plus the time to pull
+// away, has stalled (stuck on the terrain, too little drive force): end it.
+constexpr double kStallDurationFactor = 3.0;
+constexpr double kStallGrace_s = 10.0;
+// Plants stop this far short of the terrain's ends [m]: a plant's canopy and
+// its scatter along the row stay on the terrain.
+constexpr double kPlantEndMargin_m = 0.3;
 constexpr double kPlantChunk_m = 1.0;      // plants merged into one static mesh per row and metre
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 class FieldStage : public Stage {
  public:
@@ -35,7 +43,7 @@ class FieldStage : public Stage {
       : s_(s), world_(world),
         stations_(kStartX_m + s.tractor.run_up_m, s.tractor.run_length_m, s.sim.station_spacing_m) {
     const bool groove = s.field.target == "groove";
-    scene_.line.meander_amplitude_m = s.field.meander_amplitude_mm * 1e-3;
+    scene_.line.meander_amplitude_m = mmToM(s.field.meander_amplitude_mm);
     scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
     sensor_offset_m_ = s.sensorLateralOffset_m();
 
@@ -44,12 +52,12 @@ class FieldStage : public Stage {
     terrain.x_max_m = s.field.length_m;
     terrain.y_min_m = -0.5 * s.field.width_m;
     terrain.y_max_m = 0.5 * s.field.width_m;
-    terrain.spacing_m = s.field.grid_mm * 1e-3;
-    terrain.roughness_rms_m = s.field.roughness_rms_mm * 1e-3;
-    terrain.roughness_correlation_m = s.field.roughness_correlation_mm * 1e-3;
+    terrain.spacing_m = mmToM(s.field.grid_mm);
+    terrain.roughness_rms_m = mmToM(s.field.roughness_rms_mm);
+    terrain.roughness_correlation_m = mmToM(s.field.roughness_correlation_mm);
     terrain.groove = groove;
-    terrain.groove_width_m = s.field.groove_width_mm * 1e-3;
-    terrain.groove_depth_m = s.field.groove_depth_mm * 1e-3;
+    terrain.groove_width_m = mmToM(s.field.groove_width_mm);
+    terrain.groove_depth_m = mmToM(s.field.groove_depth_mm);
     terrain.line = scene_.line;
     try {
       scene_.terrain = field::generateTerrain(terrain, streamSeed(s.sim.seed, Stream::kTerrain));
@@ -74,8 +82,10 @@ class FieldStage : public Stage {
     driver_params_.lookahead_m = s.driver.lookahead_m;
     driver_params_.reaction_time_s = s.driver.reaction_time_s;
     driver_params_.wheelbase_m = tractor_->geometry().wheelbase_m;
-    driver_params_.max_steer_rad = s.tractor.max_steer_deg * kDeg;
-    driver_params_.steer_rate_rad_s = s.tractor.steer_rate_deg_s * kDeg;
+    driver_params_.max_steer_rad = s.tractor.max_steer_deg * kRadPerDeg;
+    driver_params_.steer_rate_rad_s = s.tractor.steer_rate_deg_s * kRadPerDeg;
+    throttle_params_.set_speed_m_s = s.tractor.speed_m_s;
+    throttle_params_.acceleration_m_s2 = kAcceleration_m_s2;
   }
 
   world::ImplementMount mount() override {
@@ -85,7 +95,7 @@ class FieldStage : public Stage {
     X_C_F.translation() = tractor_->geometry().p_C_hitch_m;
     m.X_CarrierCom_F = tractor_->X_Com_C() * X_C_F;
     m.X_W_F = tractor_->X_W_C() * X_C_F;
-    m.stroke_m = s_.implement.stroke_mm * 1e-3;
+    m.stroke_m = mmToM(s_.implement.stroke_mm);
     m.sensor_lateral_offset_m = sensor_offset_m_;
     return m;
   }
@@ -100,13 +110,9 @@ class FieldStage : public Stage {
                                   tractor_->heading_rad()};
     const double steer_rad = driver::stepDriver(driver_params_, driver_state_, t_s, dt_s, view,
                                                 [this](double x) { return pathY_m(x); });
-    // Speed: the driver holds the throttle for the set speed (a PI loop
-    // stands in for the engine governor).
-    const double wanted_m_s = std::min(s_.tractor.speed_m_s, kAcceleration_m_s2 * t_s);
-    const double error_m_s = wanted_m_s - tractor_->forwardSpeed_m_s();
     const double mass_kg = tractor_->geometry().mass_kg + implement_->mass_kg();
-    speed_integral_n_ += mass_kg * 1.0 * error_m_s * dt_s;
-    const double force_n = mass_kg * 2.0 * error_m_s + speed_integral_n_;
+    const double force_n = driver::stepThrottle(throttle_params_, throttle_state_, t_s, dt_s,
+                                                tractor_->forwardSpeed_m_s(), mass_kg);
     tractor_->drive(steer_rad, force_n);
   }
 
@@ -124,7 +130,8 @@ class FieldStage : public Stage {
 
   bool finished(double t_s) const override {
     // Ends after the last station, or if the tractor has plainly stalled.
-    return stations_.complete() || t_s > 3.0 * expectedDuration_s() + 10.0;
+    return stations_.complete() ||
+           t_s > kStallDurationFactor * expectedDuration_s() + kStallGrace_s;
   }
   double progress(double) const override {
     return std::clamp((distance_m_ + s_.tractor.run_up_m) /
@@ -165,7 +172,7 @@ class FieldStage : public Stage {
       return;
     }
     driver::WeaveParams weave;
-    weave.rms_m = s_.driver.weave_rms_mm * 1e-3;
+    weave.rms_m = mmToM(s_.driver.weave_rms_mm);
     weave.correlation_m = s_.driver.weave_correlation_m;
     weave.drift_fraction = s_.driver.drift_fraction;
     weave_ = driver::makeWeave(weave, 0.0, s_.field.length_m + s_.driver.lookahead_m, run_start_x_m_,
@@ -178,16 +185,16 @@ class FieldStage : public Stage {
     spec.row_offsets_m.clear();
     const int n = s_.field.row_count;
     for (int i = 0; i < n; ++i) {
-      spec.row_offsets_m.push_back((i - (n - 1) / 2) * s_.field.row_spacing_mm * 1e-3);
+      spec.row_offsets_m.push_back(mmToM((i - (n - 1) / 2) * s_.field.row_spacing_mm));
     }
-    spec.x_begin_m = 0.3;
-    spec.x_end_m = s_.field.length_m - 0.3;
-    spec.spacing_m = s_.field.plant_spacing_mm * 1e-3;
-    spec.scatter_along_m = s_.field.plant_scatter_along_mm * 1e-3;
-    spec.scatter_across_m = s_.field.plant_scatter_across_mm * 1e-3;
+    spec.x_begin_m = kPlantEndMargin_m;
+    spec.x_end_m = s_.field.length_m - kPlantEndMargin_m;
+    spec.spacing_m = mmToM(s_.field.plant_spacing_mm);
+    spec.scatter_along_m = mmToM(s_.field.plant_scatter_along_mm);
+    spec.scatter_across_m = mmToM(s_.field.plant_scatter_across_mm);
     spec.gap_probability = s_.field.gap_probability;
-    spec.height_m = s_.field.plant_height_mm * 1e-3;
-    spec.leaf_width_m = s_.field.leaf_width_mm * 1e-3;
+    spec.height_m = mmToM(s_.field.plant_height_mm);
+    spec.leaf_width_m = mmToM(s_.field.leaf_width_mm);
     spec.size_variation = s_.field.plant_size_variation;
     spec.weeds_per_m2 = s_.field.weeds_per_m2;
     spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
@@ -223,7 +230,8 @@ class FieldStage : public Stage {
   world::Implement* implement_ = nullptr;
   driver::DriverParams driver_params_;
   driver::DriverState driver_state_;
-  double speed_integral_n_ = 0;
+  driver::ThrottleParams throttle_params_;
+  driver::ThrottleState throttle_state_;
   StationSampler stations_;
   double distance_m_ = 0;
   double tractor_y_m_ = 0;

@@ -4,12 +4,15 @@
 #include <stdexcept>
 
 #include "sim/metrics/frequency_response.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/metrics/series.hpp"
 #include "sim/metrics/step_response.hpp"
 #include "sim/run/simulation.hpp"
 
 namespace rowsim::run {
 namespace {
+
+namespace metric = metrics::metric;
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -24,11 +27,11 @@ void detectionMetrics(const Simulation& sim, nlohmann::json& m) {
     ++found;
     if (std::isfinite(face.truth_y_m)) errors_mm.push_back((face.detected_y_m - face.truth_y_m) * 1e3);
   }
-  m["detection_rms_mm"] = errors_mm.empty() ? nlohmann::json(nullptr)
+  m[metric::kDetectionRms.name] = errors_mm.empty() ? nlohmann::json(nullptr)
                                             : number(metrics::errorStats(errors_mm).rms);
-  m["detection_found_fraction"] = in_run > 0 ? number(static_cast<double>(found) / in_run)
+  m[metric::kDetectionFoundFraction.name] = in_run > 0 ? number(static_cast<double>(found) / in_run)
                                              : nlohmann::json(nullptr);
-  m["faces"] = in_run;
+  m[metric::kFaces.name] = in_run;
 }
 
 void fieldMetrics(const Simulation& sim, nlohmann::json& m) {
@@ -44,14 +47,14 @@ void fieldMetrics(const Simulation& sim, nlohmann::json& m) {
   }
   const metrics::ErrorStats tractor = metrics::errorStats(tractor_mm);
   const metrics::ErrorStats implement = metrics::errorStats(implement_mm);
-  m["stations"] = tractor.count;
-  m["tractor_rms_mm"] = number(tractor.rms);
-  m["tractor_max_mm"] = number(tractor.max_abs);
-  m["tractor_min_offset_mm"] = number(tractor.min);
-  m["tractor_max_offset_mm"] = number(tractor.max);
-  m["implement_rms_mm"] = number(implement.rms);
-  m["implement_max_mm"] = number(implement.max_abs);
-  m["implement_to_tractor_rms_ratio"] = number(implement.rms / tractor.rms);
+  m[metric::kStations.name] = tractor.count;
+  m[metric::kTractorRms.name] = number(tractor.rms);
+  m[metric::kTractorMax.name] = number(tractor.max_abs);
+  m[metric::kTractorMinOffset.name] = number(tractor.min);
+  m[metric::kTractorMaxOffset.name] = number(tractor.max);
+  m[metric::kImplementRms.name] = number(implement.rms);
+  m[metric::kImplementMax.name] = number(implement.max_abs);
+  m[metric::kImplementToTractorRmsRatio.name] = number(implement.rms / tractor.rms);
 }
 
 void stepMetrics(const Simulation& sim, nlohmann::json& m) {
@@ -74,13 +77,13 @@ void stepMetrics(const Simulation& sim, nlohmann::json& m) {
   criteria.speed_window_s = 0.02;
   try {
     const metrics::StepMetrics s = metrics::analyseStep(trace, criteria);
-    m["step_distance_mm"] = number(s.step_distance_mm);
-    m["controller_delay_s"] = number(s.controller_delay_s);
-    m["dead_time_s"] = number(s.dead_time_s);
-    m["settling_time_s"] = number(s.settling_time_s);
-    m["residual_error_mm"] = number(s.residual_error_mm);
-    m["cylinder_speed_mm_s"] = number(s.cylinder_speed_mm_s);
-    m["settled"] = s.settled;
+    m[metric::kStepDistance.name] = number(s.step_distance_mm);
+    m[metric::kControllerDelay.name] = number(s.controller_delay_s);
+    m[metric::kDeadTime.name] = number(s.dead_time_s);
+    m[metric::kSettlingTime.name] = number(s.settling_time_s);
+    m[metric::kResidualError.name] = number(s.residual_error_mm);
+    m[metric::kCylinderSpeed.name] = number(s.cylinder_speed_mm_s);
+    m[metric::kSettled.name] = s.settled;
   } catch (const std::invalid_argument& e) {
     m["notes"].push_back(std::string("step analysis: ") + e.what());
   }
@@ -93,14 +96,14 @@ void crankMetrics(const Simulation& sim, nlohmann::json& m) {
   try {
     const metrics::CrankMetrics c = metrics::analyseCrank(r.t_s, r.target_y_m, r.implement_y_m,
                                                           sim.scenario().rig.frequency_hz, criteria);
-    m["frequency_hz"] = number(c.frequency_hz);
-    m["gain_db"] = number(c.gain_db);
-    m["phase_lag_deg"] = number(c.phase_lag_deg);
-    m["target_full_amplitude_mm"] = number(c.target_full_amplitude_mm);
-    m["implement_full_amplitude_mm"] = number(c.implement_full_amplitude_mm);
-    m["cycles_used"] = c.cycles_used;
-    m["stair_count"] = c.stair_count;
-    m["stairs_per_cycle"] = number(c.stairs_per_cycle);
+    m[metric::kFrequency.name] = number(c.frequency_hz);
+    m[metric::kGain.name] = number(c.gain_db);
+    m[metric::kPhaseLag.name] = number(c.phase_lag_deg);
+    m[metric::kTargetFullAmplitude.name] = number(c.target_full_amplitude_mm);
+    m[metric::kImplementFullAmplitude.name] = number(c.implement_full_amplitude_mm);
+    m[metric::kCyclesUsed.name] = c.cycles_used;
+    m[metric::kStairCount.name] = c.stair_count;
+    m[metric::kStairsPerCycle.name] = number(c.stairs_per_cycle);
   } catch (const std::invalid_argument& e) {
     m["notes"].push_back(std::string("crank analysis: ") + e.what());
   }
@@ -114,8 +117,8 @@ void trajectoryMetrics(const Simulation& sim, nlohmann::json& m) {
   }
   if (error_mm.empty()) return;
   const metrics::ErrorStats e = metrics::errorStats(error_mm);
-  m["tracking_rms_mm"] = number(e.rms);
-  m["tracking_max_mm"] = number(e.max_abs);
+  m[metric::kTrackingRms.name] = number(e.rms);
+  m[metric::kTrackingMax.name] = number(e.max_abs);
 }
 
 }  // namespace
@@ -134,10 +137,10 @@ nlohmann::json computeMetrics(const Simulation& sim) {
     trajectoryMetrics(sim, m);
   }
   detectionMetrics(sim, m);
-  m["sim_time_s"] = sim.time_s();
-  m["valve_saturated_fraction"] = sim.valveSaturatedFraction();
-  m["physics_steps"] = sim.steps();
-  m["laser_rays"] = sim.raysCast();
+  m[metric::kSimTime.name] = sim.time_s();
+  m[metric::kValveSaturatedFraction.name] = sim.valveSaturatedFraction();
+  m[metric::kPhysicsSteps.name] = sim.steps();
+  m[metric::kLaserRays.name] = sim.raysCast();
   return m;
 }
 

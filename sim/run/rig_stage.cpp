@@ -14,6 +14,7 @@
 
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/units.hpp"
 #include "sim/run/stage.hpp"
 #include "sim/world/collision_groups.hpp"
 #include "sim/world/rig_models.hpp"
@@ -21,7 +22,6 @@
 namespace rowsim::run {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFrameHeight_m = 0.6;        // slide frame above the board; the sensor is then set to its height
 constexpr double kBoardHalfWidth_m = 0.40;    // V-model board: covers the +-180 mm window plus the crank stroke
 constexpr double kBoardHalfLength_m = 0.20;
@@ -55,7 +55,7 @@ class RigStage : public Stage {
     m.carrier = frame_;
     m.X_CarrierCom_F = Eigen::Isometry3d::Identity();
     m.X_W_F = X_W_F_;
-    m.stroke_m = s_.implement.stroke_mm * 1e-3;
+    m.stroke_m = mmToM(s_.implement.stroke_mm);
     m.sensor_lateral_offset_m = s_.sensorLateralOffset_m();
     return m;
   }
@@ -64,11 +64,11 @@ class RigStage : public Stage {
     const Eigen::Vector3d p_S = implement.X_W_S().translation();
     scan_x_m_ = p_S.x();
     sensor_y0_m_ = p_S.y();
-    const double v_width_m = s_.rig.v_model_width_mm * 1e-3;
-    const double v_depth_m = s_.rig.v_model_depth_mm * 1e-3;
+    const double v_width_m = mmToM(s_.rig.v_model_width_mm);
+    const double v_depth_m = mmToM(s_.rig.v_model_depth_mm);
     const world::Rect board{-kBoardHalfLength_m, kBoardHalfLength_m, -kBoardHalfWidth_m, kBoardHalfWidth_m};
     if (s_.rig.motion == "step") {
-      step_m_ = s_.rig.step_mm * 1e-3;
+      step_m_ = mmToM(s_.rig.step_mm);
       const auto board_mesh = world::vModelBoard({0.0, step_m_}, v_width_m, v_depth_m, board);
       board_ = world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(0.0));
       scene_.props.push_back({board_mesh, board_, false});
@@ -139,7 +139,7 @@ class RigStage : public Stage {
   // The V-model's lateral position for crank and trajectory [m, from the sensor's start].
   double targetMotion_m(double t_s) const {
     if (trajectory_) return trajectory_->at(t_s);
-    return s_.rig.crank_amplitude_mm * 1e-3 * std::sin(2.0 * kPi * s_.rig.frequency_hz * t_s);
+    return mmToM(s_.rig.crank_amplitude_mm) * std::sin(2.0 * kPi * s_.rig.frequency_hz * t_s);
   }
   // The V-model the sensor can see [m, world y], NaN when the plate covers both.
   double visibleTarget_m(double t_s) const {

@@ -10,47 +10,20 @@
 #include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seeds.hpp"
+#include "sim/core/units.hpp"
 #include "sim/model/robot_description.hpp"
 #include "sim/run/metrics.hpp"
+#include "sim/run/part_params.hpp"
 #include "sim/world/collision_groups.hpp"
 
 namespace rowsim::run {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kSettleSteps = 500;  // the machine settles on its tyres / slide before t = 0
+// The machine settles on its tyres (or the rig's slide) before t = 0 [s]:
+// a time, so it lasts as long at every physics rate.
+constexpr double kSettle_s = 0.5;
 
-hydraulics::ValveParams valveParams(const scenario::HydraulicsParams& h) {
-  hydraulics::ValveParams p;
-  p.dead_time_s = h.dead_time_s;
-  p.spool_time_constant_s = h.spool_time_constant_s;
-  p.speed_per_volt_m_s = h.speed_per_volt_mm_s * 1e-3;
-  p.v_min_v = h.v_min_v;
-  p.v_max_v = h.v_max_v;
-  // A double-rod cylinder: the annulus area acts both ways.
-  const double area_m2 = 0.25 * kPi * (std::pow(h.bore_mm * 1e-3, 2) - std::pow(h.rod_mm * 1e-3, 2));
-  p.force_limit_n = h.relief_pressure_mpa * 1e6 * area_m2;
-  p.max_speed_m_s = h.rated_flow_l_min * 1e-3 / 60.0 / area_m2;
-  return p;
-}
-
-sensor::LaserParams laserParams(const scenario::SensorParams& p) {
-  sensor::LaserParams l;
-  l.mirror.faces = p.mirror_faces;
-  l.mirror.inradius_m = p.mirror_inradius_mm * 1e-3;
-  l.mirror.speed_rad_s = p.mirror_rpm * 2.0 * kPi / 60.0;
-  l.sample_rate_hz = p.sample_rate_hz;
-  l.half_angle_rad = p.scan_half_angle_deg * kPi / 180.0;
-  l.range_min_m = p.range_min_mm * 1e-3;
-  l.range_max_m = p.range_max_mm * 1e-3;
-  l.range_noise_m = p.range_noise_mm * 1e-3;
-  return l;
-}
-
-}  // namespace
-
-namespace {
 // The shortest text that reads back as the same double ("0.4", not
 // "0.40000000000000002"), so the configuration is exact and readable.
 std::string exact(double value) {
@@ -63,7 +36,7 @@ std::string exact(double value) {
 std::string controllerConfig(const scenario::Scenario& s) {
   std::ostringstream config;
   config << "mode=" << (s.field.target == "groove" || s.sim.type == "rig" ? "groove" : "row")
-         << ";mount_height_m=" << exact(s.sensor.mount_height_mm * 1e-3)
+         << ";mount_height_m=" << exact(mmToM(s.sensor.mount_height_mm))
          << ";deadband_mm=" << exact(s.controller.deadband_mm)
          << ";moving_average=" << s.controller.moving_average
          << ";gain_v_per_mm=" << exact(s.controller.gain_v_per_mm) << ";v_min_v=" << exact(s.hydraulics.v_min_v)
@@ -84,12 +57,13 @@ Simulation::Simulation(const scenario::Scenario& scenario)
 
   // Let the machine settle on its tyres (or its slide), then set the sensor
   // to its mounting height above the soil, as the operator does.
-  for (int i = 0; i < kSettleSteps; ++i) {
+  const long settle_steps = std::lround(kSettle_s / dt_s_);
+  for (long i = 0; i < settle_steps; ++i) {
     implement_->driveCylinder(0.0, valve_params_.force_limit_n);
     world_.step(dt_s_);
   }
   const Eigen::Vector3d p_S = implement_->X_W_S().translation();
-  implement_->raiseSensor(scenario_.sensor.mount_height_mm * 1e-3 -
+  implement_->raiseSensor(mmToM(scenario_.sensor.mount_height_mm) -
                           (p_S.z() - stage_->soilHeight_m(p_S.x(), p_S.y())));
 
   sensor::LaserParams laser = laserParams(scenario_.sensor);

@@ -12,6 +12,7 @@
 #include "sim/core/input_error.hpp"
 #include "sim/core/input_file.hpp"
 #include "sim/core/seed_text.hpp"
+#include "sim/core/units.hpp"
 #include "sim/field/spec_checks.hpp"
 #include "sim/scenario/schema.hpp"
 
@@ -323,7 +324,7 @@ double Scenario::sensorLateralOffset_m() const {
   // 300 mm left of it for a crop row, so that with rows 600 mm apart it
   // passes straight over the plants.
   const double default_mm = sim.type == "field" && field.target == "row" ? 300.0 : 0.0;
-  return sensor.lateral_offset_mm.value_or(default_mm) * 1e-3;
+  return mmToM(sensor.lateral_offset_mm.value_or(default_mm));
 }
 
 Scenario defaultScenario() {
@@ -474,7 +475,7 @@ void validateScenario(const Scenario& s) {
               std::to_string(needed_m) + " m");
   if (s.sim.type == "field") {
     // The terrain generator's limit, checked here to name the scenario key.
-    const double spacing_m = s.field.grid_mm * 1e-3;
+    const double spacing_m = mmToM(s.field.grid_mm);
     const double samples =
         field::samplesToCover(0.0, s.field.length_m, spacing_m) *
         field::samplesToCover(-0.5 * s.field.width_m, 0.5 * s.field.width_m, spacing_m);

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "sim/metrics/metric_table.hpp"
+
 namespace rowsim::scenario {
 namespace {
 
@@ -218,24 +220,17 @@ const KeySpec* findKey(const std::string& key) {
   return nullptr;
 }
 
+// The allowed `expect` keys come from the metric table (sim/metrics/metric_table.hpp).
 const std::vector<std::string>& fieldMetricNames() {
-  static const std::vector<std::string> names = {
-      "tractor_rms_mm",   "tractor_max_mm",   "implement_rms_mm", "implement_max_mm",
-      "implement_to_tractor_rms_ratio", "detection_rms_mm", "detection_found_fraction",
-      "real_time_factor"};
+  static const std::vector<std::string> names = metrics::expectableMetricNames(metrics::kFieldRun);
   return names;
 }
 
 const std::vector<std::string>& rigMetricNames(const std::string& motion) {
-  static const std::vector<std::string> step = {
-      "controller_delay_s", "dead_time_s", "settling_time_s", "residual_error_mm",
-      "cylinder_speed_mm_s", "detection_rms_mm", "real_time_factor"};
-  static const std::vector<std::string> crank = {"frequency_hz",     "gain_db",
-                                                 "phase_lag_deg",    "stair_count",
-                                                 "stairs_per_cycle", "detection_rms_mm",
-                                                 "real_time_factor"};
-  static const std::vector<std::string> trajectory = {"tracking_rms_mm", "tracking_max_mm",
-                                                      "detection_rms_mm", "real_time_factor"};
+  static const std::vector<std::string> step = metrics::expectableMetricNames(metrics::kStepRun);
+  static const std::vector<std::string> crank = metrics::expectableMetricNames(metrics::kCrankRun);
+  static const std::vector<std::string> trajectory =
+      metrics::expectableMetricNames(metrics::kTrajectoryRun);
   if (motion == "step") return step;
   if (motion == "crank") return crank;
   return trajectory;

@@ -20,13 +20,14 @@
 
 namespace rowsim::sensor {
 
+// No defaults here: the scenario holds them (run::laserParams builds these).
 struct LaserParams {
   PolygonMirrorParams mirror;
-  double sample_rate_hz = 1000;    // displacement sensor sampling rate [Hz]
-  double half_angle_rad = 0.489;   // beam angle from vertical where the housing window ends [rad]
-  double range_min_m = 0.25;       // measuring range [m]
-  double range_max_m = 0.75;
-  double range_noise_m = 0.001;    // range noise std-dev [m]
+  double sample_rate_hz;  // displacement sensor sampling rate [Hz]
+  double half_angle_rad;  // beam angle from vertical where the housing window ends [rad]
+  double range_min_m;     // measuring range [m]
+  double range_max_m;
+  double range_noise_m;   // range noise std-dev [m]
 };
 
 struct ScanSample {

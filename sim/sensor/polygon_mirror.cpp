@@ -2,10 +2,9 @@
 
 #include <cmath>
 
+#include "sim/core/units.hpp"
+
 namespace rowsim::sensor {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 double faceDuration_s(const PolygonMirrorParams& params) {
   return 2.0 * kPi / params.faces / params.speed_rad_s;

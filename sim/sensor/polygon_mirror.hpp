@@ -17,11 +17,12 @@
 
 namespace rowsim::sensor {
 
+// No defaults here: the scenario holds them (run::laserParams builds these).
 struct PolygonMirrorParams {
-  int faces = 6;               // faces of the polygon [-]
-  double inradius_m = 0.025;   // axis-to-face distance [m]
-  double speed_rad_s = 14.66;  // mirror angular speed [rad/s] (140 rpm)
-  double phase_rad = 0.0;      // mirror angle at t = 0 [rad]: where the motor happened to stand
+  int faces;           // faces of the polygon [-]
+  double inradius_m;   // axis-to-face distance [m]
+  double speed_rad_s;  // mirror angular speed [rad/s]
+  double phase_rad;    // mirror angle at t = 0 [rad]: where the motor happened to stand
 };
 
 struct Beam {

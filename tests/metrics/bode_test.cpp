@@ -67,6 +67,29 @@ TEST(Bandwidth3dB, FlagsABandwidthAboveTheMeasuredRange) {
   EXPECT_DOUBLE_EQ(bw.phase_lag_deg, 30.0);
 }
 
+TEST(ExtrapolatedBandwidth3dB, ExtendsTheLastTwoPointsSlopeInLogFrequency) {
+  // -1 dB at 0.1 Hz, -2 dB at 1 Hz: -1 dB per decade reaches -3 dB at 10 Hz.
+  const double bw = extrapolatedBandwidth3dB({{1.0, -2.0, 40.0}, {0.1, -1.0, 20.0}});
+  EXPECT_NEAR(bw, 10.0, 10.0 * kRoundingTolerance);
+}
+
+TEST(ExtrapolatedBandwidth3dB, UsesOnlyTheTwoHighestFrequencies) {
+  const double bw =
+      extrapolatedBandwidth3dB({{0.01, 0.0, 1.0}, {0.1, -1.0, 20.0}, {1.0, -2.0, 40.0}});
+  EXPECT_NEAR(bw, 10.0, 10.0 * kRoundingTolerance);
+}
+
+TEST(ExtrapolatedBandwidth3dB, IsInfiniteWhenTheGainDoesNotFall) {
+  EXPECT_TRUE(std::isinf(extrapolatedBandwidth3dB({{0.1, -1.0, 20.0}, {0.2, -1.0, 30.0}})));
+  EXPECT_TRUE(std::isinf(extrapolatedBandwidth3dB({{0.1, -1.0, 20.0}, {0.2, -0.5, 30.0}})));
+}
+
+TEST(ExtrapolatedBandwidth3dB, NeedsTwoGoodPoints) {
+  EXPECT_THROW(extrapolatedBandwidth3dB({{0.1, -1.0, 20.0}}), std::invalid_argument);
+  EXPECT_THROW(extrapolatedBandwidth3dB({{0.1, -1.0, 20.0}, {0.1, -2.0, 30.0}}),
+               std::invalid_argument);
+}
+
 TEST(Bandwidth3dB, FindsNoneWhenTheLowestFrequencyIsAlreadyOutOfBand) {
   const Bandwidth bw = bandwidth3dB({{0.1, -3.5, 10.0}, {0.2, -2.0, 30.0}});
   EXPECT_FALSE(bw.found);

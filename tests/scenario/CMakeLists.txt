@@ -57,3 +57,17 @@ target_compile_definitions(scenario_safety_test PRIVATE
 add_dependencies(scenario_safety_test rowsim ${ROWSIM_FAULT_PLUGINS})
 gtest_discover_tests(scenario_safety_test TEST_PREFIX scenario.safety.
                      PROPERTIES LABELS scenario TIMEOUT 120)
+
+# The generated reference docs (docs/scenarios.md, docs/metrics.md) equal
+# what `rowsim keys` and `rowsim metrics` print.
+add_executable(scenario_generated_docs_test generated_docs_test.cpp run_helpers.cpp)
+target_link_libraries(scenario_generated_docs_test PRIVATE GTest::gtest_main
+                                                           nlohmann_json::nlohmann_json)
+target_compile_definitions(scenario_generated_docs_test PRIVATE
+  ROWSIM_EXE="$<TARGET_FILE:rowsim>"
+  ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SCENARIO_OUT_DIR="${scenario_out}")
+add_dependencies(scenario_generated_docs_test rowsim)
+gtest_discover_tests(scenario_generated_docs_test TEST_PREFIX scenario.cli.docs.
+                     PROPERTIES LABELS scenario)

@@ -20,6 +20,7 @@ rowsim_sim_test(rowsim_sim_tests
   polygon_mirror_test.cpp
   laser_scanner_test.cpp
   valve_test.cpp
+  part_params_test.cpp
   weave_test.cpp
   driver_test.cpp
   station_sampler_test.cpp
@@ -44,5 +45,6 @@ rowsim_sim_test(rowsim_scenario_tests
 rowsim_sim_test(rowsim_app_tests
   output_folder_test.cpp
   sweep_file_test.cpp
+  thesis_references_test.cpp
   LIBS rowsim_app)
 target_compile_definitions(rowsim_app_tests PRIVATE ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/run/part_params.hpp"
+#include "sim/scenario/scenario.hpp"
+
 namespace rowsim::sensor {
 namespace {
 
@@ -43,7 +46,7 @@ Eigen::Isometry3d poseAt(double x_m, double y_m = 0.0) {
 }
 
 LaserParams noiselessLaser() {
-  LaserParams p;
+  LaserParams p = run::laserParams(scenario::Scenario{}.sensor);
   p.mirror.faces = 6;
   p.mirror.inradius_m = 0.025;
   p.mirror.speed_rad_s = 140.0 * 2.0 * kPi / 60.0;

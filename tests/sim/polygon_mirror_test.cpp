@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "sim/run/part_params.hpp"
 #include "sim/scenario/schema.hpp"
 
 namespace rowsim::sensor {
@@ -28,7 +29,7 @@ constexpr double kExact = 1e-12;
 constexpr double kGeometry_m = 1e-13;
 
 PolygonMirrorParams mirrorAt140Rpm(double phase_rad = 0.0) {
-  PolygonMirrorParams p;
+  PolygonMirrorParams p = run::laserParams(scenario::Scenario{}.sensor).mirror;
   p.faces = 6;
   p.inradius_m = 0.025;
   p.speed_rad_s = 140.0 * 2.0 * kPi / 60.0;  // 140 rpm, exactly

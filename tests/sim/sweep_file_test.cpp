@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/app/sweep.hpp"
+#include "sim/app/validation_references.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
 #include "temp_folder_test.hpp"
@@ -148,7 +149,7 @@ TEST_F(SweepFile, ACaseTheBaseCannotTakeNamesTheCase) {
                     HasSubstr("sensor.range_min_mm must be below sensor.range_max_mm")));
 }
 
-// Every scenario and sweep the repository ships loads as before.
+// Every scenario, sweep and reference file the repository ships loads as before.
 TEST(ShippedFiles, EveryScenarioAndSweepLoads) {
   int files = 0;
   for (const char* folder : {"scenarios", "tests/scenario"}) {
@@ -157,7 +158,9 @@ TEST(ShippedFiles, EveryScenarioAndSweepLoads) {
       const fs::path& file = entry.path();
       if (file.extension() != ".yaml" || file.parent_path().filename() == "bad") continue;
       ++files;
-      if (YAML::LoadFile(file.string())["base"]) {
+      if (file == thesisReferencesFile()) {
+        EXPECT_NO_THROW(loadReferences(file)) << file;  // validate's references, not a scenario
+      } else if (YAML::LoadFile(file.string())["base"]) {
         EXPECT_NO_THROW(loadSweep(file)) << file;
       } else {
         EXPECT_NO_THROW(scenario::loadScenario(file)) << file;

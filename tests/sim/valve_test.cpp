@@ -2,8 +2,9 @@
 // and v_max, direction, and the optional first-order spool lag, each against
 // a hand calculation, stepping at the simulator's 1 ms.
 //
-// Not covered: the relief-valve force limits. They are computed from the
-// scenario inside sim/run/simulation.cpp and not exposed.
+// The parameters start from the default scenario (sim/run/part_params); the
+// relief force and the flow cap computed there are tested in
+// part_params_test.cpp.
 
 #include "sim/hydraulics/valve.hpp"
 
@@ -11,6 +12,9 @@
 
 #include <cmath>
 #include <vector>
+
+#include "sim/run/part_params.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace rowsim::hydraulics {
 namespace {
@@ -20,7 +24,7 @@ constexpr double kDt_s = 0.001;  // the simulator's physics step
 constexpr double kExact_m_s = 1e-15;
 
 ValveParams thesisValve() {
-  ValveParams p;
+  ValveParams p = run::valveParams(scenario::Scenario{}.hydraulics);
   p.dead_time_s = 0.07;  // thesis figure 6.6: 0.07 s from voltage to rod motion
   p.spool_time_constant_s = 0.0;
   p.speed_per_volt_m_s = 0.030;

@@ -45,11 +45,14 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   const std::set<std::string> known = knownDeviations();
   int checked = 0;
   for (const auto& row : json["rows"]) {
-    const std::string name = row["experiment"].get<std::string>() + " | " + row["quantity"].get<std::string>();
+    // Keyed by the reference row's stable id, not its display text.
+    const std::string id = row["id"].get<std::string>();
+    const std::string name = id + " (" + row["experiment"].get<std::string>() + " | " +
+                             row["quantity"].get<std::string>() + ")";
     const std::string verdict = row["verdict"];
     if (verdict == "report") continue;
     ++checked;
-    if (known.count(name) > 0) {
+    if (known.count(id) > 0) {
       if (verdict == "pass") std::printf("note: documented deviation now passes: %s\n", name.c_str());
       continue;
     }

@@ -1,0 +1,79 @@
+#pragma once
+// The thesis's reference values that `rowsim validate` checks, read from
+// scenarios/validation/thesis_references.yaml (the file explains each
+// field). One row of the validation table per entry, in file order.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/metrics/bode.hpp"
+
+namespace rowsim::app {
+
+struct ReferenceRow {
+  std::string id;                  // stable name, e.g. "step_60mm.settling_time"
+  std::string experiment;          // the table's first column
+  std::string source;              // where the thesis gives it: "table 6.2", "figure 6.30"
+  std::string quantity;            // the table's second column, with its unit
+  std::string check;               // how it is evaluated: "band", "report", "increasing", ...
+  std::string run;                 // the run key of a single-run check
+  std::vector<std::string> runs;   // the run keys of a comparison, in order
+  std::string metric;              // a name of sim/metrics/metric_table.hpp
+  std::optional<double> thesis;    // the thesis's number, in the metric's unit
+  std::string thesis_text;         // instead of a number
+  std::string thesis_note;         // shown in brackets after the number
+  std::optional<double> band_min;  // in the metric's unit
+  std::optional<double> band_max;
+  std::string band_text;  // a check that is not a range
+  // Further numbers a check needs (corner_hz, ripple_db, ...), in their unit.
+  std::map<std::string, double> parameters;
+
+  // The thesis column: thesis_text, or the number (3 significant digits)
+  // and its note.
+  std::string thesisShown() const;
+  // The band column: "[min, max]" or band_text.
+  std::string bandShown() const;
+  bool hasBand() const { return band_min && band_max; }
+  // A parameter the check needs; throws naming the row when it is missing.
+  double parameter(const std::string& name) const;
+};
+
+// A run the rows name: a scenario file and its overrides ("key=value").
+struct ReferenceRun {
+  std::string key;  // e.g. "step_60"
+  std::filesystem::path scenario;
+  std::vector<std::string> sets;
+};
+
+struct ThesisReferences {
+  std::vector<ReferenceRun> runs;
+  std::filesystem::path step_grid;           // figure 6.5's sweep file
+  std::filesystem::path frequency_response;  // table 6.1's sweep file
+  std::vector<ReferenceRow> rows;
+};
+
+// Paths in the file are relative to its parent folder (scenarios/). Throws
+// InputError naming the file and row on a missing or malformed field.
+ThesisReferences loadReferences(const std::filesystem::path& file);
+
+// The row with this id; throws std::out_of_range naming it when none.
+const ReferenceRow& referenceRow(const std::vector<ReferenceRow>& rows, const std::string& id);
+
+// The shipped reference file, scenarios/validation/thesis_references.yaml.
+std::filesystem::path thesisReferencesFile();
+
+// Figure 6.30's reading (rows bode.bandwidth, bode.gain_at_bandwidth,
+// bode.phase_lag_at_bandwidth) as one Bode point, and its legend label.
+struct ThesisBodePoint {
+  metrics::BodePoint point;
+  std::string label;  // "thesis (figure 6.30): -3 dB at 0.25 Hz, 56 deg"
+};
+ThesisBodePoint thesisBodePoint(const std::vector<ReferenceRow>& rows);
+
+// 3 significant digits, as the validation table shows numbers.
+std::string shortNumber(double value, int significant_digits = 3);
+
+}  // namespace rowsim::app

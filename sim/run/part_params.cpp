@@ -1,0 +1,38 @@
+#include "sim/run/part_params.hpp"
+
+#include <cmath>
+
+#include "sim/core/units.hpp"
+
+namespace rowsim::run {
+
+hydraulics::ValveParams valveParams(const scenario::HydraulicsParams& h) {
+  hydraulics::ValveParams p;
+  p.dead_time_s = h.dead_time_s;
+  p.spool_time_constant_s = h.spool_time_constant_s;
+  p.speed_per_volt_m_s = mmToM(h.speed_per_volt_mm_s);
+  p.v_min_v = h.v_min_v;
+  p.v_max_v = h.v_max_v;
+  // A double-rod cylinder: the annulus area acts both ways [m^2].
+  const double area_m2 =
+      0.25 * kPi * (std::pow(mmToM(h.bore_mm), 2) - std::pow(mmToM(h.rod_mm), 2));
+  p.force_limit_n = mpaToPa(h.relief_pressure_mpa) * area_m2;
+  p.max_speed_m_s = litrePerMinToM3PerS(h.rated_flow_l_min) / area_m2;
+  return p;
+}
+
+sensor::LaserParams laserParams(const scenario::SensorParams& s) {
+  sensor::LaserParams l;
+  l.mirror.faces = s.mirror_faces;
+  l.mirror.inradius_m = mmToM(s.mirror_inradius_mm);
+  l.mirror.speed_rad_s = rpmToRadPerS(s.mirror_rpm);
+  l.mirror.phase_rad = 0.0;
+  l.sample_rate_hz = s.sample_rate_hz;
+  l.half_angle_rad = degToRad(s.scan_half_angle_deg);
+  l.range_min_m = mmToM(s.range_min_mm);
+  l.range_max_m = mmToM(s.range_max_mm);
+  l.range_noise_m = mmToM(s.range_noise_mm);
+  return l;
+}
+
+}  // namespace rowsim::run

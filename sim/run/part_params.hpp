@@ -1,0 +1,20 @@
+#pragma once
+// The scenario's engineering values (mm, rpm, deg, L/min, MPa) turned into
+// the parameters the parts compute with (SI units). The scenario is the one
+// source of the parts' defaults: a part's parameters come from here.
+
+#include "sim/hydraulics/valve.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/sensor/laser_scanner.hpp"
+
+namespace rowsim::run {
+
+// The side-shift valve and its double-rod cylinder: the flow cap and the
+// relief force follow from the annulus area.
+hydraulics::ValveParams valveParams(const scenario::HydraulicsParams& hydraulics);
+
+// The laser sensor and its mirror, the mirror standing at angle 0 at t = 0
+// (the simulation draws the real phase).
+sensor::LaserParams laserParams(const scenario::SensorParams& sensor);
+
+}  // namespace rowsim::run
