@@ -32,6 +32,7 @@ if(ROWSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer -D_GLIBCXX_ASSERTIONS)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(ROWSIM_SANITIZED)
 endif()
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything rowsim
 # builds (the Debian libraries stay uninstrumented); the first report ends

@@ -35,7 +35,14 @@ void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d&
     for (unsigned int v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
       const Eigen::Vector4d p_F = X_FN * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      out.vertices_m.push_back(p_F.head<3>() / p_F.w());
+      const Eigen::Vector3d vertex_m = p_F.head<3>() / p_F.w();
+      // A NaN or infinite vertex would poison every ray test and bounding box.
+      if (!vertex_m.allFinite()) {
+        throw InputError(file, "vertex " + std::to_string(v) + " of mesh '" + mesh.mName.C_Str() +
+                                   "' is not a finite point (NaN or infinite in the file, or "
+                                   "made so by a node's transform)");
+      }
+      out.vertices_m.push_back(vertex_m);
     }
     for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -57,7 +64,11 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
   // Keep Collada coordinates as written: rowsim is z-up, and assimp would
   // otherwise turn a Z_UP file (Blender's export) into y-up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // Validation first: a malformed file (e.g. an OFF face without indices)
+  // must be an error, not reach a later step's assertion, which aborts.
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                           aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     throw InputError(file, std::string("cannot read mesh: ") + importer.GetErrorString());
   }

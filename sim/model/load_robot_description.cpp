@@ -15,10 +15,12 @@ namespace rowsim::model {
 namespace {
 
 std::string readUrdfText(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) {
-    throw InputError(file, "no such file (expected a URDF robot model)");
+  std::error_code lookup;  // set for a name the system cannot look up, e.g. one too long
+  if (!std::filesystem::exists(file, lookup)) {
+    throw InputError(file, "no such file (expected a URDF robot model)" +
+                               (lookup ? ": " + lookup.message() : std::string()));
   }
-  if (!std::filesystem::is_regular_file(file)) {
+  if (!std::filesystem::is_regular_file(file, lookup)) {
     throw InputError(file, "is not a regular file (expected a URDF robot model)");
   }
   std::ifstream in(file, std::ios::binary);

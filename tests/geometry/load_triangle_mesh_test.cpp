@@ -115,5 +115,18 @@ TEST(LoadTriangleMesh, FileWithoutTrianglesIsAnInputErrorNamingIt) {
   expectInputErrorNaming(writeTempFile("only_a_line.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"));
 }
 
+// Found by tests/fuzz (a binary glTF with garbage in its buffer).
+TEST(LoadTriangleMesh, NonFiniteVertexIsAnInputErrorNamingIt) {
+  expectInputErrorNaming(writeTempFile("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  expectInputErrorNaming(writeTempFile("inf.obj", "v 1e999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+}
+
+// assimp's OFF importer leaves the announced but missing face without
+// indices; its triangulation then aborts the process on an assertion unless
+// validation runs first (found by tests/fuzz, regressions/mesh/).
+TEST(LoadTriangleMesh, OffFileMissingItsAnnouncedFaceIsAnInputErrorNamingIt) {
+  expectInputErrorNaming(writeTempFile("face_missing.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n"));
+}
+
 }  // namespace
 }  // namespace rowsim::geometry

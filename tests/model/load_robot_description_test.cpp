@@ -207,6 +207,13 @@ TEST_F(LoadRobotDescription, MissingFileNamesTheFile) {
   EXPECT_THAT(message, HasSubstr("no such file"));
 }
 
+// A name longer than the system's 255-byte limit cannot even be looked up;
+// std::filesystem threw its own error (tests/fuzz/regressions/urdf/).
+TEST_F(LoadRobotDescription, FileNameTooLongToLookUpIsAMissingFile) {
+  const fs::path file = dir_ / (std::string(300, 'x') + ".urdf");
+  EXPECT_THAT(loadError(file), HasSubstr("no such file"));
+}
+
 TEST_F(LoadRobotDescription, EmptyFileNameIsRefused) {
   EXPECT_THAT(loadError(""), HasSubstr("<empty file name>"));
 }
@@ -238,6 +245,14 @@ TEST_F(LoadRobotDescription, MissingMeshNamesFileMeshAndLink) {
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("meshes/missing.obj"));
   EXPECT_THAT(message, HasSubstr("bonnet_holder"));
+}
+
+TEST_F(LoadRobotDescription, MeshNameTooLongToLookUpIsAMissingMesh) {
+  const fs::path file = writeRobot("<link name=\"body\"><visual><geometry><mesh filename=\"" +
+                                   std::string(300, 'x') + ".obj\"/></geometry></visual></link>");
+  const std::string message = loadError(file);
+  EXPECT_THAT(message, HasSubstr("body"));
+  EXPECT_THAT(message, HasSubstr("no such file"));
 }
 
 TEST_F(LoadRobotDescription, PackageUriMeshIsRefusedWithAHint) {

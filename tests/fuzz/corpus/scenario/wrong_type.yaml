@@ -1,0 +1,3 @@
+name: wrong
+sensor:
+  mirror_rpm: fast

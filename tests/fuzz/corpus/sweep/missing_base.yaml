@@ -1,0 +1,3 @@
+description: x
+base: missing.yaml
+grid: {rig.step_mm: []}
