@@ -1,12 +1,16 @@
 #include "sim/scenario/load.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <type_traits>
+#include <vector>
 
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
@@ -351,27 +355,56 @@ void applyValue(Scenario& s, const std::string& key, const YAML::Node& value,
   assign(s, *spec, value, where);
 }
 
+namespace {
+
+// The 1-based line where a second YAML document starts, if there is one.
+// At most two documents are parsed, so that no input can loop.
+std::optional<int> lineOfSecondDocument(const std::string& text) {
+  struct DocumentStarts : YAML::EventHandler {
+    std::vector<int> lines;
+    void OnDocumentStart(const YAML::Mark& mark) override { lines.push_back(mark.line + 1); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  };
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (!parser.HandleNextDocument(starts) || !parser.HandleNextDocument(starts)) return std::nullopt;
+  return starts.lines.size() > 1 ? starts.lines[1] : 1;
+}
+
+}  // namespace
+
 YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
   const std::string text = readInputFile(file, "a " + what + " file (YAML)");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(file, "the " + what + " file is empty");
   }
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1),
                      "invalid YAML: " + e.msg);
   }
-  // yaml-cpp's Load would silently drop every document after the first.
-  if (documents.size() > 1) {
-    throw InputError(at(file.string(), documents[1]), "a second YAML document (after '---'); a " +
-                                                          what + " file holds one document");
+  // yaml-cpp's Load silently drops whatever follows the first document.
+  // (Not LoadAll: on a stray ',' after the first document it never ends.)
+  if (const std::optional<int> line = lineOfSecondDocument(text)) {
+    throw InputError(file.string() + ":" + std::to_string(*line),
+                     "a second YAML document (after '---'), or text after the first one; a " +
+                         what + " file holds one document");
   }
-  if (documents.empty() || documents.front().IsNull()) {
-    throw InputError(file, "the " + what + " file holds no keys");
-  }
-  return documents.front();
+  if (root.IsNull()) throw InputError(file, "the " + what + " file holds no keys");
+  return root;
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {

@@ -1,13 +1,11 @@
 #include "sim/scenario/schema.hpp"
 
-#include <limits>
 
 #include "sim/metrics/metric_table.hpp"
 
 namespace rowsim::scenario {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 #define ROWSIM_KEY(name, member, unit, lo, hi, doc) \
   KeySpec { name, unit, lo, hi, {}, doc, [](Scenario& s) -> ValueRef { return &s.member; } }

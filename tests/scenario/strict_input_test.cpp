@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(
                    {"nested_and_dotted.yaml:4", "'sim.seed' is given twice", "line 3"}},
         StrictCase{"two_documents",
                    run("two_documents.yaml"),
-                   {"two_documents.yaml:4", "a second YAML document"}},
+                   {"two_documents.yaml:3", "a second YAML document"}},
         StrictCase{"duplicate_grid_key",
                    sweep("duplicate_grid_key_sweep.yaml"),
                    {"duplicate_grid_key_sweep.yaml:6", "'controller.deadband_mm' is given twice",

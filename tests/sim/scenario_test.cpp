@@ -252,12 +252,20 @@ TEST_F(ScenarioFile, AKeyGivenTwiceIsAnError) {
 
 TEST_F(ScenarioFile, ASecondYamlDocumentIsAnError) {
   EXPECT_THAT(loadError("name: a\n---\ntractor.speed_m_s: 1.5\n", "two.yaml"),
-              AllOf(HasSubstr("two.yaml:3"), HasSubstr("a second YAML document")));
+              AllOf(HasSubstr("two.yaml:2"), HasSubstr("a second YAML document")));
   EXPECT_THAT(loadError("name: a\n---\n", "trailing.yaml"),
               AllOf(HasSubstr("trailing.yaml"), HasSubstr("a second YAML document")));
   // A leading document marker starts the one document.
   EXPECT_NEAR(loadScenario(write("marked.yaml", "---\ntractor.speed_m_s: 1.5\n")).tractor.speed_m_s,
               1.5, kExact);
+}
+
+// yaml-cpp 0.7's LoadAll never returns on a stray ',' after a document
+// (found by tests/fuzz, regressions/scenario/leading_comma.yaml).
+TEST_F(ScenarioFile, TextAfterTheDocumentIsAnErrorNotAHang) {
+  for (const std::string text : {",", "[a],", "- a\n,", "# c\n,", "a: 1\n,"}) {
+    EXPECT_THAT(loadError(text, "comma.yaml"), HasSubstr("comma.yaml")) << text;
+  }
 }
 
 TEST_F(ScenarioFile, ExpectBoundsMustBeFiniteNumbers) {

@@ -58,7 +58,7 @@ TEST_F(SweepFile, AKeyGivenTwiceIsAnError) {
                 "rig.step_mm: 80}\n"),
       AllOf(HasSubstr("sweep.yaml:4"), HasSubstr("'rig.step_mm' is given twice in case 2")));
   EXPECT_THAT(loadError("base: base.yaml\n---\ngrid: {rig.step_mm: [60]}\n"),
-              AllOf(HasSubstr("sweep.yaml:3"), HasSubstr("a second YAML document")));
+              AllOf(HasSubstr("sweep.yaml:2"), HasSubstr("a second YAML document")));
 }
 
 TEST_F(SweepFile, AKeyInSetAndGridOrInGridAndACaseIsAnError) {
