@@ -39,7 +39,11 @@ endif()
 # the process, so a test cannot pass over one.
 option(ROWSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ROWSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++
+  # (std::regex, std::function) under the sanitizers' instrumentation; the
+  # release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(ROWSIM_SANITIZED)
 endif()
