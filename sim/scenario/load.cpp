@@ -390,15 +390,17 @@ YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& wh
     throw InputError(file, "the " + what + " file is empty");
   }
   YAML::Node root;
+  std::optional<int> second_document_line;
   try {
     root = YAML::Load(text);
+    // yaml-cpp's Load silently drops whatever follows the first document.
+    // (Not LoadAll: on a stray ',' after the first document it never ends.)
+    second_document_line = lineOfSecondDocument(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file.string() + ":" + std::to_string(e.mark.line + 1),
                      "invalid YAML: " + e.msg);
   }
-  // yaml-cpp's Load silently drops whatever follows the first document.
-  // (Not LoadAll: on a stray ',' after the first document it never ends.)
-  if (const std::optional<int> line = lineOfSecondDocument(text)) {
+  if (const std::optional<int> line = second_document_line) {
     throw InputError(file.string() + ":" + std::to_string(*line),
                      "a second YAML document (after '---'), or text after the first one; a " +
                          what + " file holds one document");
