@@ -4,6 +4,16 @@
 add_library(rowsim_core INTERFACE)
 target_include_directories(rowsim_core INTERFACE ${PROJECT_SOURCE_DIR})
 
+# What rowsim asks of the operating system everywhere: interrupt handling,
+# interruptible waits, how a child ended, a function run in a forked child.
+add_library(rowsim_os
+  core/interrupt.cpp
+  core/interruptible_wait.cpp
+  core/exit_status.cpp
+  core/forked_call.cpp
+)
+target_link_libraries(rowsim_os PUBLIC rowsim_core Threads::Threads)
+
 foreach(part metrics geometry field model)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
@@ -17,10 +27,9 @@ add_library(rowsim_scenario
   core/csv_table.cpp
   core/input_file.cpp
   core/seed_text.cpp
-  core/interrupt.cpp
   core/fault_report.cpp
 )
-target_link_libraries(rowsim_scenario PUBLIC rowsim_core rowsim_metrics yaml-cpp
+target_link_libraries(rowsim_scenario PUBLIC rowsim_core rowsim_os rowsim_metrics yaml-cpp
                                              nlohmann_json::nlohmann_json)
 # Relative model and mesh paths resolve against the repository's root.
 target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
@@ -30,7 +39,6 @@ target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SO
 add_library(rowsim_process
   core/child_process.cpp
   core/shell_words.cpp
-  core/interruptible_wait.cpp
   core/tcp_connection.cpp
   core/realtime_pacer.cpp
 )

@@ -61,13 +61,6 @@ class SigpipeSuppressed {
   bool raised_ = false;
 };
 
-ExitStatus fromWaitStatus(int status) {
-  ExitStatus exit;
-  exit.signalled = WIFSIGNALED(status);
-  exit.code = exit.signalled ? WTERMSIG(status) : WEXITSTATUS(status);
-  return exit;
-}
-
 void writeToStderr(const std::string& text) {
   const char* data = text.data();
   std::size_t left = text.size();
@@ -81,13 +74,6 @@ void writeToStderr(const std::string& text) {
 }
 
 }  // namespace
-
-std::string ExitStatus::describe() const {
-  if (signalled) {
-    return "was killed by signal " + std::to_string(code) + " (" + strsignal(code) + ")";
-  }
-  return "exited with status " + std::to_string(code);
-}
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_prefix)
     : stderr_prefix_(stderr_prefix) {

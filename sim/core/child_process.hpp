@@ -16,17 +16,9 @@
 #include <vector>
 
 #include "sim/core/byte_stream.hpp"
+#include "sim/core/exit_status.hpp"
 
 namespace rowsim {
-
-// How a child ended.
-struct ExitStatus {
-  bool signalled = false;  // killed by a signal, else exited
-  int code = 0;            // exit status, or the signal's number
-
-  // "exited with status 3", "was killed by signal 11 (Segmentation fault)".
-  std::string describe() const;
-};
 
 class ChildProcess : public ByteStream {
  public:

@@ -4,6 +4,6 @@ add_library(rowsim_geometry
   load_triangle_mesh.cpp
 )
 target_link_libraries(rowsim_geometry
-  PUBLIC rowsim_core Eigen3::Eigen
+  PUBLIC rowsim_core rowsim_os Eigen3::Eigen
   PRIVATE assimp::assimp
 )

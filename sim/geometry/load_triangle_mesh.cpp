@@ -5,9 +5,11 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cstring>
 #include <limits>
 #include <string>
 
+#include "sim/core/forked_call.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 
@@ -53,13 +55,8 @@ void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d&
   for (unsigned int c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], X_FN, out, file);
 }
 
-}  // namespace
-
-TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
-  std::error_code ec;  // a path that cannot even be examined counts as missing
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(file, "mesh file not found (expected a file assimp reads: OBJ, STL, PLY, glTF, ...)");
-  }
+// Runs assimp on `file` (in the forked child). Throws InputError.
+TriangleMesh importWithAssimp(const std::filesystem::path& file) {
   Assimp::Importer importer;
   // Keep Collada coordinates as written: rowsim is z-up, and assimp would
   // otherwise turn a Z_UP file (Blender's export) into y-up.
@@ -76,6 +73,97 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
   appendNode(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, file);
   if (mesh.triangles.empty()) throw InputError(file, "mesh file holds no triangles");
   return mesh;
+}
+
+// The child's answer: vertex and triangle counts (two std::uint64_t), then
+// the vertices (three doubles each) and the triangles (three std::uint32_t).
+std::string serialize(const TriangleMesh& mesh) {
+  const std::uint64_t counts[2] = {mesh.vertices_m.size(), mesh.triangles.size()};
+  std::string bytes(sizeof counts + counts[0] * 3 * sizeof(double) +
+                        counts[1] * 3 * sizeof(std::uint32_t),
+                    '\0');
+  char* out = bytes.data();
+  std::memcpy(out, counts, sizeof counts);
+  out += sizeof counts;
+  for (const Eigen::Vector3d& v : mesh.vertices_m) {
+    std::memcpy(out, v.data(), 3 * sizeof(double));
+    out += 3 * sizeof(double);
+  }
+  for (const auto& t : mesh.triangles) {
+    std::memcpy(out, t.data(), 3 * sizeof(std::uint32_t));
+    out += 3 * sizeof(std::uint32_t);
+  }
+  return bytes;
+}
+
+TriangleMesh deserialize(const std::string& bytes, const std::filesystem::path& file) {
+  std::uint64_t counts[2] = {0, 0};
+  const auto broken = [&] { return InputError(file, "the mesh import sent back a malformed answer"); };
+  if (bytes.size() < sizeof counts) throw broken();
+  std::memcpy(counts, bytes.data(), sizeof counts);
+  const std::uint64_t vertex_bytes = 3 * sizeof(double), triangle_bytes = 3 * sizeof(std::uint32_t);
+  if (counts[0] > bytes.size() / vertex_bytes || counts[1] > bytes.size() / triangle_bytes ||
+      bytes.size() != sizeof counts + counts[0] * vertex_bytes + counts[1] * triangle_bytes) {
+    throw broken();
+  }
+  TriangleMesh mesh;
+  mesh.vertices_m.resize(counts[0]);
+  mesh.triangles.resize(counts[1]);
+  const char* in = bytes.data() + sizeof counts;
+  for (Eigen::Vector3d& v : mesh.vertices_m) {
+    std::memcpy(v.data(), in, vertex_bytes);
+    in += vertex_bytes;
+  }
+  for (auto& t : mesh.triangles) {
+    std::memcpy(t.data(), in, triangle_bytes);
+    in += triangle_bytes;
+  }
+  return mesh;
+}
+
+}  // namespace
+
+std::chrono::milliseconds meshImportTimeLimit(std::uintmax_t file_size_bytes) {
+  // assimp reads text meshes at tens of MB/s on a slow core: 1 s per MiB is
+  // a wide margin, and 10 s covers start-up and small files under sanitizers.
+  return std::chrono::seconds(10) + std::chrono::milliseconds(file_size_bytes / 1024 * 1000 / 1024);
+}
+
+TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
+  std::error_code ec;  // a path that cannot even be examined counts as missing
+  const std::uintmax_t size = std::filesystem::is_regular_file(file, ec)
+                                  ? std::filesystem::file_size(file, ec)
+                                  : std::uintmax_t{0};
+  return loadTriangleMesh(file, meshImportTimeLimit(ec ? 0 : size));
+}
+
+TriangleMesh loadTriangleMesh(const std::filesystem::path& file, std::chrono::milliseconds time_limit) {
+  std::error_code ec;  // a path that cannot even be examined counts as missing
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file, "mesh file not found (expected a file assimp reads: OBJ, STL, PLY, glTF, ...)");
+  }
+  const ForkedCallResult result =
+      callForked([&file] { return serialize(importWithAssimp(file)); }, time_limit);
+  switch (result.outcome) {
+    case ForkedCallResult::Outcome::kReturned:
+      return deserialize(result.bytes, file);
+    case ForkedCallResult::Outcome::kThrew:
+      // The child's InputError already names the file; anything else does not.
+      if (result.bytes.rfind(file.string() + ": ", 0) == 0) {
+        throw InputError(file, result.bytes.substr(file.string().size() + 2));
+      }
+      throw InputError(file, "cannot read mesh: " + result.bytes);
+    case ForkedCallResult::Outcome::kTimedOut:
+      throw InputError(file, "the mesh importer (assimp) did not finish reading this file within " +
+                                 std::to_string(time_limit.count() / 1000.0).substr(0, 5) +
+                                 " s; it is probably malformed (assimp 5.2.5 never returns on "
+                                 "some broken Collada and PLY files): re-export it, e.g. as OBJ or STL");
+    case ForkedCallResult::Outcome::kDied:
+      break;
+  }
+  throw InputError(file, "the mesh importer (assimp) crashed reading this file (its process " +
+                             result.status.describe() +
+                             "); the file is probably malformed: re-export it, e.g. as OBJ or STL");
 }
 
 }  // namespace rowsim::geometry

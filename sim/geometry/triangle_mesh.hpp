@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -22,9 +23,18 @@ struct TriangleMesh {
 // down the scene hierarchy, and all meshes merged into one. Points and lines
 // are dropped. Coordinates are taken as written in the file and read as
 // metres: no unit scaling, and no up-axis conversion (a Collada file's
-// up_axis is ignored). Throws rowsim::InputError naming the file
-// when it is missing, cannot be read, or holds no triangle.
+// up_axis is ignored). assimp runs in a forked child process (see
+// sim/core/forked_call.hpp) under meshImportTimeLimit(the file's size), so
+// a file that crashes it or makes it loop is an error, not a crash or a
+// hang of rowsim. Throws rowsim::InputError naming the file when it is
+// missing, cannot be read, crashes or outlasts the importer, or holds no
+// triangle.
 TriangleMesh loadTriangleMesh(const std::filesystem::path& file);
+// The same with a given time limit for the import (tests, fuzzing).
+TriangleMesh loadTriangleMesh(const std::filesystem::path& file, std::chrono::milliseconds time_limit);
+
+// How long an import of a file of this size may take: 10 s plus 1 s per MiB.
+std::chrono::milliseconds meshImportTimeLimit(std::uintmax_t file_size_bytes);
 
 // Moves every vertex v to X * v (X maps the mesh's current frame into the
 // new one); the triangles are unchanged.

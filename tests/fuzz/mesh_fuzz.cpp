@@ -4,6 +4,7 @@
 // is an InputError; a mesh that loads has triangles whose indices name its
 // vertices, all finite.
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,6 +20,10 @@ namespace {
 constexpr const char* kExtensions[] = {".obj", ".stl", ".ply", ".gltf", ".glb", ".off", ".dae"};
 constexpr std::size_t kExtensionCount = sizeof kExtensions / sizeof kExtensions[0];
 
+// Inputs that make assimp loop are stopped here, well before libFuzzer's own
+// timeout; every well-formed input in the corpus imports in milliseconds.
+constexpr std::chrono::milliseconds kImportLimit{2000};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -29,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rowsim::fuzz::writeFile(file, std::string(reinterpret_cast<const char*>(data + 1), size - 1));
   rowsim::geometry::TriangleMesh mesh;
   try {
-    mesh = rowsim::geometry::loadTriangleMesh(file);
+    mesh = rowsim::geometry::loadTriangleMesh(file, kImportLimit);
   } catch (const rowsim::InputError&) {
     return 0;
   }

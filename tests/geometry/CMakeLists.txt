@@ -5,5 +5,6 @@ add_executable(geometry_test
   load_triangle_mesh_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE rowsim_geometry GTest::gtest_main)
-target_compile_definitions(geometry_test PRIVATE ROWSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(geometry_test PRIVATE ROWSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                                                 ROWSIM_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 gtest_discover_tests(geometry_test PROPERTIES LABELS unit)

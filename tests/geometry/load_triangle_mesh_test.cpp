@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <string>
 
@@ -126,6 +127,55 @@ TEST(LoadTriangleMesh, NonFiniteVertexIsAnInputErrorNamingIt) {
 // validation runs first (found by tests/fuzz, regressions/mesh/).
 TEST(LoadTriangleMesh, OffFileMissingItsAnnouncedFaceIsAnInputErrorNamingIt) {
   expectInputErrorNaming(writeTempFile("face_missing.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n"));
+}
+
+// Files that crash or hang assimp 5.2.5 itself (found by fuzz_mesh): the
+// import runs in a child process, so each is an InputError naming the file
+// within the time limit, and rowsim lives on.
+const std::filesystem::path kBrokenMeshes = std::filesystem::path(ROWSIM_TESTS_DIR) / "geometry/broken_meshes";
+
+// Long enough for a healthy import of these small files under sanitizers,
+// short enough that the hanging ones keep the test quick [ms].
+constexpr std::chrono::milliseconds kShortImportLimit{3000};
+
+std::string importErrorOf(const std::filesystem::path& file) {
+  try {
+    loadTriangleMesh(file, kShortImportLimit);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no InputError";
+}
+
+TEST(LoadTriangleMesh, AnImporterCrashIsAnInputError) {
+  const std::filesystem::path file = kBrokenMeshes / "collada_float_array_count_0.dae";
+  const std::string message = importErrorOf(file);
+  EXPECT_EQ(message.rfind(file.string() + ": the mesh importer (assimp) crashed", 0), 0u) << message;
+}
+
+TEST(LoadTriangleMesh, AnImporterThatNeverReturnsIsStoppedAtTheTimeLimit) {
+  for (const char* name : {"collada_vertical_tab_in_p.dae", "ply_header_without_end_header.ply"}) {
+    const std::filesystem::path file = kBrokenMeshes / name;
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = importErrorOf(file);
+    const auto took = std::chrono::steady_clock::now() - start;
+    EXPECT_EQ(message.rfind(file.string() + ": the mesh importer (assimp) did not finish", 0), 0u)
+        << message;
+    // The limit, plus the time to kill and reap the child (well under 1 s).
+    EXPECT_LT(took, kShortImportLimit + std::chrono::seconds(1)) << name;
+  }
+}
+
+TEST(LoadTriangleMesh, AnErrorInsideTheImportStillNamesTheFileOnce) {
+  const std::filesystem::path file = writeTempFile("holds_nothing.obj", "# a comment, no faces\n");
+  const std::string message = importErrorOf(file);
+  EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
+  EXPECT_EQ(message.find(file.string(), 1), std::string::npos) << message;
+}
+
+TEST(LoadTriangleMesh, TheTimeLimitGrowsWithTheFileSize) {
+  EXPECT_EQ(meshImportTimeLimit(0), std::chrono::seconds(10));
+  EXPECT_EQ(meshImportTimeLimit(100u << 20), std::chrono::seconds(110));
 }
 
 }  // namespace
