@@ -1,8 +1,6 @@
-# render/: reads the simulation's state and never changes it.
-add_subdirectory(gl)
-add_subdirectory(image)
-add_subdirectory(video)
-add_subdirectory(plot)
-add_subdirectory(report)
-add_subdirectory(scene)
-add_subdirectory(outputs)
+# render/: reads the simulation's state and never changes it. Two rooms:
+# drawing/ draws the world (GL, images, video, the scene and its cameras);
+# reports/ writes figures, HTML and each run's report, and may use drawing/,
+# never the other way.
+add_subdirectory(drawing)
+add_subdirectory(reports)

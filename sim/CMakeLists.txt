@@ -38,6 +38,7 @@ target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SO
 # co-simulation transports, and any program rowsim drives.
 add_library(rowsim_process
   core/child_process.cpp
+  core/executable_search.cpp
   core/shell_words.cpp
   core/tcp_connection.cpp
   core/realtime_pacer.cpp
@@ -106,7 +107,7 @@ add_library(rowsim_app
   app/validate_command.cpp
   app/validation_references.cpp
 )
-target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
+target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_drawing rowsim_reports CLI11::CLI11)
 target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}"
                                               ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(rowsim app/main.cpp)

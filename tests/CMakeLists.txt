@@ -1,4 +1,4 @@
-foreach(part core fault_plugins render metrics plot geometry field model sim scenario validation soak cosim)
+foreach(part core fault_plugins drawing metrics reports geometry field model sim scenario validation soak cosim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

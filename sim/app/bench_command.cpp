@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "render/outputs/run_outputs.hpp"
-#include "render/scene/scene_renderer.hpp"
+#include "render/drawing/recording/run_recording.hpp"
+#include "render/drawing/scene/scene_renderer.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
 #include "sim/app/transport_bench.hpp"

@@ -5,7 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "render/outputs/run_outputs.hpp"
+#include "render/drawing/recording/run_recording.hpp"
+#include "render/reports/run/run_report.hpp"
 #include "sim/app/metrics_table.hpp"
 #include "sim/app/run_pipeline.hpp"
 #include "sim/control/controller_spec.hpp"

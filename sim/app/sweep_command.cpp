@@ -8,9 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "render/plot/figure_writer.hpp"
-#include "render/plot/thesis_figures.hpp"
-#include "render/report/report.hpp"
+#include "render/reports/plot/figure_writer.hpp"
+#include "render/reports/plot/thesis_figures.hpp"
+#include "render/reports/html/report.hpp"
 #include "sim/app/case_runner.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/sweep.hpp"

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "sim/core/executable_search.hpp"
 #include "sim/core/interrupt.hpp"
 #include "sim/core/interruptible_wait.hpp"
 
@@ -76,8 +77,19 @@ void writeToStderr(const std::string& text) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_prefix)
-    : stderr_prefix_(stderr_prefix) {
+    : ChildProcess(argv, ChildOutputs{ChildOutputs::Stdout::kPipe, ChildOutputs::Stderr::kPassThrough,
+                                      stderr_prefix}) {}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOutputs& outputs)
+    : outputs_(outputs) {
   if (argv.empty() || argv[0].empty()) throw std::runtime_error("cannot start an empty command");
+  const std::optional<std::string> program = findExecutable(argv[0]);
+  if (!program) {
+    throw std::runtime_error("cannot start '" + argv[0] + "': " +
+                             (argv[0].find('/') == std::string::npos
+                                  ? "no executable of that name on PATH"
+                                  : "no executable file at that path"));
+  }
   // Close-on-exec, so that no other child inherits our ends and keeps a pipe
   // open after this child is gone.
   int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
@@ -89,7 +101,11 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, in[0], STDIN_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  if (outputs_.stdout_to == ChildOutputs::Stdout::kPipe) {
+    posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  }
   posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
   // The child starts with no signal blocked and SIGPIPE at its default,
   // whatever this thread's state is.
@@ -108,7 +124,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   for (std::string& word : words) pointers.push_back(word.data());
   pointers.push_back(nullptr);
   const int spawn_error =
-      ::posix_spawnp(&pid_, words[0].c_str(), &actions, &attributes, pointers.data(), environ);
+      ::posix_spawn(&pid_, program->c_str(), &actions, &attributes, pointers.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
   closeIfOpen(in[0]);
@@ -124,7 +140,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   for (int fd : {stdin_fd_, stdout_fd_, err[0]})
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
   try {
-    stderr_thread_ = std::thread([this, fd = err[0]] { passStderrThrough(fd); });
+    stderr_thread_ = std::thread([this, fd = err[0]] { readStderr(fd); });
   } catch (const std::system_error& error) {
     ::close(err[0]);
     terminate();
@@ -139,11 +155,15 @@ ChildProcess::~ChildProcess() {
   closeStdin();
   closeIfOpen(stdout_fd_);
   terminate();
+  stopReadingStderr();
+}
+
+void ChildProcess::stopReadingStderr() {
   stop_stderr_ = true;
   if (stderr_thread_.joinable()) stderr_thread_.join();
 }
 
-void ChildProcess::passStderrThrough(int fd) {
+void ChildProcess::readStderr(int fd) {
   std::string pending;  // the current line, not yet ended
   char buffer[4096];
   bool open = true;
@@ -165,16 +185,24 @@ void ChildProcess::passStderrThrough(int fd) {
         break;
       }
     }
-    std::string lines;
-    for (std::size_t end; (end = pending.find('\n')) != std::string::npos;
-         pending.erase(0, end + 1)) {
-      lines += stderr_prefix_ + pending.substr(0, end + 1);
-    }
-    if ((!open || stopping) && !pending.empty()) {
-      lines += stderr_prefix_ + pending + "\n";
+    if (outputs_.stderr_to == ChildOutputs::Stderr::kKeepTail) {
+      stderr_tail_ += pending;
       pending.clear();
+      if (stderr_tail_.size() > kStderrTailBytes) {
+        stderr_tail_.erase(0, stderr_tail_.size() - kStderrTailBytes);
+      }
+    } else {
+      std::string lines;
+      for (std::size_t end; (end = pending.find('\n')) != std::string::npos;
+           pending.erase(0, end + 1)) {
+        lines += outputs_.stderr_prefix + pending.substr(0, end + 1);
+      }
+      if ((!open || stopping) && !pending.empty()) {
+        lines += outputs_.stderr_prefix + pending + "\n";
+        pending.clear();
+      }
+      writeToStderr(lines);
     }
-    writeToStderr(lines);
     if (stopping) break;
   }
   ::close(fd);
@@ -224,6 +252,19 @@ std::string ChildProcess::describeEnd() {
   }
   return "the process closed its stdout and is still running";
 }
+
+ExitStatus ChildProcess::waitForExit() {
+  closeStdin();
+  for (;;) {
+    if (const auto status = waitFor(kWaitSlice, true)) {
+      // Everything it wrote is in the pipe now: the reader drains it and stops.
+      stopReadingStderr();
+      return *status;
+    }
+  }
+}
+
+std::string ChildProcess::stderrTail() const { return stderr_tail_; }
 
 void ChildProcess::closeStdin() { closeIfOpen(stdin_fd_); }
 

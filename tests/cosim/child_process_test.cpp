@@ -152,7 +152,7 @@ TEST(ChildProcess, AProgramThatDoesNotExistIsReportedByName) {
     ADD_FAILURE() << "started";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "cannot start 'rowsim-no-such-program': No such file or directory");
+              "cannot start 'rowsim-no-such-program': no executable of that name on PATH");
   }
 }
 

@@ -124,7 +124,7 @@ std::vector<Fault> faults() {
       {"missing_program",
        "exec:rowsim-no-such-controller --flag",
        {"rowsim: controller 'exec:rowsim-no-such-controller --flag': cannot start "
-        "'rowsim-no-such-controller': No such file or directory"}},
+        "'rowsim-no-such-controller': no executable of that name on PATH"}},
       {"unterminated_quote",
        "exec:python3 'client.py",
        {"controller.command: unterminated single quote in 'python3 'client.py'"}},

@@ -1,0 +1,73 @@
+#include "render/drawing/gl/offscreen_framebuffer.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+
+namespace rowsim::render {
+namespace {
+
+void requireComplete(GLenum target, const char* what) {
+  const GLenum status = glCheckFramebufferStatus(target);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    std::ostringstream message;
+    message << "OpenGL " << what << " framebuffer is incomplete (status 0x" << std::hex << status
+            << ")";
+    throw std::runtime_error(message.str());
+  }
+}
+
+}  // namespace
+
+OffscreenFramebuffer::OffscreenFramebuffer(int width_px, int height_px, int samples)
+    : width_px_(width_px),
+      height_px_(height_px),
+      bottom_up_(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3) {
+  // OpenGL's 0 samples is a plain renderbuffer; 1 could give a multisampled one.
+  const GLsizei gl_samples = samples > 1 ? samples : 0;
+  glBindRenderbuffer(GL_RENDERBUFFER, colour_.get());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width_px, height_px);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_DEPTH_COMPONENT24, width_px,
+                                   height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
+  requireComplete(GL_FRAMEBUFFER, "drawing");
+
+  glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            resolved_colour_.get());
+  requireComplete(GL_FRAMEBUFFER, "resolve");
+}
+
+void OffscreenFramebuffer::bindForDrawing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_.get());
+  glViewport(0, 0, width_px_, height_px_);
+}
+
+void OffscreenFramebuffer::readRgbTopDown(std::vector<std::uint8_t>& rgb) {
+  // The blit averages the samples (a plain copy without multisampling).
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.get());
+  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.get());
+  // Rows of 3-byte pixels are not 4-byte aligned for every width.
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up_.data());
+
+  const std::size_t row_bytes = static_cast<std::size_t>(width_px_) * 3;
+  rgb.resize(bottom_up_.size());
+  for (int row = 0; row < height_px_; ++row) {
+    const auto source = bottom_up_.begin() + static_cast<std::ptrdiff_t>(row * row_bytes);
+    const auto target =
+        rgb.begin() + static_cast<std::ptrdiff_t>((height_px_ - 1 - row) * row_bytes);
+    std::copy(source, source + static_cast<std::ptrdiff_t>(row_bytes), target);
+  }
+}
+
+}  // namespace rowsim::render

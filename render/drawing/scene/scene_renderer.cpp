@@ -1,0 +1,264 @@
+#include "render/drawing/scene/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "render/drawing/gl/grid_mesh.hpp"
+#include "render/drawing/gl/primitive_meshes.hpp"
+#include "render/drawing/scene/camera_presets.hpp"
+#include "sim/geometry/triangle_mesh.hpp"
+#include "sim/model/model_names.hpp"
+#include "sim/world/bullet_eigen.hpp"
+
+namespace rowsim::render {
+namespace {
+
+constexpr Rgb kSoil{0.36f, 0.26f, 0.17f};
+constexpr Rgb kSurroundingSoil{0.30f, 0.22f, 0.15f};
+constexpr Rgb kCrop{0.22f, 0.50f, 0.14f};
+constexpr Rgb kWeed{0.50f, 0.58f, 0.16f};
+constexpr Rgb kCardboard{0.78f, 0.66f, 0.46f};
+constexpr Rgb kPlate{0.88f, 0.88f, 0.84f};
+constexpr Rgb kBeam{1.0f, 0.05f, 0.05f};
+constexpr Rgb kBeamFan{0.75f, 0.25f, 0.25f};
+constexpr Rgb kHit{1.0f, 0.85f, 0.1f};
+constexpr Rgb kTargetLine{0.95f, 0.95f, 0.2f};
+constexpr double kChunk_m = 1.0;         // plant render chunks along the row
+constexpr double kBehind_m = 3.0;        // terrain and plants drawn this far behind the sensor
+constexpr double kAhead_m = 7.0;         // and this far ahead (the chase camera sees the tractor)
+constexpr double kCloseBehind_m = 0.6;   // the sensor camera's window, drawn at full resolution
+constexpr double kCloseAhead_m = 0.8;
+constexpr double kRebuild_m = 1.0;       // the window moves in steps of this
+
+MeshData toMeshData(const geometry::TriangleMesh& mesh) {
+  MeshData out;
+  out.positions_m.reserve(mesh.vertices_m.size());
+  for (const auto& v : mesh.vertices_m) out.positions_m.push_back(v.cast<float>());
+  for (const auto& t : mesh.triangles) out.indices.insert(out.indices.end(), {t[0], t[1], t[2]});
+  computeVertexNormals(out);
+  return out;
+}
+
+Eigen::Isometry3f toFloat(const Eigen::Isometry3d& X) { return X.cast<float>(); }
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderParams& params)
+    : params_(params), renderer_(params.width_px, params.height_px) {
+  const scenario::Scenario& s = sim.scenario();
+  const model::RobotDescription implement_urdf = model::loadRobotDescription(s.resolve(s.implement.urdf));
+  implement_ = loadVisuals(implement_urdf);
+  slide_joint_ = implement_urdf.joint(model::names::kSideShift);
+  if (sim.stage().tractor() != nullptr) {
+    tractor_ = loadVisuals(model::loadRobotDescription(s.resolve(s.tractor.urdf)));
+  }
+
+  if (const run::FieldScene* field = sim.stage().fieldScene()) {
+    // The simulated strip sits in a wider field: flat soil around it, just
+    // below the strip's lowest point so it never shows through.
+    const field::HeightGrid& grid = field->terrain;
+    const float length_m = static_cast<float>((grid.nx - 1) * grid.spacing_m);
+    DrawItem surround{renderer_.uploadMesh(boxMesh(Eigen::Vector3f(length_m + 40.0f, 30.0f, 0.02f))),
+                      Eigen::Isometry3f::Identity(), kSurroundingSoil};
+    surround.X_WM.translation() = Eigen::Vector3f(static_cast<float>(grid.x0_m) + 0.5f * length_m, 0.0f,
+                                                  grid.minZ() - 0.011f);
+    props_.emplace_back(surround, nullptr);
+    std::map<std::pair<long, bool>, geometry::TriangleMesh> chunks;
+    for (const field::Plant& plant : field->plants) {
+      const long cx = static_cast<long>(std::floor(plant.base_W.x() / kChunk_m));
+      geometry::appendMesh(chunks[{cx, plant.weed}], plant.mesh_W);
+    }
+    for (const auto& [key, mesh] : chunks) {
+      if (mesh.triangles.empty()) continue;
+      DrawItem item{renderer_.uploadMesh(toMeshData(mesh)), Eigen::Isometry3f::Identity(),
+                    key.second ? kWeed : kCrop};
+      plant_chunks_.emplace_back((static_cast<double>(key.first) + 0.5) * kChunk_m, item);
+    }
+  }
+  if (const run::RigScene* rig = sim.stage().rigScene()) {
+    for (const run::RigScene::Prop& prop : rig->props) {
+      DrawItem item{renderer_.uploadMesh(toMeshData(prop.mesh_M)), Eigen::Isometry3f::Identity(),
+                    prop.plate ? kPlate : kCardboard};
+      props_.emplace_back(item, prop.body);
+    }
+    // A floor under the rig's board, for a sense of place.
+    MeshData floor = boxMesh(Eigen::Vector3f(3.0f, 3.0f, 0.02f));
+    DrawItem item{renderer_.uploadMesh(floor), Eigen::Isometry3f::Identity(), Rgb{0.45f, 0.45f, 0.47f}};
+    item.X_WM.translation() = Eigen::Vector3f(0.0f, 0.0f, -0.12f);
+    props_.emplace_back(item, nullptr);
+  }
+}
+
+std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(const model::RobotDescription& urdf) {
+  // Links below the side-shift joint ride on the implement frame.
+  std::vector<std::string> riding{model::names::kImplementFrame};
+  for (const model::Joint& joint : urdf.joints) {
+    if (std::find(riding.begin(), riding.end(), joint.parent) != riding.end()) riding.push_back(joint.child);
+  }
+  const bool has_implement = std::find_if(urdf.links.begin(), urdf.links.end(), [](const model::Link& l) {
+                               return l.name == model::names::kImplementFrame;
+                             }) != urdf.links.end();
+  std::vector<LinkVisual> out;
+  for (const model::Link& link : urdf.links) {
+    LinkVisual visual;
+    visual.link = link.name;
+    visual.X_Root_L = urdf.X_RootLink(link.name);
+    visual.on_implement =
+        has_implement && std::find(riding.begin(), riding.end(), link.name) != riding.end();
+    visual.X_I_L = visual.on_implement
+                       ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() * visual.X_Root_L)
+                       : Eigen::Isometry3d::Identity();
+    for (const model::Shape& shape : link.visuals) {
+      MeshData mesh;
+      switch (shape.kind) {
+        case model::Shape::Kind::Box:
+          mesh = boxMesh(shape.box_size_m.cast<float>());
+          break;
+        case model::Shape::Kind::Cylinder:
+          mesh = cylinderMesh(static_cast<float>(shape.radius_m), static_cast<float>(shape.length_m));
+          break;
+        case model::Shape::Kind::Sphere:
+          mesh = sphereMesh(static_cast<float>(shape.radius_m));
+          break;
+        case model::Shape::Kind::Mesh: {
+          geometry::TriangleMesh loaded = geometry::loadTriangleMesh(shape.mesh_file);
+          for (auto& v : loaded.vertices_m) v = v.cwiseProduct(shape.mesh_scale);
+          mesh = toMeshData(loaded);
+          break;
+        }
+      }
+      const Rgb colour{static_cast<float>(shape.colour.r), static_cast<float>(shape.colour.g),
+                       static_cast<float>(shape.colour.b)};
+      visual.parts.push_back({renderer_.uploadMesh(mesh), shape.X_LS, colour});
+    }
+    if (!visual.parts.empty()) out.push_back(std::move(visual));
+  }
+  return out;
+}
+
+void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<DrawItem>& items) {
+  const run::FieldScene* field = sim.stage().fieldScene();
+  if (field == nullptr) return;
+  const field::HeightGrid& grid = field->terrain;
+  const bool close = params_.camera == "sensor";
+  const int decimation = close ? 1 : 4;
+  const double x_s = sim.implement().X_W_S().translation().x();
+  const double behind = close ? kCloseBehind_m : kBehind_m;
+  const double ahead = close ? kCloseAhead_m : kAhead_m;
+  // The window starts on a whole metre and a multiple of the decimation,
+  // so its samples do not shimmer as it moves.
+  const double start_x = std::floor((x_s - behind) / kRebuild_m) * kRebuild_m;
+  int ix0 = static_cast<int>(std::floor((start_x - grid.x0_m) / grid.spacing_m));
+  ix0 = std::clamp(ix0 - ix0 % decimation, 0, grid.nx - 2);
+  if (!terrain_uploaded_ || ix0 != terrain_ix0_) {
+    const int span = static_cast<int>(std::ceil((behind + ahead + kRebuild_m) / grid.spacing_m));
+    const int nx = std::min(span, grid.nx - ix0);
+    int iy0 = 0;
+    int ny = grid.ny;
+    if (close) {
+      const double y_s = sim.implement().X_W_S().translation().y();
+      iy0 = std::clamp(static_cast<int>(std::floor((y_s - 0.5 - grid.y0_m) / grid.spacing_m)), 0, grid.ny - 2);
+      ny = std::min(static_cast<int>(1.0 / grid.spacing_m), grid.ny - iy0);
+    }
+    HeightGridView<float> view;
+    view.heights_m = grid.z_m.data() + static_cast<std::size_t>(iy0) * grid.nx + ix0;
+    view.nx = nx;
+    view.ny = ny;
+    view.row_stride = grid.nx;
+    view.origin_m = Eigen::Vector2d(grid.x0_m + ix0 * grid.spacing_m, grid.y0_m + iy0 * grid.spacing_m);
+    view.spacing_x_m = grid.spacing_m;
+    view.spacing_y_m = grid.spacing_m;
+    const MeshData mesh = gridMesh(view, decimation);
+    if (terrain_uploaded_) {
+      renderer_.replaceMesh(terrain_mesh_, mesh);
+    } else {
+      terrain_mesh_ = renderer_.uploadMesh(mesh);
+      terrain_uploaded_ = true;
+    }
+    terrain_ix0_ = ix0;
+  }
+  items.push_back({terrain_mesh_, Eigen::Isometry3f::Identity(), kSoil});
+  for (const auto& [x, item] : plant_chunks_) {
+    if (x > x_s - behind - kChunk_m && x < x_s + ahead + kChunk_m) items.push_back(item);
+  }
+}
+
+void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>& items) const {
+  auto add = [&items](const LinkVisual& link, const Eigen::Isometry3d& X_WL) {
+    for (const Part& part : link.parts) items.push_back({part.mesh, toFloat(X_WL * part.X_LV), part.colour});
+  };
+  if (const world::Tractor* tractor = sim.stage().tractor()) {
+    const Eigen::Isometry3d X_WC = tractor->X_W_C();
+    for (const LinkVisual& link : tractor_) {
+      Eigen::Isometry3d X_WL = X_WC * link.X_Root_L;
+      for (int i = 0; i < 4; ++i) {
+        if (link.link == world::Tractor::kWheelLinks[i]) X_WL = tractor->X_W_wheel(i);
+      }
+      add(link, X_WL);
+    }
+  }
+  // Implement: links under the slide move with the implement frame; the
+  // slide frame (the root) stays with the carrier; the sensor is where the
+  // simulation mounted it.
+  const world::Implement& implement = sim.implement();
+  const Eigen::Isometry3d X_WI = implement.X_W_I();
+  const Eigen::Isometry3d X_IF =
+      Eigen::Translation3d(-slide_joint_.axis_J * implement.slidePosition_m()) * slide_joint_.X_PJ.inverse();
+  const Eigen::Isometry3d X_WF = X_WI * X_IF;
+  for (const LinkVisual& link : implement_) {
+    if (link.link == model::names::kLaserSensor) {
+      add(link, implement.X_W_S());
+    } else if (link.on_implement) {
+      add(link, X_WI * link.X_I_L);
+    } else {
+      add(link, X_WF * link.X_Root_L);
+    }
+  }
+}
+
+void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment>& lines,
+                             std::vector<Marker>& markers) const {
+  // The face being swept: its hits so far, a faint fan of its beams, and
+  // the beam of this instant in full colour.
+  const auto& samples = sim.scanner().current().samples;
+  for (const auto& sample : samples) {
+    if (sample.valid) markers.push_back({sample.hit_W.cast<float>(), kHit});
+    lines.push_back({sample.origin_W.cast<float>(), sample.hit_W.cast<float>(), kBeamFan});
+  }
+  if (!samples.empty()) {
+    lines.push_back({samples.back().origin_W.cast<float>(), samples.back().hit_W.cast<float>(), kBeam});
+  }
+  if (const run::FieldScene* field = sim.stage().fieldScene()) {
+    // The target line on the soil, a few metres each way.
+    const double x_s = sim.implement().X_W_S().translation().x();
+    for (double x = x_s - 2.0; x < x_s + 4.0; x += 0.25) {
+      const double z0 = field->terrain.heightAt(x, field->line.y_m(x)) + 0.004;
+      const double z1 = field->terrain.heightAt(x + 0.25, field->line.y_m(x + 0.25)) + 0.004;
+      if (sim.scenario().field.target == "groove") break;  // the groove itself is the line
+      lines.push_back({Eigen::Vector3f(float(x), float(field->line.y_m(x)), float(z0)),
+                       Eigen::Vector3f(float(x + 0.25), float(field->line.y_m(x + 0.25)), float(z1)),
+                       kTargetLine});
+    }
+  }
+}
+
+void SceneRenderer::draw(const run::Simulation& sim) {
+  std::vector<DrawItem> items;
+  std::vector<LineSegment> lines;
+  std::vector<Marker> markers;
+  addTerrainWindow(sim, items);
+  for (const auto& [item, body] : props_) {
+    DrawItem posed = item;
+    if (body != nullptr) posed.X_WM = toFloat(world::toEigen(body->getWorldTransform()));
+    items.push_back(posed);
+  }
+  addMachine(sim, items);
+  addLaser(sim, lines, markers);
+  Lighting lighting;
+  // A low sun from the front left brings out the soil's relief and the groove.
+  lighting.sun_direction_W = Eigen::Vector3f(0.5f, 0.6f, 0.6f).normalized();
+  renderer_.render(items, lines, markers, presetCamera(params_, sim.implement().X_W_S()), lighting);
+}
+
+}  // namespace rowsim::render

@@ -1,0 +1,61 @@
+#pragma once
+// Draws a run's world at the current instant: terrain (a window around the
+// sensor, decimated), plants as their meshes, the tractor and the implement
+// from their URDF visuals (the slide's displacement shows as the implement's
+// offset), the target line, and the laser's current face (beam and hits).
+// It reads the simulation and never changes it.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "render/drawing/gl/offscreen_renderer.hpp"
+#include "sim/model/robot_description.hpp"
+#include "sim/run/simulation.hpp"
+
+namespace rowsim::render {
+
+class SceneRenderer {
+ public:
+  SceneRenderer(const run::Simulation& sim, const scenario::RenderParams& params);
+
+  // Renders the simulation's current state with the scenario's camera.
+  void draw(const run::Simulation& sim);
+  const std::vector<std::uint8_t>& rgb() const { return renderer_.rgb(); }
+  int width() const { return renderer_.width(); }
+  int height() const { return renderer_.height(); }
+
+ private:
+  struct Part {
+    MeshId mesh;
+    Eigen::Isometry3d X_LV;  // visual in its link's frame
+    Rgb colour;
+  };
+  struct LinkVisual {
+    std::string link;
+    Eigen::Isometry3d X_Root_L;  // link in the model's root frame at zero joint positions
+    bool on_implement = false;   // below the side-shift joint: moves with the implement frame
+    Eigen::Isometry3d X_I_L;     // link in the implement frame (when on_implement)
+    std::vector<Part> parts;
+  };
+
+  std::vector<LinkVisual> loadVisuals(const model::RobotDescription& urdf);
+  void addTerrainWindow(const run::Simulation& sim, std::vector<DrawItem>& items);
+  void addMachine(const run::Simulation& sim, std::vector<DrawItem>& items) const;
+  void addLaser(const run::Simulation& sim, std::vector<LineSegment>& lines,
+                std::vector<Marker>& markers) const;
+
+  scenario::RenderParams params_;
+  OffscreenRenderer renderer_;
+  std::vector<LinkVisual> tractor_;
+  std::vector<LinkVisual> implement_;
+  model::Joint slide_joint_;
+  std::vector<std::pair<double, DrawItem>> plant_chunks_;  // chunk's x centre [m] and its draw item
+  std::vector<std::pair<DrawItem, const btRigidBody*>> props_;  // rig props (posed by their bodies) and fixed scenery (null body)
+  MeshId terrain_mesh_ = 0;
+  bool terrain_uploaded_ = false;
+  int terrain_ix0_ = -1;  // first grid column of the current terrain window
+};
+
+}  // namespace rowsim::render

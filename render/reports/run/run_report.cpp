@@ -1,0 +1,129 @@
+// A run's report plots (thesis figure styles) and its report.html.
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "render/reports/run/run_report.hpp"
+#include "render/reports/plot/figure_writer.hpp"
+#include "render/reports/plot/thesis_figures.hpp"
+#include "render/reports/html/report.hpp"
+#include "sim/metrics/metric_table.hpp"
+
+namespace rowsim::render {
+namespace {
+
+std::string formatNumber(const nlohmann::json& v) {
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  std::ostringstream out;
+  out << std::setprecision(4) << v.get<double>();
+  return out.str();
+}
+
+// The metric's unit from the metric table; a dimensionless one is a blank cell.
+std::string unitOf(const std::string& name) {
+  const metrics::MetricSpec* spec = metrics::findMetric(name);
+  return spec == nullptr || std::string(spec->unit) == "-" ? "" : spec->unit;
+}
+
+std::vector<report::MetricRow> metricRows(const nlohmann::json& summary) {
+  const nlohmann::json& metrics = summary.at("metrics");
+  const nlohmann::json& expect = summary.at("scenario").at("expect");
+  const nlohmann::json failures = summary.at("expectations").at("failures");
+  std::vector<report::MetricRow> rows;
+  for (const auto& [name, value] : metrics.items()) {
+    if (!value.is_number()) continue;
+    report::MetricRow row{name, formatNumber(value), unitOf(name), "", ""};
+    if (expect.contains(name)) {
+      const nlohmann::json& b = expect[name];
+      std::ostringstream e;
+      if (b.contains("min")) e << ">= " << b["min"].get<double>() << " ";
+      if (b.contains("max")) e << "<= " << b["max"].get<double>();
+      row.expectation = e.str();
+      // C++17 lambdas cannot capture a structured binding, only a reference made from one.
+      const bool is_failed =
+          std::any_of(failures.begin(), failures.end(), [&metric = name](const nlohmann::json& f) {
+            return f.at("metric") == metric;
+          });
+      row.verdict = is_failed ? "fail" : "pass";
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<std::filesystem::path> writePlots(const run::Simulation& sim, const std::filesystem::path& dir) {
+  const scenario::Scenario& s = sim.scenario();
+  std::vector<std::filesystem::path> images;
+  if (s.sim.type == "field") {
+    std::vector<double> distance, tractor, implement;
+    for (const run::StationRow& st : sim.stations()) {
+      distance.push_back(st.distance_m);
+      tractor.push_back(st.tractor_offset_m);
+      implement.push_back(st.implement_offset_m);
+    }
+    if (distance.size() >= 2) {
+      plot::writeFigure(plot::fieldRunFigure(s.name + ": lateral offsets from the target line", distance,
+                                             tractor, implement),
+                        dir / "field_run");
+      images.push_back(dir / "field_run.png");
+    }
+  } else {
+    const run::RigSeries& r = sim.rigSeries();
+    if (r.t_s.size() >= 2) {
+      if (s.rig.motion == "step") {
+        plot::writeFigure(plot::stepResponseFigure(s.name + ": step response", r.t_s, r.target_y_m,
+                                                   r.implement_y_m, r.voltage_v),
+                          dir / "step_response");
+        images.push_back(dir / "step_response.png");
+      } else {
+        plot::writeFigure(plot::crankFigure(s.name + ": target and implement", r.t_s, r.target_y_m,
+                                            r.implement_y_m),
+                          dir / "rig_motion");
+        images.push_back(dir / "rig_motion.png");
+      }
+    }
+  }
+  return images;
+}
+
+}  // namespace
+
+void writeRunReport(const run::Simulation& sim, const nlohmann::json& summary,
+                    const std::filesystem::path& dir) {
+  const scenario::Scenario& s = sim.scenario();
+  report::ReportSection section;
+  section.heading = "Run";
+  section.facts = {{"scenario file", summary.value("scenario_file", "")},
+                   {"seed", std::to_string(s.sim.seed)},
+                   {"type", s.sim.type == "rig" ? "indoor rig, " + s.rig.motion : "field, " + s.field.target},
+                   {"controller", summary.at("controller").value("library", "")},
+                   {"controller config", sim.controllerConfig()},
+                   {"rowsim", summary.value("rowsim_version", "")}};
+  if (s.sim.type == "field") {
+    std::ostringstream speed;
+    speed << s.tractor.speed_m_s << " m/s over " << s.tractor.run_length_m << " m";
+    section.facts.emplace_back("travel", speed.str());
+  }
+  section.metrics = metricRows(summary);
+  section.images = writePlots(sim, dir);
+  const std::filesystem::path frames = dir / "frames";
+  if (std::filesystem::exists(frames)) {
+    std::vector<std::filesystem::path> stills;
+    for (const auto& entry : std::filesystem::directory_iterator(frames)) stills.push_back(entry.path());
+    std::sort(stills.begin(), stills.end());
+    if (!stills.empty()) section.images.push_back(stills[stills.size() / 2]);
+  }
+  const nlohmann::json notes = summary.at("metrics").value("notes", nlohmann::json::array());
+  for (const auto& note : notes) section.preformatted += note.get<std::string>() + "\n";
+  for (const auto& failure : summary.at("expectations").at("failed")) {
+    section.preformatted += "expectation failed: " + failure.get<std::string>() + "\n";
+  }
+  report::ReportPage page;
+  page.title = "rowsim: " + s.name;
+  page.subtitle = s.description;
+  page.sections.push_back(section);
+  report::writeReport(page, dir / "report.html");
+}
+
+}  // namespace rowsim::render
