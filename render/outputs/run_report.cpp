@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "render/outputs/run_outputs.hpp"
@@ -41,10 +42,9 @@ std::vector<report::MetricRow> metricRows(const nlohmann::json& summary) {
       if (b.contains("max")) e << "<= " << b["max"].get<double>();
       row.expectation = e.str();
       // C++17 lambdas cannot capture a structured binding, only a reference made from one.
-      const bool is_failed =
-          std::any_of(failures.begin(), failures.end(), [&metric = name](const nlohmann::json& f) {
-            return f.at("metric") == metric;
-          });
+      const bool is_failed = std::any_of(
+          failures.begin(), failures.end(),
+          [&metric = name](const nlohmann::json& f) { return f.at("metric") == metric; });
       row.verdict = is_failed ? "fail" : "pass";
     }
     rows.push_back(row);
@@ -52,39 +52,56 @@ std::vector<report::MetricRow> metricRows(const nlohmann::json& summary) {
   return rows;
 }
 
-std::vector<std::filesystem::path> writePlots(const run::Simulation& sim, const std::filesystem::path& dir) {
-  const scenario::Scenario& s = sim.scenario();
-  std::vector<std::filesystem::path> images;
-  if (s.sim.type == "field") {
-    std::vector<double> distance, tractor, implement;
-    for (const run::StationRow& st : sim.stations()) {
-      distance.push_back(st.distance_m);
-      tractor.push_back(st.tractor_offset_m);
-      implement.push_back(st.implement_offset_m);
-    }
-    if (distance.size() >= 2) {
-      plot::writeFigure(plot::fieldRunFigure(s.name + ": lateral offsets from the target line", distance,
-                                             tractor, implement),
-                        dir / "field_run");
-      images.push_back(dir / "field_run.png");
-    }
-  } else {
-    const run::RigSeries& r = sim.rigSeries();
-    if (r.t_s.size() >= 2) {
-      if (s.rig.motion == "step") {
-        plot::writeFigure(plot::stepResponseFigure(s.name + ": step response", r.t_s, r.target_y_m,
-                                                   r.implement_y_m, r.voltage_v),
-                          dir / "step_response");
-        images.push_back(dir / "step_response.png");
-      } else {
-        plot::writeFigure(plot::crankFigure(s.name + ": target and implement", r.t_s, r.target_y_m,
-                                            r.implement_y_m),
-                          dir / "rig_motion");
-        images.push_back(dir / "rig_motion.png");
-      }
-    }
+using Images = std::vector<std::filesystem::path>;
+
+void fieldPlots(const run::Simulation& sim, const std::filesystem::path& dir, Images& images) {
+  std::vector<double> distance, tractor, implement;
+  for (const run::StationRow& st : *sim.stage().stations()) {
+    distance.push_back(st.distance_m);
+    tractor.push_back(st.tractor_offset_m);
+    implement.push_back(st.implement_offset_m);
   }
-  return images;
+  if (distance.size() < 2) return;
+  const std::string& name = sim.scenario().name;
+  plot::writeFigure(plot::fieldRunFigure(name + ": lateral offsets from the target line", distance,
+                                         tractor, implement),
+                    dir / "field_run");
+  images.push_back(dir / "field_run.png");
+}
+
+void stepPlots(const run::Simulation& sim, const std::filesystem::path& dir, Images& images) {
+  const run::RigSeries& r = *sim.stage().rigSeries();
+  if (r.t_s.size() < 2) return;
+  plot::writeFigure(plot::stepResponseFigure(sim.scenario().name + ": step response", r.t_s,
+                                             r.target_y_m, r.implement_y_m, r.voltage_v),
+                    dir / "step_response");
+  images.push_back(dir / "step_response.png");
+}
+
+// Crank and trajectory runs: the target's and the implement's motion.
+void rigMotionPlots(const run::Simulation& sim, const std::filesystem::path& dir, Images& images) {
+  const run::RigSeries& r = *sim.stage().rigSeries();
+  if (r.t_s.size() < 2) return;
+  plot::writeFigure(plot::crankFigure(sim.scenario().name + ": target and implement", r.t_s,
+                                      r.target_y_m, r.implement_y_m),
+                    dir / "rig_motion");
+  images.push_back(dir / "rig_motion.png");
+}
+
+// The plots each kind of run shows.
+using KindPlots = void (*)(const run::Simulation& sim, const std::filesystem::path& dir,
+                           Images& images);
+const std::map<metrics::RunKind, KindPlots> kKindPlots = {
+    {metrics::kFieldRun, fieldPlots},
+    {metrics::kStepRun, stepPlots},
+    {metrics::kCrankRun, rigMotionPlots},
+    {metrics::kTrajectoryRun, rigMotionPlots},
+};
+
+// The run's kind as the report names it.
+std::string kindFact(const scenario::Scenario& s) {
+  if (s.sim.type == scenario::SimType::kRig) return "indoor rig, " + scenario::name(s.rig.motion);
+  return "field, " + scenario::name(s.field.target);
 }
 
 }  // namespace
@@ -96,21 +113,22 @@ void writeRunReport(const run::Simulation& sim, const nlohmann::json& summary,
   section.heading = "Run";
   section.facts = {{"scenario file", summary.value("scenario_file", "")},
                    {"seed", std::to_string(s.sim.seed)},
-                   {"type", s.sim.type == "rig" ? "indoor rig, " + s.rig.motion : "field, " + s.field.target},
+                   {"type", kindFact(s)},
                    {"controller", summary.at("controller").value("library", "")},
                    {"controller config", sim.controllerConfig()},
                    {"rowsim", summary.value("rowsim_version", "")}};
-  if (s.sim.type == "field") {
+  if (s.sim.type == scenario::SimType::kField) {
     std::ostringstream speed;
     speed << s.tractor.speed_m_s << " m/s over " << s.tractor.run_length_m << " m";
     section.facts.emplace_back("travel", speed.str());
   }
   section.metrics = metricRows(summary);
-  section.images = writePlots(sim, dir);
+  kKindPlots.at(s.runKind())(sim, dir, section.images);
   const std::filesystem::path frames = dir / "frames";
   if (std::filesystem::exists(frames)) {
     std::vector<std::filesystem::path> stills;
-    for (const auto& entry : std::filesystem::directory_iterator(frames)) stills.push_back(entry.path());
+    for (const auto& entry : std::filesystem::directory_iterator(frames))
+      stills.push_back(entry.path());
     std::sort(stills.begin(), stills.end());
     if (!stills.empty()) section.images.push_back(stills[stills.size() / 2]);
   }

@@ -9,7 +9,6 @@
 #include "render/scene/camera_presets.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 #include "sim/model/model_names.hpp"
-#include "sim/world/bullet_eigen.hpp"
 
 namespace rowsim::render {
 namespace {
@@ -24,12 +23,12 @@ constexpr Rgb kBeam{1.0f, 0.05f, 0.05f};
 constexpr Rgb kBeamFan{0.75f, 0.25f, 0.25f};
 constexpr Rgb kHit{1.0f, 0.85f, 0.1f};
 constexpr Rgb kTargetLine{0.95f, 0.95f, 0.2f};
-constexpr double kChunk_m = 1.0;         // plant render chunks along the row
-constexpr double kBehind_m = 3.0;        // terrain and plants drawn this far behind the sensor
-constexpr double kAhead_m = 7.0;         // and this far ahead (the chase camera sees the tractor)
-constexpr double kCloseBehind_m = 0.6;   // the sensor camera's window, drawn at full resolution
+constexpr double kChunk_m = 1.0;        // plant render chunks along the row
+constexpr double kBehind_m = 3.0;       // terrain and plants drawn this far behind the sensor
+constexpr double kAhead_m = 7.0;        // and this far ahead (the chase camera sees the tractor)
+constexpr double kCloseBehind_m = 0.6;  // the sensor camera's window, drawn at full resolution
 constexpr double kCloseAhead_m = 0.8;
-constexpr double kRebuild_m = 1.0;       // the window moves in steps of this
+constexpr double kRebuild_m = 1.0;  // the window moves in steps of this
 
 MeshData toMeshData(const geometry::TriangleMesh& mesh) {
   MeshData out;
@@ -47,7 +46,8 @@ Eigen::Isometry3f toFloat(const Eigen::Isometry3d& X) { return X.cast<float>(); 
 SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderParams& params)
     : params_(params), renderer_(params.width_px, params.height_px) {
   const scenario::Scenario& s = sim.scenario();
-  const model::RobotDescription implement_urdf = model::loadRobotDescription(s.resolve(s.implement.urdf));
+  const model::RobotDescription implement_urdf =
+      model::loadRobotDescription(s.resolve(s.implement.urdf));
   implement_ = loadVisuals(implement_urdf);
   slide_joint_ = implement_urdf.joint(model::names::kSideShift);
   if (sim.stage().tractor() != nullptr) {
@@ -59,10 +59,11 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
     // below the strip's lowest point so it never shows through.
     const field::HeightGrid& grid = field->terrain;
     const float length_m = static_cast<float>((grid.nx - 1) * grid.spacing_m);
-    DrawItem surround{renderer_.uploadMesh(boxMesh(Eigen::Vector3f(length_m + 40.0f, 30.0f, 0.02f))),
-                      Eigen::Isometry3f::Identity(), kSurroundingSoil};
-    surround.X_WM.translation() = Eigen::Vector3f(static_cast<float>(grid.x0_m) + 0.5f * length_m, 0.0f,
-                                                  grid.minZ() - 0.011f);
+    DrawItem surround{
+        renderer_.uploadMesh(boxMesh(Eigen::Vector3f(length_m + 40.0f, 30.0f, 0.02f))),
+        Eigen::Isometry3f::Identity(), kSurroundingSoil};
+    surround.X_WM.translation() = Eigen::Vector3f(static_cast<float>(grid.x0_m) + 0.5f * length_m,
+                                                  0.0f, grid.minZ() - 0.011f);
     props_.emplace_back(surround, nullptr);
     std::map<std::pair<long, bool>, geometry::TriangleMesh> chunks;
     for (const field::Plant& plant : field->plants) {
@@ -80,25 +81,29 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
     for (const run::RigScene::Prop& prop : rig->props) {
       DrawItem item{renderer_.uploadMesh(toMeshData(prop.mesh_M)), Eigen::Isometry3f::Identity(),
                     prop.plate ? kPlate : kCardboard};
-      props_.emplace_back(item, prop.body);
+      props_.emplace_back(item, &prop.X_W_M);
     }
     // A floor under the rig's board, for a sense of place.
     MeshData floor = boxMesh(Eigen::Vector3f(3.0f, 3.0f, 0.02f));
-    DrawItem item{renderer_.uploadMesh(floor), Eigen::Isometry3f::Identity(), Rgb{0.45f, 0.45f, 0.47f}};
+    DrawItem item{renderer_.uploadMesh(floor), Eigen::Isometry3f::Identity(),
+                  Rgb{0.45f, 0.45f, 0.47f}};
     item.X_WM.translation() = Eigen::Vector3f(0.0f, 0.0f, -0.12f);
     props_.emplace_back(item, nullptr);
   }
 }
 
-std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(const model::RobotDescription& urdf) {
+std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(
+    const model::RobotDescription& urdf) {
   // Links below the side-shift joint ride on the implement frame.
   std::vector<std::string> riding{model::names::kImplementFrame};
   for (const model::Joint& joint : urdf.joints) {
-    if (std::find(riding.begin(), riding.end(), joint.parent) != riding.end()) riding.push_back(joint.child);
+    if (std::find(riding.begin(), riding.end(), joint.parent) != riding.end())
+      riding.push_back(joint.child);
   }
-  const bool has_implement = std::find_if(urdf.links.begin(), urdf.links.end(), [](const model::Link& l) {
-                               return l.name == model::names::kImplementFrame;
-                             }) != urdf.links.end();
+  const bool has_implement =
+      std::find_if(urdf.links.begin(), urdf.links.end(), [](const model::Link& l) {
+        return l.name == model::names::kImplementFrame;
+      }) != urdf.links.end();
   std::vector<LinkVisual> out;
   for (const model::Link& link : urdf.links) {
     LinkVisual visual;
@@ -106,9 +111,11 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(const model::R
     visual.X_Root_L = urdf.X_RootLink(link.name);
     visual.on_implement =
         has_implement && std::find(riding.begin(), riding.end(), link.name) != riding.end();
-    visual.X_I_L = visual.on_implement
-                       ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() * visual.X_Root_L)
-                       : Eigen::Isometry3d::Identity();
+    visual.X_I_L =
+        visual.on_implement
+            ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() *
+                                visual.X_Root_L)
+            : Eigen::Isometry3d::Identity();
     for (const model::Shape& shape : link.visuals) {
       MeshData mesh;
       switch (shape.kind) {
@@ -116,7 +123,8 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(const model::R
           mesh = boxMesh(shape.box_size_m.cast<float>());
           break;
         case model::Shape::Kind::Cylinder:
-          mesh = cylinderMesh(static_cast<float>(shape.radius_m), static_cast<float>(shape.length_m));
+          mesh =
+              cylinderMesh(static_cast<float>(shape.radius_m), static_cast<float>(shape.length_m));
           break;
         case model::Shape::Kind::Sphere:
           mesh = sphereMesh(static_cast<float>(shape.radius_m));
@@ -158,7 +166,8 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
     int ny = grid.ny;
     if (close) {
       const double y_s = sim.implement().X_W_S().translation().y();
-      iy0 = std::clamp(static_cast<int>(std::floor((y_s - 0.5 - grid.y0_m) / grid.spacing_m)), 0, grid.ny - 2);
+      iy0 = std::clamp(static_cast<int>(std::floor((y_s - 0.5 - grid.y0_m) / grid.spacing_m)), 0,
+                       grid.ny - 2);
       ny = std::min(static_cast<int>(1.0 / grid.spacing_m), grid.ny - iy0);
     }
     HeightGridView<float> view;
@@ -166,7 +175,8 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
     view.nx = nx;
     view.ny = ny;
     view.row_stride = grid.nx;
-    view.origin_m = Eigen::Vector2d(grid.x0_m + ix0 * grid.spacing_m, grid.y0_m + iy0 * grid.spacing_m);
+    view.origin_m =
+        Eigen::Vector2d(grid.x0_m + ix0 * grid.spacing_m, grid.y0_m + iy0 * grid.spacing_m);
     view.spacing_x_m = grid.spacing_m;
     view.spacing_y_m = grid.spacing_m;
     const MeshData mesh = gridMesh(view, decimation);
@@ -186,7 +196,8 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
 
 void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>& items) const {
   auto add = [&items](const LinkVisual& link, const Eigen::Isometry3d& X_WL) {
-    for (const Part& part : link.parts) items.push_back({part.mesh, toFloat(X_WL * part.X_LV), part.colour});
+    for (const Part& part : link.parts)
+      items.push_back({part.mesh, toFloat(X_WL * part.X_LV), part.colour});
   };
   if (const world::Tractor* tractor = sim.stage().tractor()) {
     const Eigen::Isometry3d X_WC = tractor->X_W_C();
@@ -204,7 +215,8 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
   const world::Implement& implement = sim.implement();
   const Eigen::Isometry3d X_WI = implement.X_W_I();
   const Eigen::Isometry3d X_IF =
-      Eigen::Translation3d(-slide_joint_.axis_J * implement.slidePosition_m()) * slide_joint_.X_PJ.inverse();
+      Eigen::Translation3d(-slide_joint_.axis_J * implement.slidePosition_m()) *
+      slide_joint_.X_PJ.inverse();
   const Eigen::Isometry3d X_WF = X_WI * X_IF;
   for (const LinkVisual& link : implement_) {
     if (link.link == model::names::kLaserSensor) {
@@ -227,7 +239,8 @@ void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment
     lines.push_back({sample.origin_W.cast<float>(), sample.hit_W.cast<float>(), kBeamFan});
   }
   if (!samples.empty()) {
-    lines.push_back({samples.back().origin_W.cast<float>(), samples.back().hit_W.cast<float>(), kBeam});
+    lines.push_back(
+        {samples.back().origin_W.cast<float>(), samples.back().hit_W.cast<float>(), kBeam});
   }
   if (const run::FieldScene* field = sim.stage().fieldScene()) {
     // The target line on the soil, a few metres each way.
@@ -235,10 +248,12 @@ void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment
     for (double x = x_s - 2.0; x < x_s + 4.0; x += 0.25) {
       const double z0 = field->terrain.heightAt(x, field->line.y_m(x)) + 0.004;
       const double z1 = field->terrain.heightAt(x + 0.25, field->line.y_m(x + 0.25)) + 0.004;
-      if (sim.scenario().field.target == "groove") break;  // the groove itself is the line
-      lines.push_back({Eigen::Vector3f(float(x), float(field->line.y_m(x)), float(z0)),
-                       Eigen::Vector3f(float(x + 0.25), float(field->line.y_m(x + 0.25)), float(z1)),
-                       kTargetLine});
+      // The groove itself is the line.
+      if (sim.scenario().field.target == scenario::FieldTarget::kGroove) break;
+      lines.push_back(
+          {Eigen::Vector3f(float(x), float(field->line.y_m(x)), float(z0)),
+           Eigen::Vector3f(float(x + 0.25), float(field->line.y_m(x + 0.25)), float(z1)),
+           kTargetLine});
     }
   }
 }
@@ -248,9 +263,9 @@ void SceneRenderer::draw(const run::Simulation& sim) {
   std::vector<LineSegment> lines;
   std::vector<Marker> markers;
   addTerrainWindow(sim, items);
-  for (const auto& [item, body] : props_) {
+  for (const auto& [item, X_W_M] : props_) {
     DrawItem posed = item;
-    if (body != nullptr) posed.X_WM = toFloat(world::toEigen(body->getWorldTransform()));
+    if (X_W_M != nullptr) posed.X_WM = toFloat(*X_W_M);
     items.push_back(posed);
   }
   addMachine(sim, items);

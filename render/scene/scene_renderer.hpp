@@ -5,10 +5,9 @@
 // offset), the target line, and the laser's current face (beam and hits).
 // It reads the simulation and never changes it.
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "render/gl/offscreen_renderer.hpp"
 #include "sim/model/robot_description.hpp"
@@ -52,7 +51,9 @@ class SceneRenderer {
   std::vector<LinkVisual> implement_;
   model::Joint slide_joint_;
   std::vector<std::pair<double, DrawItem>> plant_chunks_;  // chunk's x centre [m] and its draw item
-  std::vector<std::pair<DrawItem, const btRigidBody*>> props_;  // rig props (posed by their bodies) and fixed scenery (null body)
+  // Rig props, posed by the rig stage's X_W_M (the prop's frame M in the
+  // world), and fixed scenery (null pose).
+  std::vector<std::pair<DrawItem, const Eigen::Isometry3d*>> props_;
   MeshId terrain_mesh_ = 0;
   bool terrain_uploaded_ = false;
   int terrain_ix0_ = -1;  // first grid column of the current terrain window

@@ -1,12 +1,11 @@
 #include "sim/app/bench_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "render/outputs/run_outputs.hpp"
 #include "render/scene/scene_renderer.hpp"
@@ -24,7 +23,9 @@ namespace rowsim::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 struct Timing {
   double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0;
@@ -61,9 +62,10 @@ Timing measure(const scenario::Scenario& s) {
   const double reach_m = laser.range_max_m * 1.2;
   double sink = 0;  // keeps the casts from being optimised away
   for (std::int64_t i = 0; i < t.rays; ++i) {
-    const sensor::Beam beam = sensor::beamAt(mirror, face_s * (0.3 + 0.4 * static_cast<double>(i % 64) / 64.0));
-    const auto answer = world.castRay(X_WS * beam.origin_S, X_WS.linear() * beam.direction_S, reach_m,
-                                      world::kLaserSees);
+    const sensor::Beam beam =
+        sensor::beamAt(mirror, face_s * (0.3 + 0.4 * static_cast<double>(i % 64) / 64.0));
+    const auto answer = world.castRay(X_WS * beam.origin_S, X_WS.linear() * beam.direction_S,
+                                      reach_m, world::kLaserSees);
     sink += answer.distance_m;
   }
   const auto c = Clock::now();
@@ -89,8 +91,9 @@ void benchRendering(scenario::Scenario s) {
     frame_s = std::min(frame_s, seconds(a, Clock::now()));
     ++frames;
   }
-  std::printf("render: one %dx%d %s frame   %.1f ms (best of %d, readback included)\n", s.render.width_px,
-              s.render.height_px, s.render.camera.c_str(), 1e3 * frame_s, frames);
+  std::printf("render: one %dx%d %s frame   %.1f ms (best of %d, readback included)\n",
+              s.render.width_px, s.render.height_px, s.render.camera.c_str(), 1e3 * frame_s,
+              frames);
   // The whole run, rendered and encoded, into a throwaway folder.
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "rowsim_bench_render";
   RunOptions options;
@@ -100,20 +103,26 @@ void benchRendering(scenario::Scenario s) {
   const auto a = Clock::now();
   const RunOutcome outcome = executeRun(s, out, options);
   const double total_s = seconds(a, Clock::now());
-  std::printf("render: whole run at %d fps   %.1f s for %.1f s simulated (video, stills, encoding)\n", s.render.fps,
-              total_s, outcome.summary["metrics"]["sim_time_s"].get<double>());
+  std::printf(
+      "render: whole run at %d fps   %.1f s for %.1f s simulated (video, stills, encoding)\n",
+      s.render.fps, total_s, outcome.summary["metrics"]["sim_time_s"].get<double>());
   std::filesystem::remove_all(out);
 }
 
 }  // namespace
 
 void addBenchCommand(CLI::App& app, BenchRequest& request) {
-  CLI::App* bench = app.add_subcommand("bench", "Time a headless run and the bare Bullet work it needs");
-  bench->add_option("scenario", request.scenario_file, "scenario (default: soybean rows at 0.5 m/s, 20 m)");
-  bench->add_option("--repeat", request.repeat, "best of this many runs")->check(CLI::Range(1, 100));
-  bench->add_flag("--render", request.render, "also time rendering (a chase frame, the whole run at 30 fps)");
-  bench->add_flag("--transports", request.transports,
-                  "compare the controller transports: in-process, isolate:, exec: Python reference");
+  CLI::App* bench =
+      app.add_subcommand("bench", "Time a headless run and the bare Bullet work it needs");
+  bench->add_option("scenario", request.scenario_file,
+                    "scenario (default: soybean rows at 0.5 m/s, 20 m)");
+  bench->add_option("--repeat", request.repeat, "best of this many runs")
+      ->check(CLI::Range(1, 100));
+  bench->add_flag("--render", request.render,
+                  "also time rendering (a chase frame, the whole run at 30 fps)");
+  bench->add_flag(
+      "--transports", request.transports,
+      "compare the controller transports: in-process, isolate:, exec: Python reference");
   bench->add_option("--controller", request.controllers,
                     "compare these controller specs (repeatable) with the in-process rowguide");
 }
@@ -130,8 +139,9 @@ int benchCommand(const BenchRequest& request) {
     benchTransports(s, specs, request.repeat);
     return 0;
   }
-  scenario::Scenario s = request.scenario_file.empty() ? scenario::defaultScenario()
-                                                       : scenario::loadScenario(request.scenario_file);
+  scenario::Scenario s = request.scenario_file.empty()
+                             ? scenario::defaultScenario()
+                             : scenario::loadScenario(request.scenario_file);
   if (request.scenario_file.empty()) {
     s.name = "soybean_0.5_bench";
     s.tractor.speed_m_s = 0.5;
@@ -142,15 +152,18 @@ int benchCommand(const BenchRequest& request) {
     if (i == 0 || t.loop_s < best.loop_s) best = t;
   }
   const double bare_s = best.steps_s + best.rays_s;
-  std::printf("scenario                 %s (%s, %.2f m/s, %.0f m)\n", s.name.c_str(), s.field.target.c_str(),
-              s.tractor.speed_m_s, s.tractor.run_length_m);
-  std::printf("simulated time           %.2f s in %lld physics steps, %lld laser rays\n", best.sim_time_s,
-              static_cast<long long>(best.steps), static_cast<long long>(best.rays));
+  std::printf("scenario                 %s (%s, %.2f m/s, %.0f m)\n", s.name.c_str(),
+              scenario::name(s.field.target).c_str(), s.tractor.speed_m_s, s.tractor.run_length_m);
+  std::printf("simulated time           %.2f s in %lld physics steps, %lld laser rays\n",
+              best.sim_time_s, static_cast<long long>(best.steps),
+              static_cast<long long>(best.rays));
   std::printf("world set-up             %.3f s (terrain, plants, BVHs, settling)\n", best.setup_s);
   std::printf("run (step loop)          %.3f s wall, real-time factor %.1f\n", best.loop_s,
               best.sim_time_s / best.loop_s);
-  std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s, 1e6 * best.steps_s / best.steps);
-  std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s, 1e6 * best.rays_s / best.rays);
+  std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s,
+              1e6 * best.steps_s / best.steps);
+  std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s,
+              1e6 * best.rays_s / best.rays);
   std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
   if (request.render) benchRendering(s);
   return 0;

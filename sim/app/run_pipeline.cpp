@@ -37,7 +37,8 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
     if (!observers.empty()) {
       const auto before = std::chrono::steady_clock::now();
       for (auto& o : observers) o->afterStep(sim);
-      observed_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+      observed_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
     }
     progress.update(sim.progress(), sim.time_s());
   }
@@ -55,7 +56,8 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   nlohmann::json& summary = outcome.summary;
   summary["rowsim_version"] = rowsimVersion();
   summary["scenario"] = scenario::scenarioToJson(s);
-  summary["scenario_file"] = s.source.empty() ? std::string("(built-in default)") : s.source.string();
+  summary["scenario_file"] =
+      s.source.empty() ? std::string("(built-in default)") : s.source.string();
   summary["seed"] = s.sim.seed;
   summary["controller"] = sim.controllerSummary();
   summary["metrics"] = metrics;
@@ -71,7 +73,9 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   const std::filesystem::path& dir = folder.staging();
   run::writeTraceCsv(sim, dir / "trace.csv");
   run::writeFacesCsv(sim, dir / "faces.csv");
-  if (s.sim.type == "field") run::writeStationsCsv(sim, dir / "stations.csv");
+  if (const auto* stations = sim.stage().stations()) {
+    run::writeStationsCsv(*stations, dir / "stations.csv");
+  }
   if (options.report && options.write_report) options.write_report(sim, summary, dir);
   run::writeJson(summary, dir / "summary.json");
   throwIfInterrupted();  // a signal during the report: still nothing complete

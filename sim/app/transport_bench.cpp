@@ -68,8 +68,8 @@ void benchTransports(const scenario::Scenario& s, std::vector<std::string> specs
     }
   }
   std::printf("transports: %s (%s, %.2f m/s, %.0f m), %llu faces of %.1f ms, best of %d\n",
-              s.name.c_str(), s.field.target.c_str(), s.tractor.speed_m_s, s.tractor.run_length_m,
-              static_cast<unsigned long long>(best[0].faces),
+              s.name.c_str(), scenario::name(s.field.target).c_str(), s.tractor.speed_m_s,
+              s.tractor.run_length_m, static_cast<unsigned long long>(best[0].faces),
               1e3 * 60.0 / s.sensor.mirror_rpm / s.sensor.mirror_faces, repeat);
   std::printf("%-11s %-40s %10s %10s %12s %8s %10s %8s\n", "transport", "controller", "rt mean",
               "rt max", "overhead", "run", "real-time", "vs");

@@ -1,13 +1,12 @@
 #pragma once
 // What a renderer needs to draw a run's scenery, as the stage built it.
 
+#include <Eigen/Geometry>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
-
 #include "sim/field/plant_field.hpp"
-#include "sim/field/terrain.hpp"
 #include "sim/field/target_line.hpp"
+#include "sim/field/terrain.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 
 namespace rowsim::run {
@@ -20,9 +19,9 @@ struct FieldScene {
 
 struct RigScene {
   struct Prop {
-    geometry::TriangleMesh mesh_M;         // in the prop's frame [m]
-    const btRigidBody* body = nullptr;     // its pose in the world (kinematic or static)
-    bool plate = false;                    // the sliding plate (drawn lighter)
+    geometry::TriangleMesh mesh_M;  // in the prop's frame M [m]
+    Eigen::Isometry3d X_W_M;        // the prop's pose in the world, as the stage last set it [m]
+    bool plate = false;             // the sliding plate (drawn lighter)
   };
   std::vector<Prop> props;
 };

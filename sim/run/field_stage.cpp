@@ -26,8 +26,8 @@
 namespace rowsim::run {
 namespace {
 
-constexpr double kStartX_m = 2.0;          // rear axle at the start: leaves room for the implement behind
-constexpr double kAcceleration_m_s2 = 0.5; // the driver pulls away gently
+constexpr double kStartX_m = 2.0;  // rear axle at the start: leaves room for the implement behind
+constexpr double kAcceleration_m_s2 = 0.5;  // the driver pulls away gently
 // A run taking this many times its planned duration, plus the time to pull
 // away, has stalled (stuck on the terrain, too little drive force): end it.
 constexpr double kStallDurationFactor = 3.0;
@@ -35,14 +35,15 @@ constexpr double kStallGrace_s = 10.0;
 // Plants stop this far short of the terrain's ends [m]: a plant's canopy and
 // its scatter along the row stay on the terrain.
 constexpr double kPlantEndMargin_m = 0.3;
-constexpr double kPlantChunk_m = 1.0;      // plants merged into one static mesh per row and metre
+constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per row and metre
 
 class FieldStage : public Stage {
  public:
   FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world)
-      : s_(s), world_(world),
+      : s_(s),
+        world_(world),
         stations_(kStartX_m + s.tractor.run_up_m, s.tractor.run_length_m, s.sim.station_spacing_m) {
-    const bool groove = s.field.target == "groove";
+    const bool groove = s.field.target == scenario::FieldTarget::kGroove;
     scene_.line.meander_amplitude_m = mmToM(s.field.meander_amplitude_mm);
     scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
     sensor_offset_m_ = s.sensorLateralOffset_m();
@@ -116,12 +117,13 @@ class FieldStage : public Stage {
     tractor_->drive(steer_rad, force_n);
   }
 
-  void afterStep(double, double) override {
+  void afterStep(double, double, double) override {
     const Eigen::Isometry3d X_W_C = tractor_->X_W_C();
     const Eigen::Isometry3d X_WS = implement_->X_W_S();
     const double x = X_W_C.translation().x();
     const double tractor_offset = X_W_C.translation().y() - nominalY_m(x);
-    const double implement_offset = X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
+    const double implement_offset =
+        X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
     stations_.add(x, tractor_offset, implement_offset);
     distance_m_ = x - run_start_x_m_;
     tractor_y_m_ = X_W_C.translation().y();
@@ -134,8 +136,9 @@ class FieldStage : public Stage {
            t_s > kStallDurationFactor * expectedDuration_s() + kStallGrace_s;
   }
   double progress(double) const override {
-    return std::clamp((distance_m_ + s_.tractor.run_up_m) /
-                          (s_.tractor.run_length_m + s_.tractor.run_up_m), 0.0, 1.0);
+    return std::clamp(
+        (distance_m_ + s_.tractor.run_up_m) / (s_.tractor.run_length_m + s_.tractor.run_up_m), 0.0,
+        1.0);
   }
 
   double targetRelative_m(double, const Eigen::Isometry3d& X_WS) const override {
@@ -143,16 +146,18 @@ class FieldStage : public Stage {
     const Eigen::Vector3d on_line(p.x(), scene_.line.y_m(p.x()), p.z());
     return (on_line - p).dot(X_WS.linear().col(1));
   }
-  double targetY_m(double, const Eigen::Isometry3d& X_WS) const override {
-    return scene_.line.y_m(X_WS.translation().x());
+  void fillTrace(double, const Eigen::Isometry3d& X_WS, TraceRow& row) const override {
+    row.target_y_m = scene_.line.y_m(X_WS.translation().x());
+    row.distance_m = distance_m_;
+    row.tractor_y_m = tractor_y_m_;
+    row.tractor_nominal_y_m = tractor_nominal_y_m_;
   }
 
-  double distance_m() const override { return distance_m_; }
-  double tractorY_m() const override { return tractor_y_m_; }
-  double tractorNominalY_m() const override { return tractor_nominal_y_m_; }
-  bool measuring(double) const override { return distance_m_ >= 0 && distance_m_ <= s_.tractor.run_length_m; }
+  bool measuring(double) const override {
+    return distance_m_ >= 0 && distance_m_ <= s_.tractor.run_length_m;
+  }
   double soilDrag_n_s_per_m() const override { return s_.implement.soil_drag_n_s_per_m; }
-  const std::vector<StationRow>& stations() const override { return stations_.stations(); }
+  const std::vector<StationRow>* stations() const override { return &stations_.stations(); }
   const FieldScene* fieldScene() const override { return &scene_; }
   const world::Tractor* tractor() const override { return &*tractor_; }
 
@@ -175,8 +180,9 @@ class FieldStage : public Stage {
     weave.rms_m = mmToM(s_.driver.weave_rms_mm);
     weave.correlation_m = s_.driver.weave_correlation_m;
     weave.drift_fraction = s_.driver.drift_fraction;
-    weave_ = driver::makeWeave(weave, 0.0, s_.field.length_m + s_.driver.lookahead_m, run_start_x_m_,
-                               run_end_x_m_, streamSeed(s_.sim.seed, Stream::kWeave));
+    weave_ =
+        driver::makeWeave(weave, 0.0, s_.field.length_m + s_.driver.lookahead_m, run_start_x_m_,
+                          run_end_x_m_, streamSeed(s_.sim.seed, Stream::kWeave));
   }
 
   void plantRows() {

@@ -1,6 +1,7 @@
 #include "sim/run/metrics.hpp"
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "sim/metrics/frequency_response.hpp"
@@ -14,7 +15,9 @@ namespace {
 
 namespace metric = metrics::metric;
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 void detectionMetrics(const Simulation& sim, nlohmann::json& m) {
   std::vector<double> errors_mm;
@@ -25,19 +28,20 @@ void detectionMetrics(const Simulation& sim, nlohmann::json& m) {
     ++in_run;
     if (!face.found) continue;
     ++found;
-    if (std::isfinite(face.truth_y_m)) errors_mm.push_back((face.detected_y_m - face.truth_y_m) * 1e3);
+    if (std::isfinite(face.truth_y_m))
+      errors_mm.push_back((face.detected_y_m - face.truth_y_m) * 1e3);
   }
-  m[metric::kDetectionRms.name] = errors_mm.empty() ? nlohmann::json(nullptr)
-                                            : number(metrics::errorStats(errors_mm).rms);
-  m[metric::kDetectionFoundFraction.name] = in_run > 0 ? number(static_cast<double>(found) / in_run)
-                                             : nlohmann::json(nullptr);
+  m[metric::kDetectionRms.name] =
+      errors_mm.empty() ? nlohmann::json(nullptr) : number(metrics::errorStats(errors_mm).rms);
+  m[metric::kDetectionFoundFraction.name] =
+      in_run > 0 ? number(static_cast<double>(found) / in_run) : nlohmann::json(nullptr);
   m[metric::kFaces.name] = in_run;
 }
 
 void fieldMetrics(const Simulation& sim, nlohmann::json& m) {
   std::vector<double> tractor_mm;
   std::vector<double> implement_mm;
-  for (const StationRow& st : sim.stations()) {
+  for (const StationRow& st : *sim.stage().stations()) {
     tractor_mm.push_back(st.tractor_offset_m * 1e3);
     implement_mm.push_back(st.implement_offset_m * 1e3);
   }
@@ -58,7 +62,7 @@ void fieldMetrics(const Simulation& sim, nlohmann::json& m) {
 }
 
 void stepMetrics(const Simulation& sim, nlohmann::json& m) {
-  const RigSeries& r = sim.rigSeries();
+  const RigSeries& r = *sim.stage().rigSeries();
   metrics::StepTrace trace;
   // The analysis wants a sample before the step: the start of the run.
   trace.t_s = r.t_s;
@@ -90,12 +94,12 @@ void stepMetrics(const Simulation& sim, nlohmann::json& m) {
 }
 
 void crankMetrics(const Simulation& sim, nlohmann::json& m) {
-  const RigSeries& r = sim.rigSeries();
+  const RigSeries& r = *sim.stage().rigSeries();
   metrics::CrankCriteria criteria;
   criteria.settle_cycles = sim.scenario().rig.settle_cycles;
   try {
-    const metrics::CrankMetrics c = metrics::analyseCrank(r.t_s, r.target_y_m, r.implement_y_m,
-                                                          sim.scenario().rig.frequency_hz, criteria);
+    const metrics::CrankMetrics c = metrics::analyseCrank(
+        r.t_s, r.target_y_m, r.implement_y_m, sim.scenario().rig.frequency_hz, criteria);
     m[metric::kFrequency.name] = number(c.frequency_hz);
     m[metric::kGain.name] = number(c.gain_db);
     m[metric::kPhaseLag.name] = number(c.phase_lag_deg);
@@ -110,7 +114,7 @@ void crankMetrics(const Simulation& sim, nlohmann::json& m) {
 }
 
 void trajectoryMetrics(const Simulation& sim, nlohmann::json& m) {
-  const RigSeries& r = sim.rigSeries();
+  const RigSeries& r = *sim.stage().rigSeries();
   std::vector<double> error_mm;
   for (std::size_t i = 0; i < r.t_s.size(); ++i) {
     error_mm.push_back((r.implement_y_m[i] - r.target_y_m[i]) * 1e3);
@@ -121,21 +125,21 @@ void trajectoryMetrics(const Simulation& sim, nlohmann::json& m) {
   m[metric::kTrackingMax.name] = number(e.max_abs);
 }
 
+// The metrics each kind of run adds to those of every run.
+using KindMetrics = void (*)(const Simulation& sim, nlohmann::json& m);
+const std::map<metrics::RunKind, KindMetrics> kKindMetrics = {
+    {metrics::kFieldRun, fieldMetrics},
+    {metrics::kStepRun, stepMetrics},
+    {metrics::kCrankRun, crankMetrics},
+    {metrics::kTrajectoryRun, trajectoryMetrics},
+};
+
 }  // namespace
 
 nlohmann::json computeMetrics(const Simulation& sim) {
   nlohmann::json m = nlohmann::json::object();
   m["notes"] = nlohmann::json::array();
-  const auto& s = sim.scenario();
-  if (s.sim.type == "field") {
-    fieldMetrics(sim, m);
-  } else if (s.rig.motion == "step") {
-    stepMetrics(sim, m);
-  } else if (s.rig.motion == "crank") {
-    crankMetrics(sim, m);
-  } else {
-    trajectoryMetrics(sim, m);
-  }
+  kKindMetrics.at(sim.scenario().runKind())(sim, m);
   detectionMetrics(sim, m);
   m[metric::kSimTime.name] = sim.time_s();
   m[metric::kValveSaturatedFraction.name] = sim.valveSaturatedFraction();

@@ -31,8 +31,10 @@ void finish(File& f, const std::filesystem::path& file) {
 // and the same bytes for the same doubles, so runs compare byte for byte.
 void writeTraceCsv(const Simulation& sim, const std::filesystem::path& file) {
   File f = openForWriting(file);
-  std::fputs("t_s,distance_m,tractor_y_m,tractor_nominal_y_m,implement_y_m,target_y_m,"
-             "detected_y_m,voltage_v,slide_m,cylinder_speed_m_s\n", f.get());
+  std::fputs(
+      "t_s,distance_m,tractor_y_m,tractor_nominal_y_m,implement_y_m,target_y_m,"
+      "detected_y_m,voltage_v,slide_m,cylinder_speed_m_s\n",
+      f.get());
   for (const TraceRow& r : sim.trace()) {
     std::fprintf(f.get(), "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t_s,
                  r.distance_m, r.tractor_y_m, r.tractor_nominal_y_m, r.implement_y_m, r.target_y_m,
@@ -41,11 +43,12 @@ void writeTraceCsv(const Simulation& sim, const std::filesystem::path& file) {
   finish(f, file);
 }
 
-void writeStationsCsv(const Simulation& sim, const std::filesystem::path& file) {
+void writeStationsCsv(const std::vector<StationRow>& stations, const std::filesystem::path& file) {
   File f = openForWriting(file);
   std::fputs("distance_m,tractor_offset_m,implement_offset_m\n", f.get());
-  for (const StationRow& r : sim.stations()) {
-    std::fprintf(f.get(), "%.9g,%.9g,%.9g\n", r.distance_m, r.tractor_offset_m, r.implement_offset_m);
+  for (const StationRow& r : stations) {
+    std::fprintf(f.get(), "%.9g,%.9g,%.9g\n", r.distance_m, r.tractor_offset_m,
+                 r.implement_offset_m);
   }
   finish(f, file);
 }

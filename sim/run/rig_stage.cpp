@@ -22,26 +22,29 @@
 namespace rowsim::run {
 namespace {
 
-constexpr double kFrameHeight_m = 0.6;        // slide frame above the board; the sensor is then set to its height
-constexpr double kBoardHalfWidth_m = 0.40;    // V-model board: covers the +-180 mm window plus the crank stroke
+// Slide frame above the board; the sensor is then set to its height.
+constexpr double kFrameHeight_m = 0.6;
+// V-model board: covers the +-180 mm window plus the crank stroke.
+constexpr double kBoardHalfWidth_m = 0.40;
 constexpr double kBoardHalfLength_m = 0.20;
 // Sliding plate (its drawing is not in the thesis; sizes chosen so that
 // one window shows one V-model whole and nothing of its neighbour):
-constexpr double kWindowLength_m = 0.040;     // window along travel
-constexpr double kWindowGap_m = 0.040;        // solid plate between the two windows along travel
-constexpr double kWindowMargin_m = 0.010;     // window wider than the V-model on each side
-constexpr double kPlateHeight_m = 0.003;      // plate thickness over the board
+constexpr double kWindowLength_m = 0.040;  // window along travel
+constexpr double kWindowGap_m = 0.040;     // solid plate between the two windows along travel
+constexpr double kWindowMargin_m = 0.010;  // window wider than the V-model on each side
+constexpr double kPlateHeight_m = 0.003;   // plate thickness over the board
 
 class RigStage : public Stage {
  public:
   RigStage(const scenario::Scenario& s, world::PhysicsWorld& world) : s_(s), world_(world) {
-    if (s.rig.motion == "step" && std::abs(s.rig.step_mm) < s.rig.v_model_width_mm) {
+    if (s.rig.motion == scenario::RigMotion::kStep &&
+        std::abs(s.rig.step_mm) < s.rig.v_model_width_mm) {
       throw InputError(s.source.empty() ? "scenario" : s.source.string(),
                        "rig.step_mm: |step| must be at least rig.v_model_width_mm (" +
                            std::to_string(s.rig.v_model_width_mm) +
                            " mm): the two V-models lie side by side");
     }
-    if (s.rig.motion == "trajectory") {
+    if (s.rig.motion == scenario::RigMotion::kTrajectory) {
       trajectory_ = readTable2(s.resolve(s.rig.trajectory_csv), "t_s, target_y_m");
     }
     Eigen::Isometry3d X_W_F = Eigen::Isometry3d::Identity();
@@ -61,31 +64,35 @@ class RigStage : public Stage {
   }
 
   void attach(world::Implement& implement) override {
+    implement_ = &implement;
     const Eigen::Vector3d p_S = implement.X_W_S().translation();
     scan_x_m_ = p_S.x();
     sensor_y0_m_ = p_S.y();
     const double v_width_m = mmToM(s_.rig.v_model_width_mm);
     const double v_depth_m = mmToM(s_.rig.v_model_depth_mm);
-    const world::Rect board{-kBoardHalfLength_m, kBoardHalfLength_m, -kBoardHalfWidth_m, kBoardHalfWidth_m};
-    if (s_.rig.motion == "step") {
+    const world::Rect board{-kBoardHalfLength_m, kBoardHalfLength_m, -kBoardHalfWidth_m,
+                            kBoardHalfWidth_m};
+    if (s_.rig.motion == scenario::RigMotion::kStep) {
       step_m_ = mmToM(s_.rig.step_mm);
       const auto board_mesh = world::vModelBoard({0.0, step_m_}, v_width_m, v_depth_m, board);
       board_ = world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(0.0));
-      scene_.props.push_back({board_mesh, board_, false});
+      scene_.props.push_back({board_mesh, atBoard(0.0), false});
       const double half_open_y = 0.5 * v_width_m + kWindowMargin_m;
       plate_travel_m_ = kWindowLength_m + kWindowGap_m;
-      const world::Rect first{-0.5 * kWindowLength_m, 0.5 * kWindowLength_m, -half_open_y, half_open_y};
+      const world::Rect first{-0.5 * kWindowLength_m, 0.5 * kWindowLength_m, -half_open_y,
+                              half_open_y};
       const world::Rect second{first.x_min_m - plate_travel_m_, first.x_max_m - plate_travel_m_,
                                step_m_ - half_open_y, step_m_ + half_open_y};
       const world::Rect outline{-kBoardHalfLength_m - plate_travel_m_, kBoardHalfLength_m,
                                 -kBoardHalfWidth_m, kBoardHalfWidth_m};
       const auto plate_mesh = world::plateWithWindows(outline, {first, second}, kPlateHeight_m);
       plate_ = world_.addKinematicMesh(plate_mesh, world::kRigTargetGroup, atBoard(0.0));
-      scene_.props.push_back({plate_mesh, plate_, true});
+      scene_.props.push_back({plate_mesh, atBoard(0.0), true});
     } else {
       const auto board_mesh = world::vModelBoard({0.0}, v_width_m, v_depth_m, board);
-      board_ = world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(targetMotion_m(0.0)));
-      scene_.props.push_back({board_mesh, board_, false});
+      board_ =
+          world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(targetMotion_m(0.0)));
+      scene_.props.push_back({board_mesh, atBoard(targetMotion_m(0.0)), false});
     }
   }
 
@@ -95,13 +102,17 @@ class RigStage : public Stage {
     // Kinematic props take the pose of the step's end, which is when the
     // laser's rays of this step are cast.
     const double t_end = t_s + dt_s;
-    if (plate_) {
-      world::PhysicsWorld::setKinematicPose(plate_, atBoard(0.0, platePosition_m(t_end)));
-    } else {
-      world::PhysicsWorld::setKinematicPose(board_, atBoard(targetMotion_m(t_end)));
-    }
+    // The moving prop is the last one attach() added: the plate, or the V-model.
+    RigScene::Prop& moving = scene_.props.back();
+    moving.X_W_M = plate_ ? atBoard(0.0, platePosition_m(t_end)) : atBoard(targetMotion_m(t_end));
+    world::PhysicsWorld::setKinematicPose(plate_ ? plate_ : board_, moving.X_W_M);
   }
-  void afterStep(double, double) override {}
+  void afterStep(double, double t1_s, double voltage_v) override {
+    series_.t_s.push_back(t1_s);
+    series_.target_y_m.push_back(targetY_m(t1_s));
+    series_.implement_y_m.push_back(implement_->X_W_S().translation().y());
+    series_.voltage_v.push_back(voltage_v);
+  }
 
   bool finished(double t_s) const override { return t_s >= duration_s(); }
   double progress(double t_s) const override { return std::clamp(t_s / duration_s(), 0.0, 1.0); }
@@ -111,23 +122,27 @@ class RigStage : public Stage {
     if (std::isnan(visible_y)) return visible_y;
     return visible_y - X_WS.translation().y();
   }
-  double targetY_m(double t_s, const Eigen::Isometry3d&) const override {
-    if (plate_) return t_s >= s_.rig.step_time_s ? sensor_y0_m_ + step_m_ : sensor_y0_m_;
-    return sensor_y0_m_ + targetMotion_m(t_s);
+  // The rig does not travel: the trace's distance stays 0.
+  void fillTrace(double t_s, const Eigen::Isometry3d&, TraceRow& row) const override {
+    row.target_y_m = targetY_m(t_s);
+    row.tractor_y_m = X_W_F_.translation().y();
+    row.tractor_nominal_y_m = X_W_F_.translation().y();
   }
 
-  double distance_m() const override { return 0.0; }
-  double tractorY_m() const override { return X_W_F_.translation().y(); }
-  double tractorNominalY_m() const override { return X_W_F_.translation().y(); }
   bool measuring(double t_s) const override {
-    if (s_.rig.motion == "crank") return t_s >= s_.rig.settle_cycles / s_.rig.frequency_hz;
-    return true;
+    const bool crank = s_.rig.motion == scenario::RigMotion::kCrank;
+    return !crank || t_s >= s_.rig.settle_cycles / s_.rig.frequency_hz;
   }
   double soilDrag_n_s_per_m() const override { return 0.0; }  // the rig's model runs in the air
-  const std::vector<StationRow>& stations() const override { return no_stations_; }
+  const RigSeries* rigSeries() const override { return &series_; }
   const RigScene* rigScene() const override { return &scene_; }
 
  private:
+  // The V-model under the sensor [m, world y]: the step's second one from its time on.
+  double targetY_m(double t_s) const {
+    if (plate_) return t_s >= s_.rig.step_time_s ? sensor_y0_m_ + step_m_ : sensor_y0_m_;
+    return sensor_y0_m_ + targetMotion_m(t_s);
+  }
   Eigen::Isometry3d atBoard(double y_m, double x_m = 0.0) const {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = Eigen::Vector3d(scan_x_m_ + x_m, sensor_y0_m_ + y_m, 0.0);
@@ -150,7 +165,9 @@ class RigStage : public Stage {
     return std::numeric_limits<double>::quiet_NaN();
   }
   double duration_s() const {
-    if (s_.rig.motion == "crank") return (s_.rig.settle_cycles + s_.rig.cycles) / s_.rig.frequency_hz;
+    if (s_.rig.motion == scenario::RigMotion::kCrank) {
+      return (s_.rig.settle_cycles + s_.rig.cycles) / s_.rig.frequency_hz;
+    }
     if (trajectory_) return std::min(s_.rig.duration_s, trajectory_->x.back());
     return s_.rig.duration_s;
   }
@@ -162,12 +179,13 @@ class RigStage : public Stage {
   btRigidBody* plate_ = nullptr;
   Eigen::Isometry3d X_W_F_;
   std::optional<Table2> trajectory_;
+  world::Implement* implement_ = nullptr;
   RigScene scene_;
+  RigSeries series_;
   double scan_x_m_ = 0;
   double sensor_y0_m_ = 0;
   double step_m_ = 0;
   double plate_travel_m_ = 0;
-  std::vector<StationRow> no_stations_;
 };
 
 }  // namespace

@@ -35,11 +35,15 @@ std::string exact(double value) {
 
 std::string controllerConfig(const scenario::Scenario& s) {
   std::ostringstream config;
-  config << "mode=" << (s.field.target == "groove" || s.sim.type == "rig" ? "groove" : "row")
+  // The rig's target is a V-model: a groove to the controller.
+  const bool groove =
+      s.sim.type == scenario::SimType::kRig || s.field.target == scenario::FieldTarget::kGroove;
+  config << "mode=" << (groove ? "groove" : "row")
          << ";mount_height_m=" << exact(mmToM(s.sensor.mount_height_mm))
          << ";deadband_mm=" << exact(s.controller.deadband_mm)
          << ";moving_average=" << s.controller.moving_average
-         << ";gain_v_per_mm=" << exact(s.controller.gain_v_per_mm) << ";v_min_v=" << exact(s.hydraulics.v_min_v)
+         << ";gain_v_per_mm=" << exact(s.controller.gain_v_per_mm)
+         << ";v_min_v=" << exact(s.hydraulics.v_min_v)
          << ";v_max_v=" << exact(s.hydraulics.v_max_v);
   if (!s.controller.extra.empty()) config << ";" << s.controller.extra;
   return config.str();
@@ -47,8 +51,8 @@ std::string controllerConfig(const scenario::Scenario& s) {
 
 Simulation::Simulation(const scenario::Scenario& scenario)
     : scenario_(scenario), dt_s_(1.0 / scenario.sim.physics_rate_hz), detected_world_y_m_(kNaN) {
-  stage_ = scenario_.sim.type == "rig" ? makeRigStage(scenario_, world_)
-                                       : makeFieldStage(scenario_, world_);
+  stage_ = scenario_.sim.type == scenario::SimType::kRig ? makeRigStage(scenario_, world_)
+                                                         : makeFieldStage(scenario_, world_);
   const model::RobotDescription urdf =
       model::loadRobotDescription(scenario_.resolve(scenario_.implement.urdf));
   implement_ = std::make_unique<world::Implement>(world_, urdf, stage_->mount());
@@ -69,8 +73,9 @@ Simulation::Simulation(const scenario::Scenario& scenario)
   sensor::LaserParams laser = laserParams(scenario_.sensor);
   // The mirror motor runs before the run starts: where it stands at t = 0
   // is chance, and so is the moment the rig's plate is pulled within a face.
-  laser.mirror.phase_rad = 2.0 * kPi *
-      static_cast<double>(streamSeed(scenario_.sim.seed, Stream::kMirrorPhase) >> 11) * 0x1.0p-53;
+  laser.mirror.phase_rad =
+      2.0 * kPi * static_cast<double>(streamSeed(scenario_.sim.seed, Stream::kMirrorPhase) >> 11) *
+      0x1.0p-53;
   scanner_ = std::make_unique<sensor::LaserScanner>(
       laser, streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
   controller_config_ = run::controllerConfig(scenario_);
@@ -98,14 +103,16 @@ void Simulation::step() {
   implement_->applySoilDrag(stage_->soilDrag_n_s_per_m());
   if (stage_->measuring(t0)) {
     ++measured_steps_;
-    if (std::abs(cylinder_speed_m_s_) >= valve_params_.max_speed_m_s * (1.0 - 1e-9)) ++saturated_steps_;
+    if (std::abs(cylinder_speed_m_s_) >= valve_params_.max_speed_m_s * (1.0 - 1e-9))
+      ++saturated_steps_;
   }
   world_.step(dt_s_);
   ++steps_;
   const double t1 = time_s();
 
   const Eigen::Isometry3d X_WS1 = implement_->X_W_S();
-  const auto cast = [this](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_m) {
+  const auto cast = [this](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                           double max_m) {
     ++rays_;
     return world_.castRay(origin, direction, max_m, world::kLaserSees);
   };
@@ -115,14 +122,7 @@ void Simulation::step() {
   for (const sensor::Scan& scan : scanner_->advance(t0, t1, X_WS0, X_WS1, cast, truth)) {
     handleScan(scan);
   }
-  stage_->afterStep(t0, t1);
-
-  if (scenario_.sim.type == "rig") {
-    rig_series_.t_s.push_back(t1);
-    rig_series_.target_y_m.push_back(stage_->targetY_m(t1, X_WS1));
-    rig_series_.implement_y_m.push_back(X_WS1.translation().y());
-    rig_series_.voltage_v.push_back(voltage_v_);
-  }
+  stage_->afterStep(t0, t1, voltage_v_);
   recordTrace();
   // The last face is in: a controller in another process is told goodbye.
   if (finished()) controller_->finish();
@@ -195,11 +195,8 @@ void Simulation::recordTrace() {
   const Eigen::Isometry3d X_WS = implement_->X_W_S();
   TraceRow row{};
   row.t_s = t;
-  row.distance_m = stage_->distance_m();
-  row.tractor_y_m = stage_->tractorY_m();
-  row.tractor_nominal_y_m = stage_->tractorNominalY_m();
+  stage_->fillTrace(t, X_WS, row);
   row.implement_y_m = X_WS.translation().y();
-  row.target_y_m = stage_->targetY_m(t, X_WS);
   row.detected_y_m = detected_world_y_m_;
   row.voltage_v = voltage_v_;
   row.slide_m = implement_->slidePosition_m();

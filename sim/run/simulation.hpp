@@ -13,13 +13,13 @@
 //   5. the laser casts the samples of (t, t + dt], each at its own time
 //   6. each face that ended is handed to the controller; its voltage is
 //      commanded at the face's end time (the valve's dead time runs from then)
-//   7. stage.afterStep (stations), trace rows at the trace rate
+//   7. stage.afterStep (the field's stations, the rig's series), trace rows
+//      at the trace rate
 
 #include <cstdint>
 #include <memory>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "sim/control/controller_link.hpp"
 #include "sim/hydraulics/valve.hpp"
@@ -54,8 +54,6 @@ class Simulation {
 
   const std::vector<TraceRow>& trace() const { return trace_; }
   const std::vector<FaceRow>& faces() const { return faces_; }
-  const std::vector<StationRow>& stations() const { return stage_->stations(); }
-  const RigSeries& rigSeries() const { return rig_series_; }
 
   // For renderers (read only).
   const scenario::Scenario& scenario() const { return scenario_; }
@@ -99,7 +97,6 @@ class Simulation {
   std::vector<TraceRow> trace_;
   std::vector<FaceRow> faces_;
   std::vector<rg_sample> rg_samples_;  // reused buffer for the controller's scan
-  RigSeries rig_series_;
 };
 
 // The controller configuration string the scenario asks for (rowguide.h keys).

@@ -4,12 +4,11 @@
 // when the run ends. The simulation's step calls a stage at fixed points:
 //   beforeStep (drive the tractor / move the rig's target)
 //   -> valve, cylinder, soil drag -> Bullet step -> laser, controller
-//   -> afterStep (stations).
-
-#include <memory>
-#include <vector>
+//   -> afterStep (the field's stations, the rig's series).
 
 #include <Eigen/Geometry>
+#include <memory>
+#include <vector>
 
 #include "sim/run/field_scene.hpp"
 #include "sim/run/records.hpp"
@@ -31,25 +30,27 @@ class Stage {
   virtual double soilHeight_m(double x_m, double y_m) const = 0;
 
   virtual void beforeStep(double t_s, double dt_s) = 0;
-  virtual void afterStep(double t0_s, double t1_s) = 0;
+  // After the laser's faces of the step: voltage_v is the controller's last
+  // valve command [V].
+  virtual void afterStep(double t0_s, double t1_s, double voltage_v) = 0;
   virtual bool finished(double t_s) const = 0;
   virtual double progress(double t_s) const = 0;  // 0..1
 
   // True target position relative to the sensor along its lateral axis
   // [m, +left]; NaN when no target is visible (the rig's plate covers both).
   virtual double targetRelative_m(double t_s, const Eigen::Isometry3d& X_WS) const = 0;
-  // Target line (or V-model) lateral position at the sensor [m, world y].
-  virtual double targetY_m(double t_s, const Eigen::Isometry3d& X_WS) const = 0;
+  // The stage's columns of a trace row at t_s, with the sensor at X_WS: the
+  // target, the tractor (the rig: its fixed frame) and, in a field, the travel.
+  virtual void fillTrace(double t_s, const Eigen::Isometry3d& X_WS, TraceRow& row) const = 0;
 
-  // Tractor state for the trace (the rig reports its fixed frame).
-  virtual double distance_m() const = 0;
-  virtual double tractorY_m() const = 0;
-  virtual double tractorNominalY_m() const = 0;
   // Inside the measured part of the run (field) or the analysis window (rig).
   virtual bool measuring(double t_s) const = 0;
   virtual double soilDrag_n_s_per_m() const = 0;
 
-  virtual const std::vector<StationRow>& stations() const = 0;
+  // What a stage records for its metrics and plots (null where it has none):
+  // the field's stations along the travel, the rig's full-rate series.
+  virtual const std::vector<StationRow>* stations() const { return nullptr; }
+  virtual const RigSeries* rigSeries() const { return nullptr; }
 
   // Scenery for a renderer (null where a stage has none).
   virtual const FieldScene* fieldScene() const { return nullptr; }

@@ -18,6 +18,7 @@
 #include "sim/core/seed_text.hpp"
 #include "sim/core/units.hpp"
 #include "sim/field/spec_checks.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/schema.hpp"
 
 namespace rowsim::scenario {
@@ -48,7 +49,7 @@ std::string expected(const KeySpec& spec) {
         using T = std::remove_pointer_t<decltype(value)>;
         if constexpr (std::is_same_v<T, bool>) {
           out << "true or false";
-        } else if constexpr (std::is_same_v<T, std::string>) {
+        } else if constexpr (std::is_same_v<T, std::string> || std::is_enum_v<T>) {
           if (spec.choices.empty()) {
             out << (std::string(spec.unit) == "path" ? "a file path" : "a text value");
           } else {
@@ -61,7 +62,8 @@ std::string expected(const KeySpec& spec) {
           out << (std::is_same_v<T, int> ? "an integer" : "a number") << " in [" << spec.min << ", "
               << spec.max << "]";
           if (std::string(spec.unit) != "-") out << " " << spec.unit;
-          if constexpr (std::is_same_v<T, std::optional<double>>) out << ", or null for the default";
+          if constexpr (std::is_same_v<T, std::optional<double>>)
+            out << ", or null for the default";
         }
       },
       spec.ref(probe));
@@ -109,7 +111,7 @@ void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std:
           const std::string& text = scalarOf(node, where, spec);
           if (!YAML::convert<bool>::decode(node, b)) fail(where, spec, "'" + text + "'");
           *value = b;
-        } else if constexpr (std::is_same_v<T, std::string>) {
+        } else if constexpr (std::is_same_v<T, std::string> || std::is_enum_v<T>) {
           const std::string& text = scalarOf(node, where, spec);
           const std::string problem = textProblem(text);
           if (!problem.empty()) fail(where, spec, "the text " + problem);
@@ -120,11 +122,15 @@ void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std:
                                "key 'name': '" + text + "' cannot name the scenario: " + bad_name);
             }
           }
-          if (!spec.choices.empty() &&
-              std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
+          const auto choice = std::find(spec.choices.begin(), spec.choices.end(), text);
+          if (!spec.choices.empty() && choice == spec.choices.end()) {
             fail(where, spec, "'" + text + "'");
           }
-          *value = text;
+          if constexpr (std::is_enum_v<T>) {
+            *value = static_cast<T>(choice - spec.choices.begin());
+          } else {
+            *value = text;
+          }
         } else if constexpr (std::is_same_v<T, std::uint64_t>) {
           *value = parseSeed(scalarOf(node, where, spec), where + ": key '" + spec.key + "'");
         } else {
@@ -194,7 +200,8 @@ void applyExpectations(Scenario& s, const YAML::Node& node, const std::string& n
       }
       (which == "min" ? e.min : e.max) = v;
     }
-    if (!e.min && !e.max) throw InputError(at(where, bound), "expect." + metric + " has no min or max");
+    if (!e.min && !e.max)
+      throw InputError(at(where, bound), "expect." + metric + " has no min or max");
     s.expect[metric] = e;
   }
 }
@@ -327,7 +334,8 @@ double Scenario::sensorLateralOffset_m() const {
   // Thesis: at the frame centre for the groove (and over the rig's V-model);
   // 300 mm left of it for a crop row, so that with rows 600 mm apart it
   // passes straight over the plants.
-  const double default_mm = sim.type == "field" && field.target == "row" ? 300.0 : 0.0;
+  const double default_mm =
+      sim.type == SimType::kField && field.target == FieldTarget::kRow ? 300.0 : 0.0;
   return mmToM(sensor.lateral_offset_mm.value_or(default_mm));
 }
 
@@ -335,7 +343,7 @@ Scenario defaultScenario() {
   Scenario s;
   s.name = "soybean_1.0_default";
   s.description = "Built-in default: soybean rows at 1.0 m/s, 20 m run";
-  s.field.target = "row";
+  s.field.target = FieldTarget::kRow;
   s.tractor.speed_m_s = 1.0;
   return s;
 }
@@ -436,12 +444,16 @@ void applyOverride(Scenario& s, const std::string& assignment, const std::string
   const std::string text = assignment.substr(eq + 1);
   const KeySpec* spec = findKey(key);
   if (!spec) throw InputError(where, "unknown key '" + key + "' (see `rowsim keys`)");
-  // Text is taken as written (read as YAML, "c=d # e" would lose its
-  // comment-like end and differ from what a sweep recorded); a seed has its
-  // own rule.
-  const ValueRef ref = spec->ref(s);
-  const bool as_written =
-      std::holds_alternative<std::string*>(ref) || std::holds_alternative<std::uint64_t*>(ref);
+  // Text and choices are taken as written (read as YAML, "c=d # e" would
+  // lose its comment-like end and differ from what a sweep recorded); a seed
+  // has its own rule.
+  const bool as_written = std::visit(
+      [](auto* value) {
+        using T = std::remove_pointer_t<decltype(value)>;
+        return std::is_same_v<T, std::string> || std::is_enum_v<T> ||
+               std::is_same_v<T, std::uint64_t>;
+      },
+      spec->ref(s));
   YAML::Node value;
   if (as_written) {
     value = YAML::Node(text);
@@ -504,11 +516,11 @@ void validateScenario(const Scenario& s) {
           "field.width_m is too narrow for the tractor's wheels with this sensor.lateral_offset_mm "
           "(needs |offset| + 0.7 m <= width/2)");
   const double needed_m = s.tractor.run_up_m + s.tractor.run_length_m + 4.0;
-  require(s.sim.type == "rig" || s.field.length_m >= needed_m,
+  require(s.sim.type == SimType::kRig || s.field.length_m >= needed_m,
           "field.length_m must be at least tractor.run_up_m + tractor.run_length_m + 4 m "
           "(the tractor's length and the sensor's lead) = " +
               std::to_string(needed_m) + " m");
-  if (s.sim.type == "field") {
+  if (s.sim.type == SimType::kField) {
     // The terrain generator's limit, checked here to name the scenario key.
     const double spacing_m = mmToM(s.field.grid_mm);
     const double samples =
@@ -526,17 +538,18 @@ void validateScenario(const Scenario& s) {
   }
   require(s.driver.mode != "replay" || !s.driver.track_csv.empty(),
           "driver.mode 'replay' needs driver.track_csv");
-  if (s.sim.type == "field" && s.driver.mode == "replay") checkReplayTrack(s);
-  require(s.rig.motion != "trajectory" || !s.rig.trajectory_csv.empty(),
+  if (s.sim.type == SimType::kField && s.driver.mode == "replay") checkReplayTrack(s);
+  require(s.rig.motion != RigMotion::kTrajectory || !s.rig.trajectory_csv.empty(),
           "rig.motion 'trajectory' needs rig.trajectory_csv");
   require(s.render.width_px % 2 == 0 && s.render.height_px % 2 == 0,
           "render.width_px and render.height_px must be even (H.264 yuv420p)");
-  const auto& metrics = s.sim.type == "rig" ? rigMetricNames(s.rig.motion) : fieldMetricNames();
+  const std::vector<std::string> expectable = metrics::expectableMetricNames(s.runKind());
   for (const auto& [metric, bound] : s.expect) {
-    if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end()) {
+    if (std::find(expectable.begin(), expectable.end(), metric) == expectable.end()) {
       std::string known;
-      for (const auto& m : metrics) known += " " + m;
-      throw InputError(where, "expect: unknown metric '" + metric + "' for this scenario; known:" + known);
+      for (const auto& m : expectable) known += " " + m;
+      throw InputError(where,
+                       "expect: unknown metric '" + metric + "' for this scenario; known:" + known);
     }
     require(!(bound.min && bound.max && *bound.min > *bound.max),
             "expect." + metric + ": min is above max");
@@ -553,6 +566,8 @@ nlohmann::json scenarioToJson(const Scenario& s) {
           using T = std::remove_pointer_t<decltype(v)>;
           if constexpr (std::is_same_v<T, std::optional<double>>) {
             value = v->has_value() ? nlohmann::json(**v) : nlohmann::json(nullptr);
+          } else if constexpr (std::is_enum_v<T>) {
+            value = spec.choices[static_cast<std::size_t>(*v)];
           } else {
             value = *v;
           }

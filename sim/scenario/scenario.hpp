@@ -13,41 +13,43 @@
 #include <optional>
 #include <string>
 
+#include "sim/scenario/run_kinds.hpp"
+
 namespace rowsim::scenario {
 
 // The simulation itself.
 struct SimParams {
-  std::string type = "field";    // "field": tractor drives a row; "rig": indoor test rig
-  std::uint64_t seed = 1;        // master seed; every random stream derives from it
-  double physics_rate_hz = 1000; // fixed Bullet step rate [Hz]
-  double trace_rate_hz = 100;    // rate of trace.csv rows [Hz]
-  double station_spacing_m = 0.2; // metric stations along the travel [m] (the thesis's 0.2 m)
-  bool realtime = false;         // pace simulated time to the wall clock (hardware in the loop)
+  SimType type = SimType::kField;  // field: tractor drives a row; rig: indoor test rig
+  std::uint64_t seed = 1;          // master seed; every random stream derives from it
+  double physics_rate_hz = 1000;   // fixed Bullet step rate [Hz]
+  double trace_rate_hz = 100;      // rate of trace.csv rows [Hz]
+  double station_spacing_m = 0.2;  // metric stations along the travel [m] (the thesis's 0.2 m)
+  bool realtime = false;           // pace simulated time to the wall clock (hardware in the loop)
 };
 
 // The field: soil, the line-marker groove or the soybean rows.
 struct FieldParams {
-  std::string target = "row";         // "groove" (line-marker trace) or "row" (soybean)
-  double length_m = 30;               // terrain length along x [m]
-  double width_m = 2.4;               // terrain width across y, centred on the target line [m]
-  double grid_mm = 5;                 // terrain grid spacing in x and y [mm]
-  double roughness_rms_mm = 8;        // harrowed soil height RMS [mm]
-  double roughness_correlation_mm = 60; // harrowed soil correlation length [mm]
-  double groove_width_mm = 60;        // V-groove opening [mm]
-  double groove_depth_mm = 70;        // V-groove depth [mm]
-  double meander_amplitude_mm = 0;    // target line meander amplitude [mm]
-  double meander_wavelength_m = 12;   // target line meander wavelength [m]
-  double row_spacing_mm = 600;        // soybean row spacing [mm]
-  int row_count = 3;                  // rows: the target row and its neighbours
-  double plant_spacing_mm = 100;      // along-row plant spacing [mm]
-  double plant_scatter_along_mm = 20; // std-dev of plant position along the row [mm]
-  double plant_scatter_across_mm = 10; // std-dev of plant position across the row [mm]
-  double gap_probability = 0.05;      // fraction of missing plants [-]
-  double plant_height_mm = 60;        // mean plant height [mm]
-  double leaf_width_mm = 100;         // mean canopy (leaf span) width [mm]
-  double plant_size_variation = 0.15; // relative std-dev of plant size [-]
-  double weeds_per_m2 = 0;            // weeds between the rows [1/m^2]
-  std::string leaflet_mesh = "models/plants/soybean_leaflet.obj"; // plant template mesh
+  FieldTarget target = FieldTarget::kRow;  // groove (line-marker trace) or row (soybean)
+  double length_m = 30;                    // terrain length along x [m]
+  double width_m = 2.4;                    // terrain width across y, centred on the target line [m]
+  double grid_mm = 5;                      // terrain grid spacing in x and y [mm]
+  double roughness_rms_mm = 8;             // harrowed soil height RMS [mm]
+  double roughness_correlation_mm = 60;    // harrowed soil correlation length [mm]
+  double groove_width_mm = 60;             // V-groove opening [mm]
+  double groove_depth_mm = 70;             // V-groove depth [mm]
+  double meander_amplitude_mm = 0;         // target line meander amplitude [mm]
+  double meander_wavelength_m = 12;        // target line meander wavelength [m]
+  double row_spacing_mm = 600;             // soybean row spacing [mm]
+  int row_count = 3;                       // rows: the target row and its neighbours
+  double plant_spacing_mm = 100;           // along-row plant spacing [mm]
+  double plant_scatter_along_mm = 20;      // std-dev of plant position along the row [mm]
+  double plant_scatter_across_mm = 10;     // std-dev of plant position across the row [mm]
+  double gap_probability = 0.05;           // fraction of missing plants [-]
+  double plant_height_mm = 60;             // mean plant height [mm]
+  double leaf_width_mm = 100;              // mean canopy (leaf span) width [mm]
+  double plant_size_variation = 0.15;      // relative std-dev of plant size [-]
+  double weeds_per_m2 = 0;                 // weeds between the rows [1/m^2]
+  std::string leaflet_mesh = "models/plants/soybean_leaflet.obj";  // plant template mesh
 };
 
 // The tractor and how it is driven.
@@ -62,13 +64,13 @@ struct TractorParams {
 
 // The driver: a person steering along the row, weaving as people do.
 struct DriverParams {
-  std::string mode = "weave";        // "weave": seeded human weave; "replay": follow track_csv
-  double weave_rms_mm = 50;          // RMS of the intended lateral path about the row [mm]
-  double weave_correlation_m = 4;    // correlation length of the weave along travel [m]
-  double drift_fraction = 0.5;       // share of the weave's variance in the slow drift [-]
-  double lookahead_m = 2.5;          // preview distance of the driver's aim point [m]
-  double reaction_time_s = 0.3;      // delay between seeing and steering [s]
-  std::string track_csv;             // replay: CSV (distance_m, lateral_offset_m)
+  std::string mode = "weave";      // "weave": seeded human weave; "replay": follow track_csv
+  double weave_rms_mm = 50;        // RMS of the intended lateral path about the row [mm]
+  double weave_correlation_m = 4;  // correlation length of the weave along travel [m]
+  double drift_fraction = 0.5;     // share of the weave's variance in the slow drift [-]
+  double lookahead_m = 2.5;        // preview distance of the driver's aim point [m]
+  double reaction_time_s = 0.3;    // delay between seeing and steering [s]
+  std::string track_csv;           // replay: CSV (distance_m, lateral_offset_m)
 };
 
 // The implement on the hydraulic side-shift slide.
@@ -80,70 +82,72 @@ struct ImplementParams {
 
 // The hydraulic valve and cylinder.
 struct HydraulicsParams {
-  double dead_time_s = 0.07;            // voltage -> flow dead time (hose compliance, spool travel) [s]
-  double spool_time_constant_s = 0.0;   // optional first-order spool lag [s]
-  double speed_per_volt_mm_s = 25;      // cylinder speed per volt in the linear region [mm/s/V]
-  double v_min_v = 1.0;                 // below this |voltage| the valve passes no flow [V]
-  double v_max_v = 8.0;                 // linear region ends; speed saturates above [V]
-  double rated_flow_l_min = 8.0;        // the valve's rated flow: caps the cylinder speed [L/min]
-  double relief_pressure_mpa = 14;      // relief valve setting [MPa]
-  double bore_mm = 40;                  // cylinder bore [mm]
-  double rod_mm = 22;                   // piston rod diameter [mm]
+  double dead_time_s = 0.07;  // voltage -> flow dead time (hose compliance, spool travel) [s]
+  double spool_time_constant_s = 0.0;  // optional first-order spool lag [s]
+  double speed_per_volt_mm_s = 25;     // cylinder speed per volt in the linear region [mm/s/V]
+  double v_min_v = 1.0;                // below this |voltage| the valve passes no flow [V]
+  double v_max_v = 8.0;                // linear region ends; speed saturates above [V]
+  double rated_flow_l_min = 8.0;       // the valve's rated flow: caps the cylinder speed [L/min]
+  double relief_pressure_mpa = 14;     // relief valve setting [MPa]
+  double bore_mm = 40;                 // cylinder bore [mm]
+  double rod_mm = 22;                  // piston rod diameter [mm]
 };
 
 // The laser crop-row sensor: displacement sensor + rotating polygon mirror.
 struct SensorParams {
-  double mirror_rpm = 140;            // polygon mirror speed [rpm]
-  int mirror_faces = 6;               // polygon mirror faces [-]
-  double mirror_inradius_mm = 25;     // polygon mirror inradius (axis to face) [mm]
-  double sample_rate_hz = 2000;       // laser displacement sensor sampling rate [Hz]
-  double scan_half_angle_deg = 28;    // beam angle from vertical where the housing window ends [deg]
-  double range_min_mm = 250;          // measuring range of the displacement sensor [mm]
+  double mirror_rpm = 140;          // polygon mirror speed [rpm]
+  int mirror_faces = 6;             // polygon mirror faces [-]
+  double mirror_inradius_mm = 25;   // polygon mirror inradius (axis to face) [mm]
+  double sample_rate_hz = 2000;     // laser displacement sensor sampling rate [Hz]
+  double scan_half_angle_deg = 28;  // beam angle from vertical where the housing window ends [deg]
+  double range_min_mm = 250;        // measuring range of the displacement sensor [mm]
   double range_max_mm = 750;
-  double range_noise_mm = 1.0;        // range noise std-dev [mm]
-  double mount_height_mm = 400;       // mirror axis above the soil [mm]
-  std::optional<double> lateral_offset_mm; // sensor left of the frame centre [mm]; default 0 groove, 300 row
+  double range_noise_mm = 1.0;   // range noise std-dev [mm]
+  double mount_height_mm = 400;  // mirror axis above the soil [mm]
+  std::optional<double>
+      lateral_offset_mm;  // sensor left of the frame centre [mm]; default 0 groove, 300 row
 };
 
 // The controller: built-in rowguide or a plugin library, and its settings.
 struct ControllerParams {
-  std::string library;          // empty: built-in rowguide; else a .so implementing rowguide.h
-  std::string transport = "in-process"; // in-process, isolate, exec or connect (docs/cosim-protocol.md)
-  std::string command;          // exec: the controller's command line, split like a shell would
-  std::string address;          // connect: HOST:PORT of a controller listening on TCP
-  double reply_timeout_s = 5;   // wall time a wire controller has for any reply [s]
-  double startup_timeout_s = 10; // wall time it has to start (connect) and answer the hello [s]
-  int moving_average = 3;       // faces averaged [-]
-  double deadband_mm = 10;      // dead band half-width [mm]
-  double gain_v_per_mm = 0.06;  // proportional gain [V/mm]
-  std::string extra;            // further key=value;... config passed through to the controller
+  std::string library;  // empty: built-in rowguide; else a .so implementing rowguide.h
+  std::string transport =
+      "in-process";               // in-process, isolate, exec or connect (docs/cosim-protocol.md)
+  std::string command;            // exec: the controller's command line, split like a shell would
+  std::string address;            // connect: HOST:PORT of a controller listening on TCP
+  double reply_timeout_s = 5;     // wall time a wire controller has for any reply [s]
+  double startup_timeout_s = 10;  // wall time it has to start (connect) and answer the hello [s]
+  int moving_average = 3;         // faces averaged [-]
+  double deadband_mm = 10;        // dead band half-width [mm]
+  double gain_v_per_mm = 0.06;    // proportional gain [V/mm]
+  std::string extra;              // further key=value;... config passed through to the controller
 };
 
 // The indoor test rig (type: rig).
 struct RigParams {
-  std::string motion = "step";       // "step", "crank" or "trajectory"
-  double duration_s = 6;             // simulated time [s]
-  double step_mm = 60;               // step distance (sliding plate) [mm]
-  double step_time_s = 1.0;          // when the plate is pulled [s]
-  double plate_speed_m_s = 0.4;      // speed of the sliding plate as pulled by hand [m/s]
-  double crank_amplitude_mm = 75;    // half of the full 150 mm crank stroke [mm]
-  double frequency_hz = 0.1;         // crank frequency [Hz]
-  double settle_cycles = 1;          // crank cycles skipped before analysis [-]
-  int cycles = 3;                    // crank cycles analysed [-]
-  std::string trajectory_csv;        // trajectory: CSV (t_s, target_y_m)
-  double v_model_width_mm = 60;      // V-model opening [mm]
-  double v_model_depth_mm = 70;      // V-model depth [mm]
+  RigMotion motion = RigMotion::kStep;  // step, crank or trajectory
+  double duration_s = 6;                // simulated time [s]
+  double step_mm = 60;                  // step distance (sliding plate) [mm]
+  double step_time_s = 1.0;             // when the plate is pulled [s]
+  double plate_speed_m_s = 0.4;         // speed of the sliding plate as pulled by hand [m/s]
+  double crank_amplitude_mm = 75;       // half of the full 150 mm crank stroke [mm]
+  double frequency_hz = 0.1;            // crank frequency [Hz]
+  double settle_cycles = 1;             // crank cycles skipped before analysis [-]
+  int cycles = 3;                       // crank cycles analysed [-]
+  std::string trajectory_csv;           // trajectory: CSV (t_s, target_y_m)
+  double v_model_width_mm = 60;         // V-model opening [mm]
+  double v_model_depth_mm = 70;         // V-model depth [mm]
 };
 
 // Offscreen rendering, when asked for.
 struct RenderParams {
   bool enabled = false;
-  std::string camera = "chase";     // chase, top, sensor, side
+  std::string camera = "chase";  // chase, top, sensor, side
   int width_px = 1280;
   int height_px = 720;
-  int fps = 30;                     // video frames per simulated second [1/s]
-  double still_interval_s = 2;      // a PNG still every this many simulated seconds
-  bool every_frame_png = false;     // also write every video frame as PNG
+  int fps = 30;                  // video frames per simulated second [1/s]
+  double still_interval_s = 2;   // a PNG still every this many simulated seconds
+  bool every_frame_png = false;  // also write every video frame as PNG
   // Optional camera placement overriding the preset: eye and look-at point
   // relative to the laser sensor, along the machine's heading (x forward,
   // y left, z up) [m]; vertical field of view [deg].
@@ -171,9 +175,9 @@ struct Scenario {
   ControllerParams controller;
   RigParams rig;
   RenderParams render;
-  std::map<std::string, Expectation> expect;   // metric name -> bound
-  std::filesystem::path source;                // file it came from (empty: built-in)
-  std::filesystem::path base_dir;              // relative paths in the scenario resolve here
+  std::map<std::string, Expectation> expect;  // metric name -> bound
+  std::filesystem::path source;               // file it came from (empty: built-in)
+  std::filesystem::path base_dir;             // relative paths in the scenario resolve here
 
   // A path named in the scenario, resolved: absolute stays, relative is
   // tried against the scenario's folder, then the repository's root.
@@ -181,6 +185,8 @@ struct Scenario {
   // Sensor offset left of the implement frame centre [m], with the
   // target-dependent default filled in.
   double sensorLateralOffset_m() const;
+  // The run kind of the metric table: field, or the rig's motion.
+  metrics::RunKind runKind() const { return scenario::runKind(sim.type, rig.motion); }
 };
 
 }  // namespace rowsim::scenario

@@ -1,22 +1,22 @@
 #include "sim/scenario/schema.hpp"
 
-
-#include "sim/metrics/metric_table.hpp"
-
 namespace rowsim::scenario {
 namespace {
 
-
-#define ROWSIM_KEY(name, member, unit, lo, hi, doc) \
-  KeySpec { name, unit, lo, hi, {}, doc, [](Scenario& s) -> ValueRef { return &s.member; } }
-#define ROWSIM_CHOICE(name, member, choices, doc) \
-  KeySpec { name, "-", 0, 0, choices, doc, [](Scenario& s) -> ValueRef { return &s.member; } }
+#define ROWSIM_KEY(name, member, unit, lo, hi, doc)                                \
+  KeySpec {                                                                        \
+    name, unit, lo, hi, {}, doc, [](Scenario& s) -> ValueRef { return &s.member; } \
+  }
+#define ROWSIM_CHOICE(name, member, choices, doc)                                    \
+  KeySpec {                                                                          \
+    name, "-", 0, 0, choices, doc, [](Scenario& s) -> ValueRef { return &s.member; } \
+  }
 
 std::vector<KeySpec> makeKeys() {
   return {
       ROWSIM_KEY("name", name, "-", 0, 0, "scenario name, used in reports"),
       ROWSIM_KEY("description", description, "-", 0, 0, "free text"),
-      ROWSIM_CHOICE("sim.type", sim.type, (std::vector<std::string>{"field", "rig"}),
+      ROWSIM_CHOICE("sim.type", sim.type, kSimTypeNames,
                     "field: the tractor drives a row; rig: the indoor test rig"),
       ROWSIM_KEY("sim.seed", sim.seed, "-", 0, 1.8e19, "master seed of every random stream"),
       ROWSIM_KEY("sim.physics_rate_hz", sim.physics_rate_hz, "Hz", 200, 10000,
@@ -28,7 +28,7 @@ std::vector<KeySpec> makeKeys() {
                  "pace simulated time to the wall clock at every face (hardware in the loop); "
                  "replies later than the face period are reported"),
 
-      ROWSIM_CHOICE("field.target", field.target, (std::vector<std::string>{"groove", "row"}),
+      ROWSIM_CHOICE("field.target", field.target, kFieldTargetNames,
                     "groove: line-marker V-groove; row: soybean rows"),
       ROWSIM_KEY("field.length_m", field.length_m, "m", 5, 200, "terrain length along x"),
       ROWSIM_KEY("field.width_m", field.width_m, "m", 1.0, 10, "terrain width across y"),
@@ -44,7 +44,8 @@ std::vector<KeySpec> makeKeys() {
                  "target line meander amplitude"),
       ROWSIM_KEY("field.meander_wavelength_m", field.meander_wavelength_m, "m", 1, 1000,
                  "target line meander wavelength"),
-      ROWSIM_KEY("field.row_spacing_mm", field.row_spacing_mm, "mm", 200, 2000, "soybean row spacing"),
+      ROWSIM_KEY("field.row_spacing_mm", field.row_spacing_mm, "mm", 200, 2000,
+                 "soybean row spacing"),
       ROWSIM_KEY("field.row_count", field.row_count, "-", 1, 7,
                  "rows planted: the target row and its neighbours"),
       ROWSIM_KEY("field.plant_spacing_mm", field.plant_spacing_mm, "mm", 20, 1000,
@@ -55,7 +56,8 @@ std::vector<KeySpec> makeKeys() {
                  "std-dev of plant position across the row"),
       ROWSIM_KEY("field.gap_probability", field.gap_probability, "-", 0, 0.9,
                  "fraction of missing plants"),
-      ROWSIM_KEY("field.plant_height_mm", field.plant_height_mm, "mm", 10, 500, "mean plant height"),
+      ROWSIM_KEY("field.plant_height_mm", field.plant_height_mm, "mm", 10, 500,
+                 "mean plant height"),
       ROWSIM_KEY("field.leaf_width_mm", field.leaf_width_mm, "mm", 10, 500,
                  "mean canopy (leaf span) width"),
       ROWSIM_KEY("field.plant_size_variation", field.plant_size_variation, "-", 0, 0.5,
@@ -100,8 +102,8 @@ std::vector<KeySpec> makeKeys() {
                  "voltage-to-flow dead time (hose compliance, spool travel)"),
       ROWSIM_KEY("hydraulics.spool_time_constant_s", hydraulics.spool_time_constant_s, "s", 0, 1,
                  "first-order spool lag"),
-      ROWSIM_KEY("hydraulics.speed_per_volt_mm_s", hydraulics.speed_per_volt_mm_s, "mm/s/V", 1,
-                 200, "cylinder speed per volt in the linear region"),
+      ROWSIM_KEY("hydraulics.speed_per_volt_mm_s", hydraulics.speed_per_volt_mm_s, "mm/s/V", 1, 200,
+                 "cylinder speed per volt in the linear region"),
       ROWSIM_KEY("hydraulics.v_min_v", hydraulics.v_min_v, "V", 0, 5,
                  "below this |voltage| the valve passes no flow"),
       ROWSIM_KEY("hydraulics.v_max_v", hydraulics.v_max_v, "V", 1, 24,
@@ -121,9 +123,11 @@ std::vector<KeySpec> makeKeys() {
                  "laser displacement sensor sampling rate"),
       ROWSIM_KEY("sensor.scan_half_angle_deg", sensor.scan_half_angle_deg, "deg", 5, 45,
                  "beam angle from vertical where the housing window ends"),
-      ROWSIM_KEY("sensor.range_min_mm", sensor.range_min_mm, "mm", 10, 5000, "measuring range start"),
+      ROWSIM_KEY("sensor.range_min_mm", sensor.range_min_mm, "mm", 10, 5000,
+                 "measuring range start"),
       ROWSIM_KEY("sensor.range_max_mm", sensor.range_max_mm, "mm", 10, 5000, "measuring range end"),
-      ROWSIM_KEY("sensor.range_noise_mm", sensor.range_noise_mm, "mm", 0, 50, "range noise std-dev"),
+      ROWSIM_KEY("sensor.range_noise_mm", sensor.range_noise_mm, "mm", 0, 50,
+                 "range noise std-dev"),
       ROWSIM_KEY("sensor.mount_height_mm", sensor.mount_height_mm, "mm", 250, 750,
                  "mirror axis above the soil"),
       ROWSIM_KEY("sensor.lateral_offset_mm", sensor.lateral_offset_mm, "mm", -1000, 1000,
@@ -154,8 +158,7 @@ std::vector<KeySpec> makeKeys() {
       ROWSIM_KEY("controller.extra", controller.extra, "-", 0, 0,
                  "further key=value;... passed to the controller as they are"),
 
-      ROWSIM_CHOICE("rig.motion", rig.motion,
-                    (std::vector<std::string>{"step", "crank", "trajectory"}),
+      ROWSIM_CHOICE("rig.motion", rig.motion, kRigMotionNames,
                     "step: sliding plate; crank: sinusoid; trajectory: rig.trajectory_csv"),
       ROWSIM_KEY("rig.duration_s", rig.duration_s, "s", 0.5, 3600,
                  "simulated time of a step or trajectory run"),
@@ -216,22 +219,6 @@ const KeySpec* findKey(const std::string& key) {
     if (key == spec.key) return &spec;
   }
   return nullptr;
-}
-
-// The allowed `expect` keys come from the metric table (sim/metrics/metric_table.hpp).
-const std::vector<std::string>& fieldMetricNames() {
-  static const std::vector<std::string> names = metrics::expectableMetricNames(metrics::kFieldRun);
-  return names;
-}
-
-const std::vector<std::string>& rigMetricNames(const std::string& motion) {
-  static const std::vector<std::string> step = metrics::expectableMetricNames(metrics::kStepRun);
-  static const std::vector<std::string> crank = metrics::expectableMetricNames(metrics::kCrankRun);
-  static const std::vector<std::string> trajectory =
-      metrics::expectableMetricNames(metrics::kTrajectoryRun);
-  if (motion == "step") return step;
-  if (motion == "crank") return crank;
-  return trajectory;
 }
 
 }  // namespace rowsim::scenario

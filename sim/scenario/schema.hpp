@@ -14,14 +14,15 @@
 
 namespace rowsim::scenario {
 
-// Where a key's value lives inside a Scenario.
-using ValueRef = std::variant<double*, int*, bool*, std::string*,
-                              std::optional<double>*, std::uint64_t*>;
+// Where a key's value lives inside a Scenario. A run kind (an enum) is one
+// of its key's choices, the choice's index being the enum's value.
+using ValueRef = std::variant<double*, int*, bool*, std::string*, std::optional<double>*,
+                              std::uint64_t*, SimType*, FieldTarget*, RigMotion*>;
 
 struct KeySpec {
-  const char* key;                   // dotted name, e.g. "sensor.mirror_rpm"
-  const char* unit;                  // unit of the value as written ("-" if none)
-  double min;                        // allowed range of a number (inclusive)
+  const char* key;   // dotted name, e.g. "sensor.mirror_rpm"
+  const char* unit;  // unit of the value as written ("-" if none)
+  double min;        // allowed range of a number (inclusive)
   double max;
   std::vector<std::string> choices;  // allowed values of a text key (empty: free text)
   const char* doc;                   // one line: what it is, for docs and errors
@@ -30,9 +31,5 @@ struct KeySpec {
 
 const std::vector<KeySpec>& scenarioKeys();
 const KeySpec* findKey(const std::string& key);
-
-// Metrics that an `expect` block may bound, per scenario type.
-const std::vector<std::string>& fieldMetricNames();
-const std::vector<std::string>& rigMetricNames(const std::string& motion);
 
 }  // namespace rowsim::scenario

@@ -52,7 +52,7 @@ class ScenarioFile : public test::TempFolderTest {
 TEST(Scenario, BuiltInDefaultValidates) {
   const Scenario s = defaultScenario();
   EXPECT_NO_THROW(validateScenario(s));
-  EXPECT_EQ(s.field.target, "row");
+  EXPECT_EQ(name(s.field.target), "row");
   EXPECT_EQ(s.tractor.speed_m_s, 1.0);
   // Row target: the sensor 300 mm left of the frame centre (thesis).
   EXPECT_DOUBLE_EQ(s.sensorLateralOffset_m(), 0.3);
@@ -74,7 +74,7 @@ TEST_F(ScenarioFile, LoadsAValidFile) {
                               "  implement_rms_mm: {max: 25}\n");
   const Scenario s = loadScenario(file);
   EXPECT_EQ(s.name, "groove_15");  // the file's stem unless the file names it
-  EXPECT_EQ(s.field.target, "groove");
+  EXPECT_EQ(name(s.field.target), "groove");
   EXPECT_EQ(s.field.row_count, 5);
   EXPECT_NEAR(s.tractor.speed_m_s, 1.5, kExact);
   ASSERT_TRUE(s.sensor.lateral_offset_mm.has_value());
@@ -247,7 +247,7 @@ TEST_F(ScenarioFile, AKeyGivenTwiceIsAnError) {
   // A section and dotted keys of it may be mixed while no key repeats.
   const Scenario mixed = loadScenario(write("mixed.yaml", "sim: {seed: 3}\nsim.type: rig\n"));
   EXPECT_EQ(mixed.sim.seed, 3u);
-  EXPECT_EQ(mixed.sim.type, "rig");
+  EXPECT_EQ(name(mixed.sim.type), "rig");
 }
 
 TEST_F(ScenarioFile, ASecondYamlDocumentIsAnError) {
@@ -453,7 +453,7 @@ TEST(ScenarioOverride, GoodAssignmentsSetTheKey) {
   applyOverride(s, "tractor.speed_m_s=1.5", "--set");
   EXPECT_NEAR(s.tractor.speed_m_s, 1.5, kExact);
   applyOverride(s, "field.target=groove", "--set");
-  EXPECT_EQ(s.field.target, "groove");
+  EXPECT_EQ(name(s.field.target), "groove");
   applyOverride(s, "controller.moving_average=5", "--set");
   EXPECT_EQ(s.controller.moving_average, 5);
   applyOverride(s, "render.enabled=true", "--set");
