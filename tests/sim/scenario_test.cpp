@@ -13,12 +13,14 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/input_file.hpp"
 #include "sim/core/seed_text.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/schema.hpp"
 #include "temp_folder_test.hpp"
@@ -544,6 +546,30 @@ TEST(ScenarioJson, HoldsEveryKeyWithDefaultsFilledIn) {
     if (item.key().rfind("/expect", 0) != 0) ++leaves;
   }
   EXPECT_EQ(leaves, scenarioKeys().size());
+}
+
+TEST(ScenarioKinds, EveryChoiceReadsIntoItsKindAndWritesBackAsWritten) {
+  const std::vector<std::pair<std::string, metrics::RunKind>> runs = {
+      {"sim.type=field", metrics::kFieldRun},
+      {"rig.motion=step", metrics::kStepRun},
+      {"rig.motion=crank", metrics::kCrankRun},
+      {"rig.motion=trajectory", metrics::kTrajectoryRun}};
+  Scenario s;
+  for (const auto& [assignment, kind] : runs) {
+    if (kind != metrics::kFieldRun) applyOverride(s, "sim.type=rig", "--set");
+    applyOverride(s, assignment, "--set");
+    EXPECT_EQ(s.runKind(), kind) << assignment;
+    const std::string key = assignment.substr(0, assignment.find('='));
+    EXPECT_EQ(scenarioToJson(s).at(pointer(key)), assignment.substr(key.size() + 1));
+  }
+  // A field run ignores the rig's motion.
+  applyOverride(s, "sim.type=field", "--set");
+  EXPECT_EQ(s.runKind(), metrics::kFieldRun);
+  for (const std::string& target : kFieldTargetNames) {
+    applyOverride(s, "field.target=" + target, "--set");
+    EXPECT_EQ(name(s.field.target), target);
+    EXPECT_EQ(scenarioToJson(s).at(pointer("field.target")), target);
+  }
 }
 
 TEST(ScenarioJson, RoundTripsThroughApplyYaml) {
