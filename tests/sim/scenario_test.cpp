@@ -13,12 +13,14 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/input_file.hpp"
 #include "sim/core/seed_text.hpp"
+#include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/schema.hpp"
 #include "temp_folder_test.hpp"
@@ -52,7 +54,7 @@ class ScenarioFile : public test::TempFolderTest {
 TEST(Scenario, BuiltInDefaultValidates) {
   const Scenario s = defaultScenario();
   EXPECT_NO_THROW(validateScenario(s));
-  EXPECT_EQ(s.field.target, "row");
+  EXPECT_EQ(name(s.field.target), "row");
   EXPECT_EQ(s.tractor.speed_m_s, 1.0);
   // Row target: the sensor 300 mm left of the frame centre (thesis).
   EXPECT_DOUBLE_EQ(s.sensorLateralOffset_m(), 0.3);
@@ -74,7 +76,7 @@ TEST_F(ScenarioFile, LoadsAValidFile) {
                               "  implement_rms_mm: {max: 25}\n");
   const Scenario s = loadScenario(file);
   EXPECT_EQ(s.name, "groove_15");  // the file's stem unless the file names it
-  EXPECT_EQ(s.field.target, "groove");
+  EXPECT_EQ(name(s.field.target), "groove");
   EXPECT_EQ(s.field.row_count, 5);
   EXPECT_NEAR(s.tractor.speed_m_s, 1.5, kExact);
   ASSERT_TRUE(s.sensor.lateral_offset_mm.has_value());
@@ -247,7 +249,7 @@ TEST_F(ScenarioFile, AKeyGivenTwiceIsAnError) {
   // A section and dotted keys of it may be mixed while no key repeats.
   const Scenario mixed = loadScenario(write("mixed.yaml", "sim: {seed: 3}\nsim.type: rig\n"));
   EXPECT_EQ(mixed.sim.seed, 3u);
-  EXPECT_EQ(mixed.sim.type, "rig");
+  EXPECT_EQ(name(mixed.sim.type), "rig");
 }
 
 TEST_F(ScenarioFile, ASecondYamlDocumentIsAnError) {
@@ -453,7 +455,7 @@ TEST(ScenarioOverride, GoodAssignmentsSetTheKey) {
   applyOverride(s, "tractor.speed_m_s=1.5", "--set");
   EXPECT_NEAR(s.tractor.speed_m_s, 1.5, kExact);
   applyOverride(s, "field.target=groove", "--set");
-  EXPECT_EQ(s.field.target, "groove");
+  EXPECT_EQ(name(s.field.target), "groove");
   applyOverride(s, "controller.moving_average=5", "--set");
   EXPECT_EQ(s.controller.moving_average, 5);
   applyOverride(s, "render.enabled=true", "--set");
@@ -544,6 +546,30 @@ TEST(ScenarioJson, HoldsEveryKeyWithDefaultsFilledIn) {
     if (item.key().rfind("/expect", 0) != 0) ++leaves;
   }
   EXPECT_EQ(leaves, scenarioKeys().size());
+}
+
+TEST(ScenarioKinds, EveryChoiceReadsIntoItsKindAndWritesBackAsWritten) {
+  const std::vector<std::pair<std::string, metrics::RunKind>> runs = {
+      {"sim.type=field", metrics::kFieldRun},
+      {"rig.motion=step", metrics::kStepRun},
+      {"rig.motion=crank", metrics::kCrankRun},
+      {"rig.motion=trajectory", metrics::kTrajectoryRun}};
+  Scenario s;
+  for (const auto& [assignment, kind] : runs) {
+    if (kind != metrics::kFieldRun) applyOverride(s, "sim.type=rig", "--set");
+    applyOverride(s, assignment, "--set");
+    EXPECT_EQ(s.runKind(), kind) << assignment;
+    const std::string key = assignment.substr(0, assignment.find('='));
+    EXPECT_EQ(scenarioToJson(s).at(pointer(key)), assignment.substr(key.size() + 1));
+  }
+  // A field run ignores the rig's motion.
+  applyOverride(s, "sim.type=field", "--set");
+  EXPECT_EQ(s.runKind(), metrics::kFieldRun);
+  for (const std::string& target : kFieldTargetNames) {
+    applyOverride(s, "field.target=" + target, "--set");
+    EXPECT_EQ(name(s.field.target), target);
+    EXPECT_EQ(scenarioToJson(s).at(pointer("field.target")), target);
+  }
 }
 
 TEST(ScenarioJson, RoundTripsThroughApplyYaml) {
