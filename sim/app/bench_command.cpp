@@ -55,7 +55,7 @@ Timing measure(const scenario::Scenario& s) {
   const auto a = Clock::now();
   for (std::int64_t i = 0; i < t.steps; ++i) world.step(bare.dt_s());
   const auto b = Clock::now();
-  const Eigen::Isometry3d X_WS = bare.implement().X_W_S();
+  const Eigen::Isometry3d X_WS = bare.implement().X_WS();
   const sensor::LaserParams laser = run::laserParams(s.sensor);
   const sensor::PolygonMirrorParams& mirror = laser.mirror;
   const double face_s = sensor::faceDuration_s(mirror);

@@ -33,7 +33,7 @@ namespace {
 
 namespace metric = metrics::metric;
 
-std::string fmt(double v, int precision = 3) { return shortNumber(v, precision); }
+std::string numberText(double v, int precision = 3) { return shortNumber(v, precision); }
 
 // One line of the table: a measured quantity against the thesis.
 struct Row {
@@ -88,7 +88,7 @@ class Validation {
     const auto v = values(key, metric);
     if (v.empty()) return "not measured";
     const metrics::Spread s = metrics::spread(v);
-    return fmt(s.mean * scale) + " ± " + fmt(s.stddev * scale, 2) +
+    return numberText(s.mean * scale) + " ± " + numberText(s.stddev * scale, 2) +
            " (n=" + std::to_string(s.count) + ")";
   }
   std::filesystem::path firstRun(const std::string& key) const { return dir_ / "runs" / key / "1"; }
@@ -187,18 +187,18 @@ std::string gridKey(const std::string& n, const std::string& d, const std::strin
   return "grid_N" + n + "_D" + d + "_" + step;
 }
 std::string crankKey(int deadband_mm, double frequency_hz) {
-  return "crank_D" + std::to_string(deadband_mm) + "_" + fmt(frequency_hz);
+  return "crank_D" + std::to_string(deadband_mm) + "_" + numberText(frequency_hz);
 }
 
 void addExperiments(Validation& v, const ValidateRequest& r, const ThesisReferences& refs,
                     const Grids& grids) {
   const int K = r.seeds;
-  const int few = std::min(K, 3);  // the 36-case grid: at most three seeds
+  const int big_grid_seeds = std::min(K, 3);  // the 36-case grid: at most three seeds
   for (const ReferenceRun& run : refs.runs) v.add(run.key, run.scenario, run.sets, K);
   for (const SweepCase& c : grids.step_grid.cases) {
     const std::string key = gridKey(setOf(c, "controller.moving_average"),
                                     setOf(c, "controller.deadband_mm"), setOf(c, "rig.step_mm"));
-    v.add(key, grids.step_grid.base, caseSets(c), few);
+    v.add(key, grids.step_grid.base, caseSets(c), big_grid_seeds);
   }
   for (const SweepCase& c : grids.frequency_response.cases) {
     const std::string key = crankKey(std::stoi(setOf(c, "controller.deadband_mm")),
@@ -207,10 +207,10 @@ void addExperiments(Validation& v, const ValidateRequest& r, const ThesisReferen
   }
   if (!r.no_beyond) {
     const auto field = std::filesystem::path(ROWSIM_DATA_DIR) / "scenarios" / "field";
-    for (const char* sp : {"2.0", "2.5", "3.0"}) {
-      const std::string speed = std::string("tractor.speed_m_s=") + sp;
-      v.add(std::string("beyond_groove_") + sp, field / "line_marker_1.5.yaml", {speed}, few);
-      v.add(std::string("beyond_soybean_") + sp, field / "soybean_1.5.yaml", {speed}, few);
+    for (const char* speed_text : {"2.0", "2.5", "3.0"}) {
+      const std::string speed = std::string("tractor.speed_m_s=") + speed_text;
+      v.add(std::string("beyond_groove_") + speed_text, field / "line_marker_1.5.yaml", {speed}, big_grid_seeds);
+      v.add(std::string("beyond_soybean_") + speed_text, field / "soybean_1.5.yaml", {speed}, big_grid_seeds);
     }
   }
 }
@@ -236,7 +236,7 @@ std::string gridTable(Validation& v, const Grids& g) {
   std::ostringstream md;
   md << "### Figure 6.5 grid: response time (controller delay + dead time + settling) [s] / "
         "residual error [mm] / score = time + error / "
-     << fmt(slowest_mm_s) << " mm/s [s], mean over the three steps\n\n| N \\ D |";
+     << numberText(slowest_mm_s) << " mm/s [s], mean over the three steps\n\n| N \\ D |";
   for (const auto& d : g.deadbands_mm) md << " " << d << " mm |";
   md << "\n| --- |";
   for (std::size_t i = 0; i < g.deadbands_mm.size(); ++i) md << " --- |";
@@ -248,8 +248,8 @@ std::string gridTable(Validation& v, const Grids& g) {
     for (const auto& d : g.deadbands_mm) {
       double time = 0, error = 0;
       std::size_t count = 0;
-      for (const auto& st : g.steps_mm) {
-        const std::string key = gridKey(n, d, st);
+      for (const auto& step_mm : g.steps_mm) {
+        const std::string key = gridKey(n, d, step_mm);
         const double t = v.mean(key, metric::kControllerDelay.name) +
                          v.mean(key, metric::kDeadTime.name) +
                          v.mean(key, metric::kSettlingTime.name);
@@ -266,7 +266,7 @@ std::string gridTable(Validation& v, const Grids& g) {
       time /= count;
       error /= count;
       const double score = time + error / slowest_mm_s;
-      md << " " << fmt(time) << " / " << fmt(error, 2) << " / " << fmt(score) << " |";
+      md << " " << numberText(time) << " / " << numberText(error, 2) << " / " << numberText(score) << " |";
       if (count == g.steps_mm.size() && score < best) {
         best = score;
         best_pair = "N=" + n + ", D=" + d;
@@ -290,13 +290,13 @@ std::map<int, std::vector<metrics::BodePoint>> frequencyTable(Validation& v, con
   for (std::size_t i = 0; i < 3 * g.crank_deadbands_mm.size(); ++i) md << " --- |";
   md << "\n";
   for (const double f : g.frequencies_hz) {
-    md << "| " << fmt(f) << " |";
+    md << "| " << numberText(f) << " |";
     for (const int d : g.crank_deadbands_mm) {
       const std::string key = crankKey(d, f);
       const double gain = v.mean(key, metric::kGain.name);
       const double lag = v.mean(key, metric::kPhaseLag.name);
-      md << " " << fmt(gain) << " | " << fmt(lag) << " | "
-         << fmt(v.mean(key, metric::kStairsPerCycle.name)) << " |";
+      md << " " << numberText(gain) << " | " << numberText(lag) << " | "
+         << numberText(v.mean(key, metric::kStairsPerCycle.name)) << " |";
       if (std::isfinite(gain) && std::isfinite(lag)) points[d].push_back({f, gain, lag});
     }
     md << "\n";
@@ -350,13 +350,13 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
   if (ref.check == "bandwidth") {
     const metrics::Bandwidth bw = metrics::bandwidth3dB(p);
     double bandwidth = bw.bandwidth_3db_hz;
-    std::string shown = fmt(bandwidth);
+    std::string shown = numberText(bandwidth);
     if (bw.beyond_measured_range) {
       // Not reached within the thesis's frequencies: extend the last two
       // points' slope in log f to -3 dB.
       bandwidth = metrics::extrapolatedBandwidth3dB(p);
       shown =
-          "> " + fmt(p.back().frequency_hz) + " (not reached; extrapolated " + fmt(bandwidth) + ")";
+          "> " + numberText(p.back().frequency_hz) + " (not reached; extrapolated " + numberText(bandwidth) + ")";
     }
     v.add(ref, shown, bw.found && inBand(ref, bandwidth));
   } else if (ref.check == "gain_falls") {
@@ -380,7 +380,7 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
     const double below = (lagAt(p, corner_hz) - lagAt(p, low_hz)) / std::log10(corner_hz / low_hz);
     const double above =
         (lagAt(p, high_hz) - lagAt(p, corner_hz)) / std::log10(high_hz / corner_hz);
-    v.add(ref, fmt(below) + " below, " + fmt(above) + " above",
+    v.add(ref, numberText(below) + " below, " + numberText(above) + " above",
           above >= ref.parameter("steeper_factor") * below);
   } else if (ref.check == "wider_deadband_lags_more") {
     double lag_reference = 0, lag_wider = 0;
@@ -388,7 +388,7 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
     for (const auto& q : m.wider) {
       lag_wider += q.phase_lag_deg / std::max<std::size_t>(m.wider.size(), 1);
     }
-    v.add(ref, fmt(lag_wider) + " vs " + fmt(lag_reference), lag_wider > lag_reference);
+    v.add(ref, numberText(lag_wider) + " vs " + numberText(lag_reference), lag_wider > lag_reference);
   } else if (ref.check == "staircase_below" || ref.check == "staircase_from") {
     // Stops per cycle beyond the two reversals mean a staircase.
     const bool below = ref.check == "staircase_below";
@@ -401,7 +401,7 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
       if (!in_range) continue;
       const double s = v.mean(crankKey(m.reference_deadband_mm, f), metric::kStairsPerCycle.name);
       pass = pass && (below ? s > reversals : s <= reversals);
-      text += fmt(s, 2) + " ";
+      text += numberText(s, 2) + " ";
     }
     v.add(ref, text, pass);
   } else {
@@ -422,7 +422,7 @@ void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
     double previous = -INFINITY;
     for (const std::string& run : ref.runs) {
       const double x = v.mean(run, ref.metric);
-      shown += (shown.empty() ? "" : " < ") + fmt(x);
+      shown += (shown.empty() ? "" : " < ") + numberText(x);
       rising = rising && x > previous;
       previous = x;
     }
@@ -430,13 +430,13 @@ void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
   } else if (ref.check == "greater") {
     const double low = v.mean(ref.runs.at(0), ref.metric);
     const double high = v.mean(ref.runs.at(1), ref.metric);
-    v.add(ref, fmt(low) + " -> " + fmt(high), high > low);
+    v.add(ref, numberText(low) + " -> " + numberText(high), high > low);
   } else if (ref.check == "ratio_band") {
     const double ratio = v.mean(ref.runs.at(1), ref.metric) / v.mean(ref.runs.at(0), ref.metric);
-    v.add(ref, fmt(ratio), ratio >= *ref.band_min && ratio <= *ref.band_max);
+    v.add(ref, numberText(ratio), ratio >= *ref.band_min && ratio <= *ref.band_max);
   } else if (ref.check == "best_grid_pair") {
     const std::string expected =
-        "N=" + fmt(ref.parameter("moving_average")) + ", D=" + fmt(ref.parameter("deadband_mm"));
+        "N=" + numberText(ref.parameter("moving_average")) + ", D=" + numberText(ref.parameter("deadband_mm"));
     v.add(ref, m.best_grid_pair, m.best_grid_pair == expected);
   } else if (m.reference.size() < 3) {
     v.add(ref, "missing Bode data", false);
@@ -455,16 +455,16 @@ void beyondRows(Validation& v, double face_s, double reaction_s) {
         "[-] | valve at rated flow [-] | scan spacing [mm] | travel during delay + dead time [mm] "
         "|\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const char* target : {"groove", "soybean"}) {
-    for (const char* sp : {"1.5", "2.0", "2.5", "3.0"}) {
-      const std::string key = std::string(sp) == "1.5" ? std::string(target) + "_" + sp
-                                                       : std::string("beyond_") + target + "_" + sp;
-      const double speed = std::stod(sp);
-      md << "| " << target << " | " << sp << " | " << v.meanSpread(key, metric::kImplementRms.name)
-         << " | " << fmt(v.mean(key, metric::kImplementMax.name)) << " | "
-         << fmt(v.mean(key, metric::kDetectionRms.name)) << " | "
-         << fmt(v.mean(key, metric::kDetectionFoundFraction.name), 2) << " | "
-         << fmt(v.mean(key, metric::kValveSaturatedFraction.name), 2) << " | "
-         << fmt(speed * face_s * 1e3) << " | " << fmt(speed * reaction_s * 1e3) << " |\n";
+    for (const char* speed_text : {"1.5", "2.0", "2.5", "3.0"}) {
+      const std::string key = std::string(speed_text) == "1.5" ? std::string(target) + "_" + speed_text
+                                                       : std::string("beyond_") + target + "_" + speed_text;
+      const double speed = std::stod(speed_text);
+      md << "| " << target << " | " << speed_text << " | " << v.meanSpread(key, metric::kImplementRms.name)
+         << " | " << numberText(v.mean(key, metric::kImplementMax.name)) << " | "
+         << numberText(v.mean(key, metric::kDetectionRms.name)) << " | "
+         << numberText(v.mean(key, metric::kDetectionFoundFraction.name), 2) << " | "
+         << numberText(v.mean(key, metric::kValveSaturatedFraction.name), 2) << " | "
+         << numberText(speed * face_s * 1e3) << " | " << numberText(speed * reaction_s * 1e3) << " |\n";
     }
   }
   v.extra_markdown.push_back(md.str());

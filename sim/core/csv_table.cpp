@@ -23,7 +23,7 @@ bool parseNumber(const std::string& text, double& value) {
 
 }  // namespace
 
-double Table2::at(double x_value) const {
+double InterpolationTable::at(double x_value) const {
   if (x_value <= x.front()) return y.front();
   if (x_value >= x.back()) return y.back();
   const auto hi = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), x_value) - x.begin());
@@ -32,9 +32,9 @@ double Table2::at(double x_value) const {
   return (1.0 - f) * y[lo] + f * y[hi];
 }
 
-Table2 readTable2(const std::filesystem::path& file, const std::string& columns) {
+InterpolationTable readInterpolationTable(const std::filesystem::path& file, const std::string& columns) {
   std::istringstream in(readInputFile(file, "a CSV file (expected columns: " + columns + ")"));
-  Table2 table;
+  InterpolationTable table;
   std::string line;
   int line_number = 0;
   bool header_allowed = true;  // the first non-comment line may name the columns

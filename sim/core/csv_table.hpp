@@ -8,7 +8,7 @@
 
 namespace rowsim {
 
-struct Table2 {
+struct InterpolationTable {
   std::vector<double> x;  // first column, strictly ascending
   std::vector<double> y;  // second column
   // Linear interpolation, held at the ends.
@@ -18,6 +18,6 @@ struct Table2 {
 // Throws InputError naming the file and line on a missing file, a
 // malformed number, fewer than two rows or a first column that does not
 // ascend. `columns` names the two columns for the messages ("t_s, target_y_m").
-Table2 readTable2(const std::filesystem::path& file, const std::string& columns);
+InterpolationTable readInterpolationTable(const std::filesystem::path& file, const std::string& columns);
 
 }  // namespace rowsim

@@ -92,10 +92,10 @@ class FieldStage : public Stage {
   world::ImplementMount mount() override {
     world::ImplementMount m;
     m.carrier = tractor_->body();
-    Eigen::Isometry3d X_C_F = Eigen::Isometry3d::Identity();
-    X_C_F.translation() = tractor_->geometry().p_C_hitch_m;
-    m.X_CarrierCom_F = tractor_->X_Com_C() * X_C_F;
-    m.X_W_F = tractor_->X_W_C() * X_C_F;
+    Eigen::Isometry3d X_CF = Eigen::Isometry3d::Identity();
+    X_CF.translation() = tractor_->geometry().p_C_hitch_m;
+    m.X_CarrierCom_F = tractor_->X_Com_C() * X_CF;
+    m.X_WF = tractor_->X_WC() * X_CF;
     m.stroke_m = mmToM(s_.implement.stroke_mm);
     m.sensor_lateral_offset_m = sensor_offset_m_;
     return m;
@@ -106,8 +106,8 @@ class FieldStage : public Stage {
   double soilHeight_m(double, double) const override { return 0.0; }  // mean soil level
 
   void beforeStep(double t_s, double dt_s) override {
-    const Eigen::Isometry3d X_W_C = tractor_->X_W_C();
-    const driver::DriverView view{X_W_C.translation().x(), X_W_C.translation().y(),
+    const Eigen::Isometry3d X_WC = tractor_->X_WC();
+    const driver::DriverView view{X_WC.translation().x(), X_WC.translation().y(),
                                   tractor_->heading_rad()};
     const double steer_rad = driver::stepDriver(driver_params_, driver_state_, t_s, dt_s, view,
                                                 [this](double x) { return pathY_m(x); });
@@ -118,15 +118,15 @@ class FieldStage : public Stage {
   }
 
   void afterStep(double, double, double) override {
-    const Eigen::Isometry3d X_W_C = tractor_->X_W_C();
-    const Eigen::Isometry3d X_WS = implement_->X_W_S();
-    const double x = X_W_C.translation().x();
-    const double tractor_offset = X_W_C.translation().y() - nominalY_m(x);
+    const Eigen::Isometry3d X_WC = tractor_->X_WC();
+    const Eigen::Isometry3d X_WS = implement_->X_WS();
+    const double x = X_WC.translation().x();
+    const double tractor_offset = X_WC.translation().y() - nominalY_m(x);
     const double implement_offset =
         X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
     stations_.add(x, tractor_offset, implement_offset);
     distance_m_ = x - run_start_x_m_;
-    tractor_y_m_ = X_W_C.translation().y();
+    tractor_y_m_ = X_WC.translation().y();
     tractor_nominal_y_m_ = nominalY_m(x);
   }
 
@@ -173,7 +173,7 @@ class FieldStage : public Stage {
 
   void makeDriverPath() {
     if (s_.driver.mode == "replay") {
-      replay_ = readTable2(s_.resolve(s_.driver.track_csv), "distance_m, lateral_offset_m");
+      replay_ = readInterpolationTable(s_.resolve(s_.driver.track_csv), "distance_m, lateral_offset_m");
       return;
     }
     driver::WeaveParams weave;
@@ -231,7 +231,7 @@ class FieldStage : public Stage {
   double run_start_x_m_ = 0;
   double run_end_x_m_ = 0;
   std::optional<driver::LateralProfile> weave_;
-  std::optional<Table2> replay_;
+  std::optional<InterpolationTable> replay_;
   std::optional<world::Tractor> tractor_;
   world::Implement* implement_ = nullptr;
   driver::DriverParams driver_params_;

@@ -45,19 +45,19 @@ class RigStage : public Stage {
                            " mm): the two V-models lie side by side");
     }
     if (s.rig.motion == scenario::RigMotion::kTrajectory) {
-      trajectory_ = readTable2(s.resolve(s.rig.trajectory_csv), "t_s, target_y_m");
+      trajectory_ = readInterpolationTable(s.resolve(s.rig.trajectory_csv), "t_s, target_y_m");
     }
-    Eigen::Isometry3d X_W_F = Eigen::Isometry3d::Identity();
-    X_W_F.translation() = Eigen::Vector3d(0, 0, kFrameHeight_m);
-    frame_ = world.addFixedMachineBody(X_W_F);
-    X_W_F_ = X_W_F;
+    Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+    X_WF.translation() = Eigen::Vector3d(0, 0, kFrameHeight_m);
+    frame_ = world.addFixedMachineBody(X_WF);
+    X_W_F_ = X_WF;
   }
 
   world::ImplementMount mount() override {
     world::ImplementMount m;
     m.carrier = frame_;
     m.X_CarrierCom_F = Eigen::Isometry3d::Identity();
-    m.X_W_F = X_W_F_;
+    m.X_WF = X_W_F_;
     m.stroke_m = mmToM(s_.implement.stroke_mm);
     m.sensor_lateral_offset_m = s_.sensorLateralOffset_m();
     return m;
@@ -65,7 +65,7 @@ class RigStage : public Stage {
 
   void attach(world::Implement& implement) override {
     implement_ = &implement;
-    const Eigen::Vector3d p_S = implement.X_W_S().translation();
+    const Eigen::Vector3d p_S = implement.X_WS().translation();
     scan_x_m_ = p_S.x();
     sensor_y0_m_ = p_S.y();
     const double v_width_m = mmToM(s_.rig.v_model_width_mm);
@@ -104,13 +104,13 @@ class RigStage : public Stage {
     const double t_end = t_s + dt_s;
     // The moving prop is the last one attach() added: the plate, or the V-model.
     RigScene::Prop& moving = scene_.props.back();
-    moving.X_W_M = plate_ ? atBoard(0.0, platePosition_m(t_end)) : atBoard(targetMotion_m(t_end));
-    world::PhysicsWorld::setKinematicPose(plate_ ? plate_ : board_, moving.X_W_M);
+    moving.X_WM = plate_ ? atBoard(0.0, platePosition_m(t_end)) : atBoard(targetMotion_m(t_end));
+    world::PhysicsWorld::setKinematicPose(plate_ ? plate_ : board_, moving.X_WM);
   }
   void afterStep(double, double t1_s, double voltage_v) override {
     series_.t_s.push_back(t1_s);
     series_.target_y_m.push_back(targetY_m(t1_s));
-    series_.implement_y_m.push_back(implement_->X_W_S().translation().y());
+    series_.implement_y_m.push_back(implement_->X_WS().translation().y());
     series_.voltage_v.push_back(voltage_v);
   }
 
@@ -178,7 +178,7 @@ class RigStage : public Stage {
   btRigidBody* board_ = nullptr;
   btRigidBody* plate_ = nullptr;
   Eigen::Isometry3d X_W_F_;
-  std::optional<Table2> trajectory_;
+  std::optional<InterpolationTable> trajectory_;
   world::Implement* implement_ = nullptr;
   RigScene scene_;
   RigSeries series_;

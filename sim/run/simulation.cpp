@@ -25,8 +25,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSettle_s = 0.5;
 
 // The shortest text that reads back as the same double ("0.4", not
-// "0.40000000000000002"), so the configuration is exact and readable.
-std::string exact(double value) {
+// "0.40000000000000002"), so the configuration reads back exactly and stays readable.
+std::string shortestText(double value) {
   char text[32];
   const auto result = std::to_chars(text, text + sizeof text, value);
   return std::string(text, result.ptr);
@@ -39,12 +39,12 @@ std::string controllerConfig(const scenario::Scenario& s) {
   const bool groove =
       s.sim.type == scenario::SimType::kRig || s.field.target == scenario::FieldTarget::kGroove;
   config << "mode=" << (groove ? "groove" : "row")
-         << ";mount_height_m=" << exact(mmToM(s.sensor.mount_height_mm))
-         << ";deadband_mm=" << exact(s.controller.deadband_mm)
+         << ";mount_height_m=" << shortestText(mmToM(s.sensor.mount_height_mm))
+         << ";deadband_mm=" << shortestText(s.controller.deadband_mm)
          << ";moving_average=" << s.controller.moving_average
-         << ";gain_v_per_mm=" << exact(s.controller.gain_v_per_mm)
-         << ";v_min_v=" << exact(s.hydraulics.v_min_v)
-         << ";v_max_v=" << exact(s.hydraulics.v_max_v);
+         << ";gain_v_per_mm=" << shortestText(s.controller.gain_v_per_mm)
+         << ";v_min_v=" << shortestText(s.hydraulics.v_min_v)
+         << ";v_max_v=" << shortestText(s.hydraulics.v_max_v);
   if (!s.controller.extra.empty()) config << ";" << s.controller.extra;
   return config.str();
 }
@@ -66,7 +66,7 @@ Simulation::Simulation(const scenario::Scenario& scenario)
     implement_->driveCylinder(0.0, valve_params_.force_limit_n);
     world_.step(dt_s_);
   }
-  const Eigen::Vector3d p_S = implement_->X_W_S().translation();
+  const Eigen::Vector3d p_S = implement_->X_WS().translation();
   implement_->raiseSensor(mmToM(scenario_.sensor.mount_height_mm) -
                           (p_S.z() - stage_->soilHeight_m(p_S.x(), p_S.y())));
 
@@ -95,7 +95,7 @@ double Simulation::progress() const { return stage_->progress(time_s()); }
 
 void Simulation::step() {
   const double t0 = time_s();
-  const Eigen::Isometry3d X_WS0 = implement_->X_W_S();
+  const Eigen::Isometry3d X_WS0 = implement_->X_WS();
 
   stage_->beforeStep(t0, dt_s_);
   cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0, dt_s_);
@@ -110,7 +110,7 @@ void Simulation::step() {
   ++steps_;
   const double t1 = time_s();
 
-  const Eigen::Isometry3d X_WS1 = implement_->X_W_S();
+  const Eigen::Isometry3d X_WS1 = implement_->X_WS();
   const auto cast = [this](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                            double max_m) {
     ++rays_;
@@ -169,7 +169,7 @@ void Simulation::handleScan(const sensor::Scan& scan) {
         row.truth_y_m = s.truth_y_m;
       }
     }
-    detected_world_y_m_ = implement_->X_W_S().translation().y() + row.detected_y_m;
+    detected_world_y_m_ = implement_->X_WS().translation().y() + row.detected_y_m;
   } else {
     detected_world_y_m_ = kNaN;
   }
@@ -192,7 +192,7 @@ void Simulation::recordTrace() {
   const double t = time_s();
   if (std::floor(t * scenario_.sim.trace_rate_hz + 1e-9) < static_cast<double>(next_trace_)) return;
   ++next_trace_;
-  const Eigen::Isometry3d X_WS = implement_->X_W_S();
+  const Eigen::Isometry3d X_WS = implement_->X_WS();
   TraceRow row{};
   row.t_s = t;
   stage_->fillTrace(t, X_WS, row);

@@ -300,7 +300,7 @@ std::string hexByte(char c) {
 // the measured run: beyond its ends the table holds its end values.
 void checkReplayTrack(const Scenario& s) {
   const std::filesystem::path file = s.resolve(s.driver.track_csv);
-  const Table2 track = readTable2(file, "distance_m, lateral_offset_m");
+  const InterpolationTable track = readInterpolationTable(file, "distance_m, lateral_offset_m");
   std::ostringstream problem;
   if (track.x.front() > 0.0 || track.x.back() < s.tractor.run_length_m) {
     problem << "driver.track_csv: distance_m runs from " << track.x.front() << " to "

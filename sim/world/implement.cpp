@@ -29,20 +29,20 @@ Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
   if (!frame.inertial) throw InputError(urdf.source, "link 'implement_frame' needs an <inertial>");
   mass_kg_ = frame.inertial->mass_kg;
 
-  const Eigen::Isometry3d X_F_I = urdf.X_RootLink(model::names::kImplementFrame);
-  X_I_S_ = X_F_I.inverse() * urdf.X_RootLink(model::names::kLaserSensor);
+  const Eigen::Isometry3d X_FI = urdf.X_RootLink(model::names::kImplementFrame);
+  X_I_S_ = X_FI.inverse() * urdf.X_RootLink(model::names::kLaserSensor);
   X_I_S_.translation().y() += mount.sensor_lateral_offset_m;
   X_Com_I_ = Eigen::Isometry3d::Identity();
   X_Com_I_.translation() = -frame.inertial->com_L_m;
 
-  const Eigen::Isometry3d X_W_com = mount.X_W_F * X_F_I * X_Com_I_.inverse();
+  const Eigen::Isometry3d X_W_com = mount.X_WF * X_FI * X_Com_I_.inverse();
   body_ = world.addMachineBody(mass_kg_, frame.inertial->inertia_kg_m2.diagonal(),
                                Eigen::Vector3d(0.3, 0.8, 0.2), X_W_com);
 
   const Eigen::Vector3d axis_F = slide.X_PJ.linear() * slide.axis_J;
   const Eigen::Isometry3d X_F_slider = alongAxis(axis_F);
   const Eigen::Isometry3d in_carrier = mount.X_CarrierCom_F * X_F_slider;
-  const Eigen::Isometry3d in_implement = X_Com_I_ * X_F_I.inverse() * X_F_slider;
+  const Eigen::Isometry3d in_implement = X_Com_I_ * X_FI.inverse() * X_F_slider;
   auto slider = std::make_unique<btSliderConstraint>(*mount.carrier, *body_, toBt(in_carrier),
                                                      toBt(in_implement), true);
   slider->setLowerLinLimit(static_cast<btScalar>(-mount.stroke_m));
@@ -65,7 +65,7 @@ void Implement::driveCylinder(double speed_m_s, double force_limit_n) {
 
 void Implement::applySoilDrag(double drag_n_s_per_m) {
   if (drag_n_s_per_m <= 0) return;
-  const Eigen::Vector3d lateral_W = X_W_I().linear().col(1);
+  const Eigen::Vector3d lateral_W = X_WI().linear().col(1);
   const double v_lateral = toEigen(body_->getLinearVelocity()).dot(lateral_W);
   body_->applyCentralForce(toBt(Eigen::Vector3d(-drag_n_s_per_m * v_lateral * lateral_W)));
 }
@@ -85,11 +85,11 @@ double Implement::slideVelocity_m_s() const {
   return toEigen(body_->getLinearVelocity() - carrier.getLinearVelocity()).dot(axis_W);
 }
 
-Eigen::Isometry3d Implement::X_W_I() const {
+Eigen::Isometry3d Implement::X_WI() const {
   return toEigen(body_->getCenterOfMassTransform()) * X_Com_I_;
 }
 
-Eigen::Isometry3d Implement::X_W_S() const { return X_W_I() * X_I_S_; }
+Eigen::Isometry3d Implement::X_WS() const { return X_WI() * X_I_S_; }
 
 void Implement::raiseSensor(double dz_m) { X_I_S_.translation().z() += dz_m; }
 

@@ -22,7 +22,7 @@ namespace rowsim::world {
 struct ImplementMount {
   btRigidBody* carrier = nullptr;        // body the slide frame is fixed to
   Eigen::Isometry3d X_CarrierCom_F;      // slide frame in the carrier's body (COM) frame
-  Eigen::Isometry3d X_W_F;               // slide frame in the world at the start
+  Eigen::Isometry3d X_WF;               // slide frame in the world at the start
   double stroke_m = 0.15;                // end stops at +-stroke [m]
   double sensor_lateral_offset_m = 0;    // sensor left of the frame centre [m]
 };
@@ -40,8 +40,8 @@ class Implement {
 
   double slidePosition_m() const;   // implement offset along the slide from centre [m, +left]
   double slideVelocity_m_s() const;
-  Eigen::Isometry3d X_W_I() const;  // implement frame, world
-  Eigen::Isometry3d X_W_S() const;  // sensor frame, world
+  Eigen::Isometry3d X_WI() const;  // implement frame, world
+  Eigen::Isometry3d X_WS() const;  // sensor frame, world
   // Moves the sensor on its mount by dz_m (the operator sets its height).
   void raiseSensor(double dz_m);
   double mass_kg() const { return mass_kg_; }

@@ -90,10 +90,10 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
   X_Com_C_.translation() = -com_C;
   // A centimetre of drop onto the tyres, so no wheel starts in the ground.
   constexpr double kDrop_m = 0.01;
-  Eigen::Isometry3d X_W_C = X_W_ground;
-  X_W_C.translation() +=
+  Eigen::Isometry3d X_WC = X_W_ground;
+  X_WC.translation() +=
       (wheelRadius(urdf, urdf.link(model::names::kWheelRearLeft)) + kDrop_m) * X_W_ground.linear().col(2);
-  const Eigen::Isometry3d X_W_com = X_W_C * X_Com_C_.inverse();
+  const Eigen::Isometry3d X_W_com = X_WC * X_Com_C_.inverse();
   body_ = world.addMachineBody(mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
 
   raycaster_ = std::make_unique<GroundRaycaster>(world.dynamics());
@@ -140,17 +140,17 @@ void Tractor::drive(double steer_rad, double engine_force_n) {
   }
 }
 
-Eigen::Isometry3d Tractor::X_W_C() const {
+Eigen::Isometry3d Tractor::X_WC() const {
   return toEigen(body_->getCenterOfMassTransform()) * X_Com_C_;
 }
 
 double Tractor::forwardSpeed_m_s() const {
-  const Eigen::Isometry3d X = X_W_C();
+  const Eigen::Isometry3d X = X_WC();
   return toEigen(body_->getLinearVelocity()).dot(X.linear().col(0));
 }
 
 double Tractor::heading_rad() const {
-  const Eigen::Matrix3d R = X_W_C().linear();
+  const Eigen::Matrix3d R = X_WC().linear();
   return std::atan2(R(1, 0), R(0, 0));
 }
 

@@ -42,7 +42,7 @@ class Tractor {
   // Front wheel steering angle [rad, +left]; engine force on the rear wheels [N, +forward].
   void drive(double steer_rad, double engine_force_n);
 
-  Eigen::Isometry3d X_W_C() const;         // chassis frame pose, world
+  Eigen::Isometry3d X_WC() const;         // chassis frame pose, world
   double forwardSpeed_m_s() const;         // along the chassis x axis [m/s]
   double heading_rad() const;              // yaw of the chassis x axis from world x [rad, +left]
   Eigen::Isometry3d X_W_wheel(int i) const;  // wheel i pose (0 FL, 1 FR, 2 RL, 3 RR), world

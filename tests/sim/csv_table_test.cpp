@@ -30,7 +30,7 @@ class CsvTable : public test::TempFolderTest {
  protected:
   std::string error(const std::string& name, const std::string& text) const {
     try {
-      readTable2(write(name, text), "t_s, target_y_m");
+      readInterpolationTable(write(name, text), "t_s, target_y_m");
     } catch (const InputError& e) {
       return e.what();
     }
@@ -39,7 +39,7 @@ class CsvTable : public test::TempFolderTest {
 };
 
 TEST_F(CsvTable, ReadsRowsWithAHeaderCommentsAndBlankLines) {
-  const Table2 table = readTable2(write("track.csv",
+  const InterpolationTable table = readInterpolationTable(write("track.csv",
                                         "t_s,target_y_m\n"
                                         "0, 0.0\n"
                                         "\n"
@@ -57,14 +57,14 @@ TEST_F(CsvTable, ReadsRowsWithAHeaderCommentsAndBlankLines) {
 }
 
 TEST_F(CsvTable, ReadsAFileWithoutAHeader) {
-  const Table2 table = readTable2(write("plain.csv", "0,1\n1,2\n"), "t_s, target_y_m");
+  const InterpolationTable table = readInterpolationTable(write("plain.csv", "0,1\n1,2\n"), "t_s, target_y_m");
   ASSERT_EQ(table.x.size(), 2u);
 }
 
 TEST_F(CsvTable, AllowsAHeaderAfterLeadingComments) {
   // "A header line is allowed; '#' starts a comment": a file that opens
   // with a comment line says what it is and then names its columns.
-  const Table2 table = readTable2(write("commented.csv",
+  const InterpolationTable table = readInterpolationTable(write("commented.csv",
                                         "# recorded 2009-06-01, soybean field\n"
                                         "distance_m,lateral_offset_m\n"
                                         "0,0\n"
@@ -74,7 +74,7 @@ TEST_F(CsvTable, AllowsAHeaderAfterLeadingComments) {
 }
 
 TEST_F(CsvTable, InterpolatesLinearlyAndHoldsTheEnds) {
-  const Table2 table = readTable2(write("t.csv", "0,0\n1,2\n3,-2\n"), "t_s, target_y_m");
+  const InterpolationTable table = readInterpolationTable(write("t.csv", "0,0\n1,2\n3,-2\n"), "t_s, target_y_m");
   EXPECT_NEAR(table.at(0.5), 1.0, kExact);
   EXPECT_NEAR(table.at(1.0), 2.0, kExact);
   EXPECT_NEAR(table.at(2.0), 0.0, kExact);
@@ -111,7 +111,7 @@ TEST_F(CsvTable, FewerThanTwoRowsIsAnError) {
 
 TEST_F(CsvTable, MissingFileNamesTheFileAndColumns) {
   try {
-    readTable2(dir_ / "absent.csv", "t_s, target_y_m");
+    readInterpolationTable(dir_ / "absent.csv", "t_s, target_y_m");
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(),

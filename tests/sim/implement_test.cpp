@@ -49,23 +49,23 @@ struct Rig {
   PhysicsWorld world;
   Implement implement;
 
-  Eigen::Isometry3d X_W_F;  // the slide frame, fixed
+  Eigen::Isometry3d X_WF;  // the slide frame, fixed
 
   explicit Rig(double roll_rad = 0.0)
-      : implement(world, implementUrdf(), mount(world, frame(roll_rad))), X_W_F(frame(roll_rad)) {}
+      : implement(world, implementUrdf(), mount(world, frame(roll_rad))), X_WF(frame(roll_rad)) {}
 
   static Eigen::Isometry3d frame(double roll_rad) {
-    Eigen::Isometry3d X_W_F = Eigen::Isometry3d::Identity();
-    X_W_F.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
-    X_W_F.linear() = Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    return X_W_F;
+    Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+    X_WF.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
+    X_WF.linear() = Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    return X_WF;
   }
 
-  static ImplementMount mount(PhysicsWorld& world, const Eigen::Isometry3d& X_W_F) {
+  static ImplementMount mount(PhysicsWorld& world, const Eigen::Isometry3d& X_WF) {
     ImplementMount m;
-    m.carrier = world.addFixedMachineBody(X_W_F);
+    m.carrier = world.addFixedMachineBody(X_WF);
     m.X_CarrierCom_F = Eigen::Isometry3d::Identity();
-    m.X_W_F = X_W_F;
+    m.X_WF = X_WF;
     m.stroke_m = kStroke_m;
     return m;
   }
@@ -73,7 +73,7 @@ struct Rig {
   // The implement's offset along the slide (the frame's y), from its pose
   // now: the implement frame sits at (-0.12, y, 0) in the slide frame.
   double offsetFromPose_m() const {
-    return (X_W_F.inverse() * implement.X_W_I().translation()).y();
+    return (X_WF.inverse() * implement.X_WI().translation()).y();
   }
 
   // Drives the cylinder for `duration_s`; returns the slide position.
@@ -96,10 +96,10 @@ TEST(Implement, StartsCentredWithTheUrdfsMass) {
   EXPECT_EQ(rig.implement.mass_kg(), 200.0);
   // The implement frame hangs 0.12 m behind the hitch (URDF side_shift
   // origin), the sensor 0.28 m behind and 0.05 m below that.
-  const Eigen::Vector3d p_I = rig.implement.X_W_I().translation();
+  const Eigen::Vector3d p_I = rig.implement.X_WI().translation();
   EXPECT_NEAR(p_I.x(), -0.12, kPose_m);
   EXPECT_NEAR(p_I.z(), 0.6, kPose_m);
-  const Eigen::Vector3d p_S = rig.implement.X_W_S().translation();
+  const Eigen::Vector3d p_S = rig.implement.X_WS().translation();
   EXPECT_NEAR(p_S.x(), -0.40, kPose_m);
   EXPECT_NEAR(p_S.z(), 0.55, kPose_m);
 }
@@ -138,7 +138,7 @@ TEST(Implement, CylinderMovesTheSlideAtItsSpeedToThePositiveEndStop) {
   EXPECT_NEAR(rig.implement.slideVelocity_m_s(), kCylinderSpeed_m_s, kSpeed_m_s);
   // Positive slide is to the left, +y of the frame (see the test below for
   // the 0.2 mm between the two positions).
-  EXPECT_NEAR(rig.implement.X_W_I().translation().y(), rig.offsetFromPose_m(), kFloat_m);
+  EXPECT_NEAR(rig.implement.X_WI().translation().y(), rig.offsetFromPose_m(), kFloat_m);
   // slidePosition_m() lags by one step (see SlidePositionIsTheImplementsOffsetNow).
   constexpr double kOneStepLag_m = kCylinderSpeed_m_s * kDt_s + kFloat_m;
   EXPECT_NEAR(rig.implement.slidePosition_m(), rig.offsetFromPose_m(), kOneStepLag_m);
@@ -168,7 +168,7 @@ TEST(Implement, CylinderMovesTheSlideToTheNegativeEndStop) {
   const double end_m = rig.drive(-kCylinderSpeed_m_s, kForce_n, 2.0);
   EXPECT_NEAR(end_m, -kStroke_m, kEndStop_m);
   EXPECT_NEAR(rig.offsetFromPose_m(), -kStroke_m, kEndStop_m);
-  EXPECT_LT(rig.implement.X_W_I().translation().y(), 0.0);  // to the right
+  EXPECT_LT(rig.implement.X_WI().translation().y(), 0.0);  // to the right
   RecordProperty("negative_end_stop_overshoot_mm",
                  std::to_string((-kStroke_m - rig.offsetFromPose_m()) * 1e3));
   // And back across to the other stop.

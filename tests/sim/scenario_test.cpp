@@ -380,7 +380,7 @@ TEST_F(ScenarioFile, OnlyARegularFileOfBoundedSizeIsRead) {
   EXPECT_THAT(message(above), AllOf(HasSubstr("above.yaml"), HasSubstr("larger than 16 MiB")));
   // The CSV tables a scenario names go through the same reader.
   try {
-    readTable2("/dev/zero", "t_s, target_y_m");
+    readInterpolationTable("/dev/zero", "t_s, target_y_m");
     ADD_FAILURE() << "/dev/zero read as a table";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr("character device"), HasSubstr("t_s, target_y_m")));

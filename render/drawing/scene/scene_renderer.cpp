@@ -81,7 +81,7 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
     for (const run::RigScene::Prop& prop : rig->props) {
       DrawItem item{renderer_.uploadMesh(toMeshData(prop.mesh_M)), Eigen::Isometry3f::Identity(),
                     prop.plate ? kPlate : kCardboard};
-      props_.emplace_back(item, &prop.X_W_M);
+      props_.emplace_back(item, &prop.X_WM);
     }
     // A floor under the rig's board, for a sense of place.
     MeshData floor = boxMesh(Eigen::Vector3f(3.0f, 3.0f, 0.02f));
@@ -111,7 +111,7 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(
     visual.X_Root_L = urdf.X_RootLink(link.name);
     visual.on_implement =
         has_implement && std::find(riding.begin(), riding.end(), link.name) != riding.end();
-    visual.X_I_L =
+    visual.X_IL =
         visual.on_implement
             ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() *
                                 visual.X_Root_L)
@@ -151,7 +151,7 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
   const field::HeightGrid& grid = field->terrain;
   const bool close = params_.camera == "sensor";
   const int decimation = close ? 1 : 4;
-  const double x_s = sim.implement().X_W_S().translation().x();
+  const double x_s = sim.implement().X_WS().translation().x();
   const double behind = close ? kCloseBehind_m : kBehind_m;
   const double ahead = close ? kCloseAhead_m : kAhead_m;
   // The window starts on a whole metre and a multiple of the decimation,
@@ -165,7 +165,7 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
     int iy0 = 0;
     int ny = grid.ny;
     if (close) {
-      const double y_s = sim.implement().X_W_S().translation().y();
+      const double y_s = sim.implement().X_WS().translation().y();
       iy0 = std::clamp(static_cast<int>(std::floor((y_s - 0.5 - grid.y0_m) / grid.spacing_m)), 0,
                        grid.ny - 2);
       ny = std::min(static_cast<int>(1.0 / grid.spacing_m), grid.ny - iy0);
@@ -200,7 +200,7 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
       items.push_back({part.mesh, toFloat(X_WL * part.X_LV), part.colour});
   };
   if (const world::Tractor* tractor = sim.stage().tractor()) {
-    const Eigen::Isometry3d X_WC = tractor->X_W_C();
+    const Eigen::Isometry3d X_WC = tractor->X_WC();
     for (const LinkVisual& link : tractor_) {
       Eigen::Isometry3d X_WL = X_WC * link.X_Root_L;
       for (int i = 0; i < 4; ++i) {
@@ -213,16 +213,16 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
   // slide frame (the root) stays with the carrier; the sensor is where the
   // simulation mounted it.
   const world::Implement& implement = sim.implement();
-  const Eigen::Isometry3d X_WI = implement.X_W_I();
+  const Eigen::Isometry3d X_WI = implement.X_WI();
   const Eigen::Isometry3d X_IF =
       Eigen::Translation3d(-slide_joint_.axis_J * implement.slidePosition_m()) *
       slide_joint_.X_PJ.inverse();
   const Eigen::Isometry3d X_WF = X_WI * X_IF;
   for (const LinkVisual& link : implement_) {
     if (link.link == model::names::kLaserSensor) {
-      add(link, implement.X_W_S());
+      add(link, implement.X_WS());
     } else if (link.on_implement) {
-      add(link, X_WI * link.X_I_L);
+      add(link, X_WI * link.X_IL);
     } else {
       add(link, X_WF * link.X_Root_L);
     }
@@ -244,7 +244,7 @@ void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment
   }
   if (const run::FieldScene* field = sim.stage().fieldScene()) {
     // The target line on the soil, a few metres each way.
-    const double x_s = sim.implement().X_W_S().translation().x();
+    const double x_s = sim.implement().X_WS().translation().x();
     for (double x = x_s - 2.0; x < x_s + 4.0; x += 0.25) {
       const double z0 = field->terrain.heightAt(x, field->line.y_m(x)) + 0.004;
       const double z1 = field->terrain.heightAt(x + 0.25, field->line.y_m(x + 0.25)) + 0.004;
@@ -263,9 +263,9 @@ void SceneRenderer::draw(const run::Simulation& sim) {
   std::vector<LineSegment> lines;
   std::vector<Marker> markers;
   addTerrainWindow(sim, items);
-  for (const auto& [item, X_W_M] : props_) {
+  for (const auto& [item, X_WM] : props_) {
     DrawItem posed = item;
-    if (X_W_M != nullptr) posed.X_WM = toFloat(*X_W_M);
+    if (X_WM != nullptr) posed.X_WM = toFloat(*X_WM);
     items.push_back(posed);
   }
   addMachine(sim, items);
@@ -273,7 +273,7 @@ void SceneRenderer::draw(const run::Simulation& sim) {
   Lighting lighting;
   // A low sun from the front left brings out the soil's relief and the groove.
   lighting.sun_direction_W = Eigen::Vector3f(0.5f, 0.6f, 0.6f).normalized();
-  renderer_.render(items, lines, markers, presetCamera(params_, sim.implement().X_W_S()), lighting);
+  renderer_.render(items, lines, markers, presetCamera(params_, sim.implement().X_WS()), lighting);
 }
 
 }  // namespace rowsim::render

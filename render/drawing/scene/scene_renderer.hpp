@@ -35,7 +35,7 @@ class SceneRenderer {
     std::string link;
     Eigen::Isometry3d X_Root_L;  // link in the model's root frame at zero joint positions
     bool on_implement = false;   // below the side-shift joint: moves with the implement frame
-    Eigen::Isometry3d X_I_L;     // link in the implement frame (when on_implement)
+    Eigen::Isometry3d X_IL;     // link in the implement frame (when on_implement)
     std::vector<Part> parts;
   };
 
@@ -51,7 +51,7 @@ class SceneRenderer {
   std::vector<LinkVisual> implement_;
   model::Joint slide_joint_;
   std::vector<std::pair<double, DrawItem>> plant_chunks_;  // chunk's x centre [m] and its draw item
-  // Rig props, posed by the rig stage's X_W_M (the prop's frame M in the
+  // Rig props, posed by the rig stage's X_WM (the prop's frame M in the
   // world), and fixed scenery (null pose).
   std::vector<std::pair<DrawItem, const Eigen::Isometry3d*>> props_;
   MeshId terrain_mesh_ = 0;

@@ -130,16 +130,16 @@ void addBodeSeries(const BodeSeries& series, bool reference, std::size_t index, 
 }  // namespace
 
 Figure fieldRunFigure(const std::string& title, const std::vector<double>& distance_m,
-                      const std::vector<double>& tractor_y_m,
-                      const std::vector<double>& implement_y_m) {
-  requireSeries("fieldRunFigure", distance_m, {&tractor_y_m, &implement_y_m});
+                      const std::vector<double>& tractor_offset_m,
+                      const std::vector<double>& implement_offset_m) {
+  requireSeries("fieldRunFigure", distance_m, {&tractor_offset_m, &implement_offset_m});
   Panel panel;
   panel.x_label = "travel distance [m]";
   panel.y_label = "lateral offset from the target line [mm] (+ = left)";
   panel.x_range = span(distance_m);
   panel.curves.push_back(
-      line("tractor centre", distance_m, toMm(tractor_y_m), kThinLine, kTractorColour));
-  panel.curves.push_back(line("implement (sensor) centre", distance_m, toMm(implement_y_m),
+      line("tractor centre", distance_m, toMm(tractor_offset_m), kThinLine, kTractorColour));
+  panel.curves.push_back(line("implement (sensor) centre", distance_m, toMm(implement_offset_m),
                               kThickLine, kImplementColour));
   panel.horizontal_lines.push_back({0.0, "target line"});
   Figure figure;

@@ -17,8 +17,8 @@ namespace rowsim::plot {
 // travel) against travel distance [m]; tractor centre thin, implement
 // (sensor) centre thick, the target line at zero.
 Figure fieldRunFigure(const std::string& title, const std::vector<double>& distance_m,
-                      const std::vector<double>& tractor_y_m,
-                      const std::vector<double>& implement_y_m);
+                      const std::vector<double>& tractor_offset_m,
+                      const std::vector<double>& implement_offset_m);
 
 // Figure 6.6: target and implement lateral position [mm] against time [s],
 // and below it the control voltage [V] on the same time axis.
