@@ -14,27 +14,19 @@ add_library(rowsim_os
 )
 target_link_libraries(rowsim_os PUBLIC rowsim_core Threads::Threads)
 
-foreach(part metrics geometry field model)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
-
-# Scenario files: the typed struct, its key table, YAML in, JSON out.
-add_library(rowsim_scenario
-  scenario/schema.cpp
-  scenario/load.cpp
-  core/csv_table.cpp
+# Reading what a user hands rowsim: input files, CSV tables, seed text.
+add_library(rowsim_input
   core/input_file.cpp
+  core/csv_table.cpp
   core/seed_text.cpp
-  core/fault_report.cpp
 )
-target_link_libraries(rowsim_scenario PUBLIC rowsim_core rowsim_os rowsim_metrics yaml-cpp
-                                             nlohmann_json::nlohmann_json)
-# Relative model and mesh paths resolve against the repository's root.
-target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(rowsim_input PUBLIC rowsim_core)
 
-# Child processes, byte streams (pipes, TCP) and interruptible waits: the
+# Last words for a crash or a stray exit() while a run's results are pending.
+add_library(rowsim_fault_report core/fault_report.cpp)
+target_link_libraries(rowsim_fault_report PUBLIC rowsim_core)
+
+# Child processes, byte streams (pipes, TCP) and the real-time pacer: the
 # co-simulation transports, and any program rowsim drives.
 add_library(rowsim_process
   core/child_process.cpp
@@ -42,44 +34,12 @@ add_library(rowsim_process
   core/tcp_connection.cpp
   core/realtime_pacer.cpp
 )
-target_link_libraries(rowsim_process PUBLIC rowsim_core rowsim_scenario Threads::Threads)
+target_link_libraries(rowsim_process PUBLIC rowsim_core rowsim_os Threads::Threads)
 
-# The simulator: parts (hydraulics, sensor, driver, world) and the loop.
-add_library(rowsim_sim
-  hydraulics/valve.cpp
-  sensor/polygon_mirror.cpp
-  sensor/laser_scanner.cpp
-  driver/weave.cpp
-  driver/driver.cpp
-  driver/throttle.cpp
-  world/physics_world.cpp
-  world/tractor.cpp
-  world/implement.cpp
-  world/rig_models.cpp
-  control/controller_plugin.cpp
-  control/controller_link.cpp
-  control/round_trip_statistics.cpp
-  control/in_process_link.cpp
-  control/wire_link.cpp
-  control/controller_spec.cpp
-  control/controller_factory.cpp
-  run/field_stage.cpp
-  run/rig_stage.cpp
-  run/simulation.cpp
-  run/part_params.cpp
-  run/metrics.cpp
-  run/station_sampler.cpp
-  run/outputs.cpp
-)
-target_link_libraries(rowsim_sim PUBLIC
-  rowsim_core rowsim_scenario rowsim_field rowsim_geometry rowsim_model rowsim_metrics
-  rowguide::rowguide PkgConfig::BULLET Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ${CMAKE_DL_LIBS})
-# isolate: hosts a controller library in rowguide-host, found next to rowsim
-# (both in the build's root) or where this build put it.
-target_link_libraries(rowsim_sim PUBLIC rowsim_process rowguide::rowguide_cosim)
-target_compile_definitions(rowsim_sim PRIVATE ROWGUIDE_HOST_PATH="$<TARGET_FILE:rowguide-host>")
-set_target_properties(rowguide-host PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# One target per room, linking what docs/architecture.md's room table states.
+foreach(room metrics geometry field model scenario hydraulics sensor driver world control run)
+  add_subdirectory(${room})
+endforeach()
 
 # The command-line tool: run, sweep, validate, bench, keys.
 find_package(Git QUIET)
@@ -107,6 +67,10 @@ add_library(rowsim_app
   app/validation_references.cpp
 )
 target_link_libraries(rowsim_app PUBLIC rowsim_sim rowsim_render_outputs CLI11::CLI11)
+# rowsim_sim is rowsim_run; the rest the commands use themselves.
+target_link_libraries(rowsim_app PUBLIC
+  rowsim_run rowsim_scenario rowsim_control rowsim_sensor rowsim_world rowsim_metrics rowsim_input
+  rowsim_fault_report rowsim_os yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}"
                                               ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(rowsim app/main.cpp)

@@ -26,7 +26,7 @@
 #               band_text where the check is not a range
 #
 # A scenario file's own `expect` bound on the same metric must contain this
-# band (tests/sim/thesis_references_test.cpp): one seed scatters more than
+# band (tests/app/thesis_references_test.cpp): one seed scatters more than
 # the mean over seeds, so a scenario's bound may be wider, never narrower.
 
 # The runs the rows name (under scenarios/), each repeated over validate's

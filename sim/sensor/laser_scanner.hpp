@@ -9,13 +9,13 @@
 // The scanner knows nothing of Bullet: the world casts its rays through a
 // callback.
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
 #include <random>
 #include <vector>
 
-#include <Eigen/Geometry>
-
+#include "sim/core/ray_answer.hpp"
 #include "sim/sensor/polygon_mirror.hpp"
 
 namespace rowsim::sensor {
@@ -46,12 +46,8 @@ struct Scan {
   std::vector<ScanSample> samples;
 };
 
-// What the world answers for one ray: the distance to the first hit, or
-// nothing within max_m.
-struct RayAnswer {
-  bool hit = false;
-  double distance_m = 0;  // from the ray's origin [m]
-};
+// Casts one ray (origin and unit direction in the world frame [m]) and
+// answers its first hit within max_m [m].
 using RayCaster = std::function<RayAnswer(const Eigen::Vector3d& origin_W,
                                           const Eigen::Vector3d& direction_W, double max_m)>;
 // The true target position relative to the sensor, +left [m], for a sensor

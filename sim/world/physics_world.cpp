@@ -123,16 +123,15 @@ void PhysicsWorld::addVehicle(std::unique_ptr<btActionInterface> vehicle) {
   actions_.push_back(std::move(vehicle));
 }
 
-sensor::RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W,
-                                        const Eigen::Vector3d& direction_W, double max_m,
-                                        int mask) const {
+RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                                double max_m, int mask) const {
   const btVector3 from = toBt(origin_W);
   const btVector3 to = toBt(Eigen::Vector3d(origin_W + direction_W * max_m));
   btCollisionWorld::ClosestRayResultCallback hit(from, to);
   hit.m_collisionFilterGroup = kLaserGroup;
   hit.m_collisionFilterMask = mask;
   dynamics_->rayTest(from, to, hit);
-  sensor::RayAnswer answer;
+  RayAnswer answer;
   if (hit.hasHit()) {
     answer.hit = true;
     answer.distance_m = static_cast<double>(hit.m_closestHitFraction) * max_m;

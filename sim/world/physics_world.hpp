@@ -10,9 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/core/ray_answer.hpp"
 #include "sim/field/terrain.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
-#include "sim/sensor/laser_scanner.hpp"
 
 namespace rowsim::world {
 
@@ -46,8 +46,8 @@ class PhysicsWorld {
   void addVehicle(std::unique_ptr<btActionInterface> vehicle);
 
   // First hit along a ray among the groups in `mask`.
-  sensor::RayAnswer castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
-                            double max_m, int mask) const;
+  RayAnswer castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                    double max_m, int mask) const;
 
   // One fixed step of dt_s, passed to Bullet explicitly (one substep).
   void step(double dt_s);

@@ -4,3 +4,6 @@ include(GoogleTest)
 add_executable(core_test forked_call_test.cpp)
 target_link_libraries(core_test PRIVATE rowsim_os GTest::gtest_main)
 gtest_discover_tests(core_test TEST_PREFIX core. PROPERTIES LABELS unit TIMEOUT 60)
+
+# Reading what a user hands rowsim: CSV tables.
+rowsim_room_test(core rowsim_input_tests csv_table_test.cpp LIBS rowsim_input)

@@ -11,23 +11,21 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
 
 #include "sim/core/interrupt.hpp"
+#include "tests/support/deadline.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Deadline in(double seconds) {
-  return Clock::now() +
-         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
+using test::in;
 
 bool processExists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
 
@@ -126,8 +124,9 @@ TEST(ChildProcess, AWriteToAChildThatDoesNotReadGivesUpAtItsDeadline) {
 }
 
 TEST(ChildProcess, StderrIsPassedThroughLineByLineWithThePrefix) {
-  char path[] = "/tmp/rowsim_child_stderr_XXXXXX";
-  const int file = mkstemp(path);
+  const test::TempFolder scratch("child_stderr");
+  const std::string path = (scratch.path() / "stderr.txt").string();
+  const int file = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   ASSERT_GE(file, 0);
   const int saved = dup(STDERR_FILENO);
   dup2(file, STDERR_FILENO);
@@ -142,7 +141,6 @@ TEST(ChildProcess, StderrIsPassedThroughLineByLineWithThePrefix) {
   std::ifstream in_file(path);
   std::stringstream text;
   text << in_file.rdbuf();
-  std::remove(path);
   EXPECT_EQ(text.str(), "[ctl] one\n[ctl] two\n[ctl] three\n");
 }
 

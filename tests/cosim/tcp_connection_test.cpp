@@ -14,15 +14,14 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tests/support/deadline.hpp"
+
 namespace rowsim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Deadline in(double seconds) {
-  return Clock::now() +
-         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
+using test::in;
 
 // A socket listening on 127.0.0.1 at a free port.
 struct Listener {

@@ -2,15 +2,14 @@
 // converts, and every kind of faulty input it must refuse with an InputError
 // that names the file.
 
-#include <unistd.h>
-
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "sim/core/input_error.hpp"
 #include "sim/model/robot_description.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::model {
 namespace {
@@ -25,23 +24,8 @@ constexpr double kParseTolerance = 1e-12;  // [m], [kg m^2], [-]
 constexpr const char* kPlainInertial =
     R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)";
 
-class LoadRobotDescription : public ::testing::Test {
+class LoadRobotDescription : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("rowsim_model_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const fs::path& relative, const std::string& text) const {
-    const fs::path file = dir_ / relative;
-    fs::create_directories(file.parent_path());
-    std::ofstream(file) << text;
-    return file;
-  }
-
   // A robot named "test" with these elements inside <robot>.
   fs::path writeRobot(const std::string& body) const {
     return write("robot.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"test\">\n" + body +
@@ -58,8 +42,6 @@ class LoadRobotDescription : public ::testing::Test {
     ADD_FAILURE() << "loading " << file << " threw no InputError";
     return {};
   }
-
-  fs::path dir_;
 };
 
 TEST_F(LoadRobotDescription, ConvertsShapesColoursAndPoses) {

@@ -71,3 +71,7 @@ target_compile_definitions(scenario_generated_docs_test PRIVATE
 add_dependencies(scenario_generated_docs_test rowsim)
 gtest_discover_tests(scenario_generated_docs_test TEST_PREFIX scenario.cli.docs.
                      PROPERTIES LABELS scenario)
+
+# sim/scenario itself (label unit): the built-in default, strict loading,
+# `--set` overrides, the key table.
+rowsim_room_test(scenario rowsim_scenario_tests scenario_test.cpp LIBS rowsim_scenario rowsim_input)

@@ -53,7 +53,7 @@ field::HeightGrid grooveField(double line_y_m) {
   return field::generateTerrain(spec, 1);
 }
 
-sensor::RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
+RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
   return world.castRay(Eigen::Vector3d(x_m, y_m, kRayHeight_m), Eigen::Vector3d(0, 0, -1),
                        kRayLength_m, mask);
 }
@@ -69,7 +69,7 @@ TEST(PhysicsWorld, VerticalRaysFindTheGroovesDepth) {
   for (const double x_m : {3.1, 4.0, 4.0025, 4.9}) {
     for (const double y_m :
          {0.0, 0.005, -0.005, 0.0125, -0.02, 0.0275, 0.03, -0.03, 0.05, 0.4, -0.25}) {
-      const sensor::RayAnswer hit = down(world, x_m, y_m);
+      const RayAnswer hit = down(world, x_m, y_m);
       ASSERT_TRUE(hit.hit) << "x " << x_m << " y " << y_m;
       EXPECT_NEAR(hit.distance_m, kRayHeight_m - vSurface_m(y_m), kSinglePrecision_m)
           << "x " << x_m << " y " << y_m;
@@ -90,7 +90,7 @@ TEST(PhysicsWorld, GrooveBetweenGridSamplesIsResolvedToTheGrid) {
   world.addTerrain(grid);
   double worst_m = 0;
   for (double y_m = -0.05; y_m <= 0.05; y_m += 0.0005) {
-    const sensor::RayAnswer hit = down(world, 4.0, y_m);
+    const RayAnswer hit = down(world, 4.0, y_m);
     ASSERT_TRUE(hit.hit) << "y " << y_m;
     const double error_m = std::abs(hit.distance_m - (kRayHeight_m - vSurface_m(y_m - line_y_m)));
     EXPECT_LE(error_m, kGridResolution_m + kSinglePrecision_m) << "y " << y_m;
@@ -131,7 +131,7 @@ TEST(PhysicsWorld, SlantedRayHitsTheFlatSoilAtTheRightDistance) {
   PhysicsWorld world;
   world.addTerrain(grid);
   const double a = 20.0 * 3.14159265358979323846 / 180.0;
-  const sensor::RayAnswer hit =
+  const RayAnswer hit =
       world.castRay(Eigen::Vector3d(4.0, 0.2, kRayHeight_m),
                     Eigen::Vector3d(0, std::sin(a), -std::cos(a)), 1.0, kLaserSees);
   ASSERT_TRUE(hit.hit);

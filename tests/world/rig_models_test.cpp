@@ -31,7 +31,7 @@ double vSurface_m(double d_m) {
   return -kVDepth_m * std::max(0.0, 1.0 - std::abs(d_m) / (0.5 * kVWidth_m));
 }
 
-sensor::RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
+RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
   return world.castRay(Eigen::Vector3d(x_m, y_m, kRayHeight_m), Eigen::Vector3d(0, 0, -1),
                        kRayLength_m, mask);
 }
@@ -43,7 +43,7 @@ TEST(RigModels, VModelBoardIsHitAtTheVsDepth) {
   world.addStaticMesh(vModelBoard({0.0, 0.1}, kVWidth_m, kVDepth_m, outline), kRigTargetGroup);
   for (const double centre_m : {0.0, 0.1}) {
     for (const double d_m : {0.0, 0.01, -0.015, 0.029, 0.03, 0.045}) {
-      const sensor::RayAnswer hit = down(world, 0.05, centre_m + d_m);
+      const RayAnswer hit = down(world, 0.05, centre_m + d_m);
       ASSERT_TRUE(hit.hit) << "y " << centre_m + d_m;
       // The two Vs are 100 mm apart, more than a width: no overlap.
       EXPECT_NEAR(hit.distance_m, kRayHeight_m - vSurface_m(d_m), kSinglePrecision_m)

@@ -21,7 +21,7 @@
 #include "sim/core/seed_text.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/schema.hpp"
-#include "temp_folder_test.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::scenario {
 namespace {

@@ -16,7 +16,7 @@
 #include "sim/app/validation_references.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
-#include "temp_folder_test.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::app {
 namespace {

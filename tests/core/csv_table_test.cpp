@@ -6,8 +6,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "temp_folder_test.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include <string>
 
 #include "sim/core/input_error.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim {
 namespace {

@@ -7,7 +7,6 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "sim/core/input_error.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::control {
 namespace {
@@ -156,8 +156,8 @@ TEST(ControllerPlugin, MissingLibraryIsAnInputErrorNamingIt) {
 }
 
 TEST(ControllerPlugin, FileThatIsNotALibraryIsAnInputErrorNamingIt) {
-  const fs::path text =
-      fs::temp_directory_path() / ("rowsim_not_a_library_" + std::to_string(::getpid()) + ".so");
+  const test::TempFolder scratch("not_a_library");
+  const fs::path text = scratch.path() / "not_a_library.so";
   std::ofstream(text) << "this is a text file, not an ELF shared object\n";
   try {
     ControllerPlugin plugin(text, "");
@@ -165,7 +165,6 @@ TEST(ControllerPlugin, FileThatIsNotALibraryIsAnInputErrorNamingIt) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr(text.string()), HasSubstr("cannot load")));
   }
-  fs::remove(text);
 }
 
 TEST(ControllerPlugin, LibraryWithoutTheAbiIsAnInputErrorNamingTheSymbol) {

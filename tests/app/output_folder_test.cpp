@@ -15,23 +15,16 @@
 #include <string>
 
 #include "sim/core/input_error.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-class OutputFolderTest : public ::testing::Test {
+// dir_ (a folder of the test's own) is the parent of the output folders.
+class OutputFolderTest : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    parent_ = fs::temp_directory_path() /
-              ("rowsim_output_folder_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(parent_);
-    fs::create_directories(parent_);
-  }
-  void TearDown() override { fs::remove_all(parent_); }
-
   // Names of the entries of a folder.
   static std::set<std::string> entries(const fs::path& dir) {
     std::set<std::string> names;
@@ -57,24 +50,22 @@ class OutputFolderTest : public ::testing::Test {
     ::gethostname(name, sizeof name - 1);
     return name;
   }
-
-  fs::path parent_;
 };
 
 const std::string kMarker = OutputFolder::markerName();
 
 TEST_F(OutputFolderTest, StagingIsBesideTheTargetAndHidden) {
-  const fs::path target = parent_ / "run";
+  const fs::path target = dir_ / "run";
   OutputFolder out(target, "run");
   EXPECT_EQ(out.target(), target);
-  EXPECT_EQ(out.staging().parent_path(), parent_);
+  EXPECT_EQ(out.staging().parent_path(), dir_);
   EXPECT_EQ(out.staging().filename().string().rfind(".run.partial-", 0), 0u);
   EXPECT_TRUE(fs::is_directory(out.staging()));
   EXPECT_FALSE(fs::exists(target));  // nothing that looks complete yet
 }
 
 TEST_F(OutputFolderTest, CommitMovesTheFolderIntoPlace) {
-  const fs::path target = parent_ / "nested" / "run";  // the parent is created too
+  const fs::path target = dir_ / "nested" / "run";  // the parent is created too
   {
     OutputFolder out(target, "run");
     writeFile(out.staging() / "summary.json", "{}");
@@ -85,11 +76,11 @@ TEST_F(OutputFolderTest, CommitMovesTheFolderIntoPlace) {
   EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "plots", kMarker}));
   EXPECT_TRUE(OutputFolder::isComplete(target));
   EXPECT_EQ(readFile(target / "plots" / "a.png"), "png");
-  EXPECT_EQ(entries(parent_ / "nested"), std::set<std::string>{"run"});  // no staging left
+  EXPECT_EQ(entries(dir_ / "nested"), std::set<std::string>{"run"});  // no staging left
 }
 
 TEST_F(OutputFolderTest, CommittedFolderReplacesAnOlderOutputWhole) {
-  const fs::path target = parent_ / "run";
+  const fs::path target = dir_ / "run";
   {
     OutputFolder out(target, "run");
     fs::create_directories(out.staging() / "old_plots");
@@ -108,20 +99,20 @@ TEST_F(OutputFolderTest, CommittedFolderReplacesAnOlderOutputWhole) {
   EXPECT_EQ(entries(target), (std::set<std::string>{"summary.json", "trace.csv", kMarker}));
   EXPECT_EQ(readFile(target / "summary.json"), "new");
   // Neither the staging folder nor the older folder moved aside is left.
-  EXPECT_EQ(entries(parent_), std::set<std::string>{"run"});
+  EXPECT_EQ(entries(dir_), std::set<std::string>{"run"});
 }
 
 TEST_F(OutputFolderTest, AFolderRowsimDidNotMakeIsRefusedAndKept) {
-  const fs::path target = parent_ / "data";
+  const fs::path target = dir_ / "data";
   fs::create_directories(target);
   writeFile(target / "thesis.tex", "x");
   EXPECT_THROW(OutputFolder(target, "run"), InputError);
   EXPECT_EQ(readFile(target / "thesis.tex"), "x");
-  EXPECT_EQ(entries(parent_), std::set<std::string>{"data"});  // no staging folder either
+  EXPECT_EQ(entries(dir_), std::set<std::string>{"data"});  // no staging folder either
 }
 
 TEST_F(OutputFolderTest, AUserFileAddedToAnOutputIsNeverDeleted) {
-  const fs::path target = parent_ / "run";
+  const fs::path target = dir_ / "run";
   makeOutput(target, "old");
   writeFile(target / "notes.txt", "my notes on this run");
   try {
@@ -134,16 +125,16 @@ TEST_F(OutputFolderTest, AUserFileAddedToAnOutputIsNeverDeleted) {
 }
 
 TEST_F(OutputFolderTest, AFileASymlinkAndADeviceAreRefused) {
-  writeFile(parent_ / "afile.txt", "keep");
-  EXPECT_THROW(OutputFolder(parent_ / "afile.txt", "run"), InputError);
-  EXPECT_EQ(readFile(parent_ / "afile.txt"), "keep");
+  writeFile(dir_ / "afile.txt", "keep");
+  EXPECT_THROW(OutputFolder(dir_ / "afile.txt", "run"), InputError);
+  EXPECT_EQ(readFile(dir_ / "afile.txt"), "keep");
 
   // A link to a complete output is still a link: never followed.
-  makeOutput(parent_ / "real", "old");
-  fs::create_directory_symlink(parent_ / "real", parent_ / "link");
-  EXPECT_THROW(OutputFolder(parent_ / "link", "run"), InputError);
-  EXPECT_TRUE(fs::is_symlink(parent_ / "link"));
-  EXPECT_EQ(readFile(parent_ / "real" / "summary.json"), "old");
+  makeOutput(dir_ / "real", "old");
+  fs::create_directory_symlink(dir_ / "real", dir_ / "link");
+  EXPECT_THROW(OutputFolder(dir_ / "link", "run"), InputError);
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link"));
+  EXPECT_EQ(readFile(dir_ / "real" / "summary.json"), "old");
 
   EXPECT_THROW(OutputFolder("/dev/null", "run"), InputError);
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
@@ -155,13 +146,13 @@ TEST_F(OutputFolderTest, StalePartialsOfDeadProcessesAreRemovedOthersKept) {
   if (dead == 0) _exit(0);
   ::waitpid(dead, nullptr, 0);  // reaped: no process has this id now
   const std::string prefix = ".run.partial-" + host() + ".";
-  const fs::path stale = parent_ / (prefix + std::to_string(dead));
-  const fs::path live = parent_ / (prefix + std::to_string(::getppid()));
-  const fs::path other_host = parent_ / (".run.partial-elsewhere." + std::to_string(dead));
+  const fs::path stale = dir_ / (prefix + std::to_string(dead));
+  const fs::path live = dir_ / (prefix + std::to_string(::getppid()));
+  const fs::path other_host = dir_ / (".run.partial-elsewhere." + std::to_string(dead));
   for (const auto& p : {stale, live, other_host}) fs::create_directories(p);
   writeFile(stale / "trace.csv", "half a run");
   {
-    OutputFolder out(parent_ / "run", "run");
+    OutputFolder out(dir_ / "run", "run");
     EXPECT_FALSE(fs::exists(stale));
     EXPECT_TRUE(fs::exists(live));        // its run may still be going
     EXPECT_TRUE(fs::exists(other_host));  // a shared folder: not ours to judge
@@ -169,7 +160,7 @@ TEST_F(OutputFolderTest, StalePartialsOfDeadProcessesAreRemovedOthersKept) {
 }
 
 TEST_F(OutputFolderTest, DestroyedUncommittedFolderLeavesNothingBehind) {
-  const fs::path target = parent_ / "run";
+  const fs::path target = dir_ / "run";
   fs::path staging;
   {
     OutputFolder out(target, "run");
@@ -179,25 +170,25 @@ TEST_F(OutputFolderTest, DestroyedUncommittedFolderLeavesNothingBehind) {
   }
   EXPECT_FALSE(fs::exists(target));
   EXPECT_FALSE(fs::exists(staging));
-  EXPECT_TRUE(entries(parent_).empty());
+  EXPECT_TRUE(entries(dir_).empty());
 }
 
 TEST_F(OutputFolderTest, DestroyedUncommittedFolderKeepsTheOlderRun) {
-  const fs::path target = parent_ / "run";
+  const fs::path target = dir_ / "run";
   makeOutput(target, "old");
   {
     OutputFolder out(target, "run");
     writeFile(out.staging() / "summary.json", "new, incomplete");
   }
   EXPECT_EQ(readFile(target / "summary.json"), "old");
-  EXPECT_EQ(entries(parent_), std::set<std::string>{"run"});
+  EXPECT_EQ(entries(dir_), std::set<std::string>{"run"});
 }
 
 TEST_F(OutputFolderTest, TrailingSlashNamesTheSameFolder) {
-  OutputFolder out(parent_.string() + "/run/", "run");
-  EXPECT_EQ(out.target(), parent_ / "run");
+  OutputFolder out(dir_.string() + "/run/", "run");
+  EXPECT_EQ(out.target(), dir_ / "run");
   out.commit();
-  EXPECT_TRUE(fs::is_directory(parent_ / "run"));
+  EXPECT_TRUE(fs::is_directory(dir_ / "run"));
 }
 
 }  // namespace

@@ -1,0 +1,75 @@
+// The loop's contract between controller and valve (docs/architecture.md,
+// "One step", 6.): a face's voltage is commanded at the face's end time and
+// reaches the cylinder one valve dead time later. A rig step run, whose
+// controller output changes face by face as the moving average fills, is
+// traced every physics step and the cylinder speed of every step is
+// compared with the speed the faces' voltages give once their dead time
+// has passed.
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "sim/hydraulics/valve.hpp"
+#include "sim/run/part_params.hpp"
+#include "sim/run/records.hpp"
+#include "sim/run/simulation.hpp"
+#include "tests/run/short_run.hpp"
+
+namespace rowsim::run {
+namespace {
+
+// A trace row's time is steps x dt, the valve's step end t + dt: the two
+// differ by rounding (a few 1e-16 s), far below one physics step (1 ms).
+constexpr double kTimeRounding_s = 1e-9;
+
+TEST(ValveDeadTime, AFacesVoltageReachesTheCylinderOneDeadTimeAfterTheFaceEnds) {
+  // No spool lag, so the cylinder speed is the arrived voltage's speed at
+  // once; the plate is pulled at 1 s, and 1.5 s later the implement is on
+  // its way to the new V-model.
+  const scenario::Scenario s =
+      test::shippedScenario("scenarios/indoor/step_60mm.yaml",
+                            {"rig.duration_s=2.5", "hydraulics.spool_time_constant_s=0",
+                             "sim.trace_rate_hz=1000", "sim.physics_rate_hz=1000"});
+  Simulation sim(s);
+  test::runToEnd(sim);
+  const hydraulics::ValveParams valve = valveParams(s.hydraulics);
+  const std::vector<FaceRow>& faces = sim.faces();
+  const std::vector<TraceRow>& trace = sim.trace();
+  ASSERT_GE(trace.size(), static_cast<std::size_t>(sim.steps()));
+
+  // Every step: the valve gives the speed of the last face whose dead time
+  // has passed by the step's end. This pins each command's arrival to
+  // within one physics step: the step in which the dead time ends is the
+  // first one driven by it.
+  std::size_t arrived = 0;
+  double arrived_v = 0;  // voltage of the last face through the dead time [V]
+  for (const TraceRow& row : trace) {
+    while (arrived < faces.size() &&
+           faces[arrived].t_s + valve.dead_time_s <= row.t_s + kTimeRounding_s) {
+      arrived_v = faces[arrived].voltage_v;
+      ++arrived;
+    }
+    ASSERT_DOUBLE_EQ(row.cylinder_speed_m_s, hydraulics::cylinderSpeed(valve, arrived_v))
+        << "t = " << row.t_s << " s, " << arrived << " faces through the dead time";
+  }
+
+  // The first face that moves the cylinder, seen from the trace: the
+  // cylinder starts in the step that ends at or just after that face's end
+  // plus the dead time, never before and at most one step later.
+  std::size_t first = 0;
+  while (first < faces.size() && hydraulics::cylinderSpeed(valve, faces[first].voltage_v) == 0.0) {
+    ++first;
+  }
+  ASSERT_LT(first, faces.size()) << "no face moved the cylinder";
+  std::size_t start = 0;
+  while (start < trace.size() && trace[start].cylinder_speed_m_s == 0.0) ++start;
+  ASSERT_LT(start, trace.size());
+  const double arrival_s = faces[first].t_s + valve.dead_time_s;
+  EXPECT_GE(trace[start].t_s, arrival_s - kTimeRounding_s);
+  EXPECT_LT(trace[start].t_s, arrival_s + sim.dt_s());
+}
+
+}  // namespace
+}  // namespace rowsim::run
