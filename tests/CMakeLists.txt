@@ -20,3 +20,5 @@ foreach(part core fault_plugins render metrics plot geometry field model scenari
     add_subdirectory(${part})
   endif()
 endforeach()
+
+include(room_includes.cmake)
