@@ -23,7 +23,7 @@
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/schema.hpp"
-#include "temp_folder_test.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::scenario {
 namespace {
