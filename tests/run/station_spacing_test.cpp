@@ -45,7 +45,8 @@ TEST(Stations, OneEveryPointTwoMetresOfTravelWithTheRunsOffsets) {
   Simulation sim(s);
   test::runToEnd(sim);
 
-  const std::vector<StationRow>& stations = sim.stations();
+  ASSERT_NE(sim.stage().stations(), nullptr);  // a field stage records stations
+  const std::vector<StationRow>& stations = *sim.stage().stations();
   // 0, 0.2, ..., 2.0 m: the measured run's ends and every 0.2 m between.
   ASSERT_EQ(stations.size(), 11u);
   for (std::size_t i = 0; i < stations.size(); ++i) {
