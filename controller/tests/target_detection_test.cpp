@@ -162,7 +162,8 @@ void wide_canopies_are_found_off_centre(check::Checker& t) {
   const double at_threshold = std::sqrt(1.0 - std::pow(threshold_m / kCanopyHeight_m, 2));
   ErrorStats stats;
   for (double width_m : {0.15, 0.2, 0.25}) {
-    const double edge_m = 0.5 * width_m * at_threshold;  // half-width where it crosses the threshold
+    const double edge_m =
+        0.5 * width_m * at_threshold;  // half-width where it crosses the threshold
     for (int step = -5; step <= 5; ++step) {
       const double offset_m = 0.02 * step;
       constexpr double kSoilBeyondEdge_m = 0.02;  // a few samples of soil beyond the far edge

@@ -29,8 +29,8 @@ std::filesystem::path selfExecutable() {
 }
 
 pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log) {
-  std::vector<std::string> args{exe.string(), "run", c.scenario.string(), "--out", c.out.string(),
-                                "--quiet"};
+  std::vector<std::string> args{exe.string(), "run",          c.scenario.string(),
+                                "--out",      c.out.string(), "--quiet"};
   if (!c.report) args.push_back("--no-report");
   for (const auto& s : c.sets) {
     args.push_back("--set");

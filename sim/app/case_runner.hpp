@@ -5,25 +5,24 @@
 // a user could repeat by hand.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace rowsim::app {
 
 struct Case {
-  std::string label;                  // short name, also the folder name
-  std::filesystem::path scenario;     // scenario file
-  std::vector<std::string> sets;      // key=value overrides
-  std::filesystem::path out;          // its output folder
-  bool report = false;                // also write its plots and report.html
+  std::string label;               // short name, also the folder name
+  std::filesystem::path scenario;  // scenario file
+  std::vector<std::string> sets;   // key=value overrides
+  std::filesystem::path out;       // its output folder
+  bool report = false;             // also write its plots and report.html
 };
 
 struct CaseResult {
-  int exit_code = -1;          // rowsim run's exit code (0, 1, 2), or 128 + signal
-  nlohmann::json summary;      // summary.json when the run wrote one, else null
-  std::string log;             // what the run printed on stderr
+  int exit_code = -1;      // rowsim run's exit code (0, 1, 2), or 128 + signal
+  nlohmann::json summary;  // summary.json when the run wrote one, else null
+  std::string log;         // what the run printed on stderr
 };
 
 // Runs every case with at most `jobs` at once; prints progress lines on a

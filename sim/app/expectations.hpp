@@ -3,11 +3,10 @@
 // kept as data (metric, value, bound, which side) for the report and
 // summary.json, and written as a sentence for people.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/scenario/scenario.hpp"
 

@@ -1,9 +1,8 @@
 // rowsim: co-simulation testbed for automatic row guidance of
 // tractor-mounted implements. Subcommands: run, sweep, validate, bench, keys, metrics.
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "sim/app/bench_command.hpp"
 #include "sim/app/run_command.hpp"
@@ -16,8 +15,9 @@
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app("rowsim: physics-based co-simulation of automatic row guidance "
-               "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");
+  CLI::App app(
+      "rowsim: physics-based co-simulation of automatic row guidance "
+      "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");
   app.require_subcommand(0, 1);
 
   rowsim::app::RunRequest run;

@@ -1,9 +1,8 @@
 #pragma once
 // The metrics of a run as a short text table for the terminal.
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace rowsim::app {
 

@@ -8,12 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <system_error>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/app/run_pipeline.hpp"
 #include "sim/core/input_error.hpp"
@@ -102,8 +101,8 @@ OutputFolder::OutputFolder(const fs::path& target, const std::string& kind)
   staging_ = target_.parent_path() /
              (stagingPrefix(target_) + hostName() + "." + std::to_string(::getpid()));
   if (!fs::create_directory(staging_, ec) || ec) {
-    throw std::runtime_error(staging_.string() + ": cannot create: " +
-                             (ec ? ec.message() : "it exists already"));
+    throw std::runtime_error(staging_.string() +
+                             ": cannot create: " + (ec ? ec.message() : "it exists already"));
   }
 }
 

@@ -7,7 +7,8 @@
 namespace rowsim::app {
 
 Progress::Progress(std::string label, bool enabled)
-    : label_(std::move(label)), enabled_(enabled && ::isatty(STDERR_FILENO) == 1),
+    : label_(std::move(label)),
+      enabled_(enabled && ::isatty(STDERR_FILENO) == 1),
       last_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() { finish(); }

@@ -1,9 +1,8 @@
 #include "sim/app/run_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "render/drawing/recording/run_recording.hpp"
 #include "render/reports/run/run_report.hpp"
@@ -47,7 +46,8 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
                   "(default: built-in rowguide; docs/cosim-protocol.md)");
   run->add_flag("--realtime", request.realtime,
                 "pace simulated time to the wall clock (hardware in the loop; sets sim.realtime)");
-  run->add_option("--set", request.sets, "override a scenario key, e.g. --set tractor.speed_m_s=1.5");
+  run->add_option("--set", request.sets,
+                  "override a scenario key, e.g. --set tractor.speed_m_s=1.5");
   run->add_flag("--render", request.render, "also render video.mp4 and PNG stills (OSMesa)");
   run->add_flag("--quiet", request.quiet, "no progress or summary on the terminal");
   run->add_flag("--no-report", request.no_report, "skip the plots and report.html");

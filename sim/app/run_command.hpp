@@ -16,16 +16,16 @@ class App;
 namespace rowsim::app {
 
 struct RunRequest {
-  std::string scenario_file;           // the scenario file, when scenario_given
-  bool scenario_given = false;         // false: the built-in default
-  std::string out_dir;                 // empty: out/<scenario name>
-  std::optional<std::string> seed;     // --seed as typed, checked by parseSeed
-  std::string controller_library;      // --controller SPEC (sim/control/controller_spec.hpp)
-  bool realtime = false;               // --realtime
-  std::vector<std::string> sets;       // key=value overrides
+  std::string scenario_file;        // the scenario file, when scenario_given
+  bool scenario_given = false;      // false: the built-in default
+  std::string out_dir;              // empty: out/<scenario name>
+  std::optional<std::string> seed;  // --seed as typed, checked by parseSeed
+  std::string controller_library;   // --controller SPEC (sim/control/controller_spec.hpp)
+  bool realtime = false;            // --realtime
+  std::vector<std::string> sets;    // key=value overrides
   bool render = false;
   bool quiet = false;
-  bool no_report = false;              // skip plots and report.html (sweeps)
+  bool no_report = false;  // skip plots and report.html (sweeps)
 };
 
 // The scenario a request asks for: file (or default), then every --set,

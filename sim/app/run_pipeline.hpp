@@ -6,10 +6,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/app/expectations.hpp"
 #include "sim/run/run_observer.hpp"
@@ -19,12 +18,12 @@
 namespace rowsim::app {
 
 struct RunOptions {
-  bool quiet = false;    // no progress line, no summary table
-  bool report = true;    // plots and report.html
+  bool quiet = false;  // no progress line, no summary table
+  bool report = true;  // plots and report.html
   // Makes the observers for a run writing into the staging folder
   // (rendering); empty when not rendering.
   std::function<std::vector<std::unique_ptr<run::RunObserver>>(const run::Simulation&,
-                                                          const std::filesystem::path&)>
+                                                               const std::filesystem::path&)>
       observers;
   // Writes the plots and report.html into the staging folder.
   std::function<void(const run::Simulation&, const nlohmann::json& summary,

@@ -140,7 +140,8 @@ SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
     } else if (key == "set") {
       common = overrides(file, item.second, "in 'set'");
     } else if (key == "grid") {
-      if (!item.second.IsMap()) throw InputError(at(file, item.second), "grid: expected key: [values]");
+      if (!item.second.IsMap())
+        throw InputError(at(file, item.second), "grid: expected key: [values]");
       requireUniqueKeys(file, item.second, "in 'grid'");
       for (const auto& g : item.second) {
         const std::string& k = keyName(file, g.first);
@@ -153,13 +154,15 @@ SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
         grid.push_back(entry);
       }
     } else if (key == "cases") {
-      if (!item.second.IsSequence()) throw InputError(at(file, item.second), "cases: expected a list");
+      if (!item.second.IsSequence())
+        throw InputError(at(file, item.second), "cases: expected a list");
       for (const auto& c : item.second) {
         listed.push_back(overrides(file, c, "in case " + std::to_string(listed.size() + 1)));
       }
     } else {
-      throw InputError(at(file, item.first),
-                       "unknown key '" + key + "'; expected name, description, base, set, grid or cases");
+      throw InputError(
+          at(file, item.first),
+          "unknown key '" + key + "'; expected name, description, base, set, grid or cases");
     }
   }
   if (!named) {
@@ -187,7 +190,8 @@ SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
       }
     }
   }
-  if (spec.base.empty()) throw InputError(file, "missing 'base': the scenario the cases start from");
+  if (spec.base.empty())
+    throw InputError(file, "missing 'base': the scenario the cases start from");
   const std::size_t count = caseCount(grid, listed.size());
   if (count > max_cases) {
     const std::string shown = count == std::numeric_limits<std::size_t>::max()

@@ -25,16 +25,16 @@ namespace rowsim::app {
 inline constexpr std::size_t kDefaultMaxSweepCases = 1000;
 
 struct SweepCase {
-  std::string label;                                       // e.g. "deadband_mm=10,frequency_hz=0.025"
+  std::string label;  // e.g. "deadband_mm=10,frequency_hz=0.025"
   std::vector<std::pair<std::string, std::string>>
       sets;  // key, value exactly as written (what runs)
 };
 
 struct SweepSpec {
   std::string name;
-  std::filesystem::path source;            // the sweep file
-  std::filesystem::path base;              // the base scenario
-  std::vector<std::string> swept_keys;     // keys that vary between cases, in file order
+  std::filesystem::path source;         // the sweep file
+  std::filesystem::path base;           // the base scenario
+  std::vector<std::string> swept_keys;  // keys that vary between cases, in file order
   std::vector<SweepCase> cases;
 };
 

@@ -1,16 +1,15 @@
 #include "sim/app/sweep_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
 
-#include <CLI/CLI.hpp>
-
+#include "render/reports/html/report.hpp"
 #include "render/reports/plot/figure_writer.hpp"
 #include "render/reports/plot/thesis_figures.hpp"
-#include "render/reports/html/report.hpp"
 #include "sim/app/case_runner.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/sweep.hpp"
@@ -27,16 +26,19 @@ nlohmann::json bodeData(const SweepSpec& spec, const std::vector<CaseResult>& re
                         const std::filesystem::path& dir) {
   const std::string kFrequency = "rig.frequency_hz";
   nlohmann::json out = nlohmann::json::array();
-  if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), kFrequency) == spec.swept_keys.end()) {
+  if (std::find(spec.swept_keys.begin(), spec.swept_keys.end(), kFrequency) ==
+      spec.swept_keys.end()) {
     return out;
   }
   std::map<std::string, std::vector<metrics::BodePoint>> groups;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const nlohmann::json& m = results[i].summary.is_object() ? results[i].summary["metrics"] : nlohmann::json();
+    const nlohmann::json& m =
+        results[i].summary.is_object() ? results[i].summary["metrics"] : nlohmann::json();
     if (!m.is_object() || !m["gain_db"].is_number() || !m["phase_lag_deg"].is_number()) continue;
     std::string group;
     for (const auto& [k, v] : spec.cases[i].sets) {
-      if (k != kFrequency && std::find(spec.swept_keys.begin(), spec.swept_keys.end(), k) != spec.swept_keys.end()) {
+      if (k != kFrequency &&
+          std::find(spec.swept_keys.begin(), spec.swept_keys.end(), k) != spec.swept_keys.end()) {
         group += (group.empty() ? "" : ", ") + k + " = " + v;
       }
     }
@@ -49,13 +51,18 @@ nlohmann::json bodeData(const SweepSpec& spec, const std::vector<CaseResult>& re
     nlohmann::json g;
     g["group"] = group;
     for (const auto& p : points) {
-      g["points"].push_back({{"frequency_hz", p.frequency_hz}, {"gain_db", p.gain_db}, {"phase_lag_deg", p.phase_lag_deg}});
+      g["points"].push_back({{"frequency_hz", p.frequency_hz},
+                             {"gain_db", p.gain_db},
+                             {"phase_lag_deg", p.phase_lag_deg}});
     }
     g["bandwidth_found"] = bw.found;
     g["beyond_measured_range"] = bw.beyond_measured_range;
-    g["bandwidth_3db_hz"] = bw.found ? nlohmann::json(bw.bandwidth_3db_hz) : nlohmann::json(nullptr);
-    g["phase_lag_at_bandwidth_deg"] = bw.found ? nlohmann::json(bw.phase_lag_deg) : nlohmann::json(nullptr);
-    g["highest_in_band_hz"] = bw.found ? nlohmann::json(bw.highest_in_band_hz) : nlohmann::json(nullptr);
+    g["bandwidth_3db_hz"] =
+        bw.found ? nlohmann::json(bw.bandwidth_3db_hz) : nlohmann::json(nullptr);
+    g["phase_lag_at_bandwidth_deg"] =
+        bw.found ? nlohmann::json(bw.phase_lag_deg) : nlohmann::json(nullptr);
+    g["highest_in_band_hz"] =
+        bw.found ? nlohmann::json(bw.highest_in_band_hz) : nlohmann::json(nullptr);
     g["highest_in_band_phase_lag_deg"] =
         bw.found ? nlohmann::json(bw.highest_in_band_phase_lag_deg) : nlohmann::json(nullptr);
     out.push_back(g);
@@ -65,7 +72,8 @@ nlohmann::json bodeData(const SweepSpec& spec, const std::vector<CaseResult>& re
     // Figure 6.30's reading, from the thesis reference file.
     const ThesisBodePoint reading = thesisBodePoint(loadReferences(thesisReferencesFile()).rows);
     const plot::BodeSeries thesis{reading.label, {reading.point}, std::nullopt};
-    plot::writeFigure(plot::bodeFigure(spec.name + ": frequency response", series, {thesis}), dir / "bode");
+    plot::writeFigure(plot::bodeFigure(spec.name + ": frequency response", series, {thesis}),
+                      dir / "bode");
   }
   return out;
 }
@@ -115,19 +123,22 @@ void writeSweepCsv(const SweepSpec& spec, const std::vector<CaseResult>& results
 
 // DIR/report.html: the cases' parameters and headline metrics, and the
 // Bode plot when there is one.
-void writeSweepReport(const SweepSpec& spec, const nlohmann::json& json, const std::filesystem::path& dir) {
+void writeSweepReport(const SweepSpec& spec, const nlohmann::json& json,
+                      const std::filesystem::path& dir) {
   report::ReportPage page;
   page.title = "rowsim sweep: " + spec.name;
-  page.subtitle = std::to_string(spec.cases.size()) + " cases from " + spec.base.filename().string();
+  page.subtitle =
+      std::to_string(spec.cases.size()) + " cases from " + spec.base.filename().string();
   report::ReportSection overview;
   overview.heading = "Sweep";
   overview.facts = {{"sweep file", spec.source.string()}, {"base scenario", spec.base.string()}};
   for (const auto& g : json["bode"]) {
     const std::string group = g["group"].get<std::string>();
-    overview.facts.emplace_back("-3 dB bandwidth" + (group.empty() ? "" : " (" + group + ")"),
-                                g["bandwidth_3db_hz"].dump() + " Hz" +
-                                    (g["beyond_measured_range"].get<bool>() ? " (at least: not reached)" : "") +
-                                    ", phase lag " + g["phase_lag_at_bandwidth_deg"].dump() + " deg");
+    overview.facts.emplace_back(
+        "-3 dB bandwidth" + (group.empty() ? "" : " (" + group + ")"),
+        g["bandwidth_3db_hz"].dump() + " Hz" +
+            (g["beyond_measured_range"].get<bool>() ? " (at least: not reached)" : "") +
+            ", phase lag " + g["phase_lag_at_bandwidth_deg"].dump() + " deg");
   }
   if (std::filesystem::exists(dir / "bode.png")) overview.images.push_back(dir / "bode.png");
   page.sections.push_back(overview);
@@ -152,7 +163,8 @@ void writeSweepReport(const SweepSpec& spec, const nlohmann::json& json, const s
 }  // namespace
 
 void addSweepCommand(CLI::App& app, SweepRequest& request) {
-  CLI::App* sweep = app.add_subcommand("sweep", "Run a parameter sweep (base scenario x grid of overrides)");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Run a parameter sweep (base scenario x grid of overrides)");
   sweep->add_option("sweep", request.file, "sweep file (YAML)")->required();
   sweep->add_option("--out", request.out_dir, "output folder (default out/<sweep name>)");
   sweep->add_option("-j,--jobs", request.jobs, "cases run at once")->check(CLI::Range(1, 256));
@@ -163,8 +175,9 @@ void addSweepCommand(CLI::App& app, SweepRequest& request) {
 
 int sweepCommand(const SweepRequest& request) {
   const SweepSpec spec = loadSweep(request.file, request.max_cases);
-  const std::filesystem::path out =
-      request.out_dir.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(request.out_dir);
+  const std::filesystem::path out = request.out_dir.empty()
+                                        ? std::filesystem::path("out") / spec.name
+                                        : std::filesystem::path(request.out_dir);
   OutputFolder folder(out, "sweep");
   std::vector<Case> cases;
   for (std::size_t i = 0; i < spec.cases.size(); ++i) {
@@ -209,7 +222,9 @@ int sweepCommand(const SweepRequest& request) {
   folder.commit();
   if (!request.quiet) {
     for (const auto& g : json["bode"]) {
-      std::cout << "bode " << (g["group"].get<std::string>().empty() ? "" : g["group"].get<std::string>() + ": ")
+      std::cout << "bode "
+                << (g["group"].get<std::string>().empty() ? ""
+                                                          : g["group"].get<std::string>() + ": ")
                 << "-3 dB bandwidth " << g["bandwidth_3db_hz"].dump() << " Hz, phase lag there "
                 << g["phase_lag_at_bandwidth_deg"].dump() << " deg\n";
     }

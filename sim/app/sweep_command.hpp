@@ -17,7 +17,7 @@ namespace rowsim::app {
 
 struct SweepRequest {
   std::string file;
-  std::string out_dir;   // empty: out/<sweep name>
+  std::string out_dir;  // empty: out/<sweep name>
   int jobs = 1;
   std::size_t max_cases = kDefaultMaxSweepCases;  // more cases are refused
   bool quiet = false;

@@ -1,5 +1,6 @@
 #include "sim/app/validate_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,8 +9,6 @@
 #include <iostream>
 #include <map>
 #include <sstream>
-
-#include <CLI/CLI.hpp>
 
 #include "render/reports/plot/figure_writer.hpp"
 #include "render/reports/plot/thesis_figures.hpp"
@@ -209,8 +208,10 @@ void addExperiments(Validation& v, const ValidateRequest& r, const ThesisReferen
     const auto field = std::filesystem::path(ROWSIM_DATA_DIR) / "scenarios" / "field";
     for (const char* speed_text : {"2.0", "2.5", "3.0"}) {
       const std::string speed = std::string("tractor.speed_m_s=") + speed_text;
-      v.add(std::string("beyond_groove_") + speed_text, field / "line_marker_1.5.yaml", {speed}, big_grid_seeds);
-      v.add(std::string("beyond_soybean_") + speed_text, field / "soybean_1.5.yaml", {speed}, big_grid_seeds);
+      v.add(std::string("beyond_groove_") + speed_text, field / "line_marker_1.5.yaml", {speed},
+            big_grid_seeds);
+      v.add(std::string("beyond_soybean_") + speed_text, field / "soybean_1.5.yaml", {speed},
+            big_grid_seeds);
     }
   }
 }
@@ -266,7 +267,8 @@ std::string gridTable(Validation& v, const Grids& g) {
       time /= count;
       error /= count;
       const double score = time + error / slowest_mm_s;
-      md << " " << numberText(time) << " / " << numberText(error, 2) << " / " << numberText(score) << " |";
+      md << " " << numberText(time) << " / " << numberText(error, 2) << " / " << numberText(score)
+         << " |";
       if (count == g.steps_mm.size() && score < best) {
         best = score;
         best_pair = "N=" + n + ", D=" + d;
@@ -355,8 +357,8 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
       // Not reached within the thesis's frequencies: extend the last two
       // points' slope in log f to -3 dB.
       bandwidth = metrics::extrapolatedBandwidth3dB(p);
-      shown =
-          "> " + numberText(p.back().frequency_hz) + " (not reached; extrapolated " + numberText(bandwidth) + ")";
+      shown = "> " + numberText(p.back().frequency_hz) + " (not reached; extrapolated " +
+              numberText(bandwidth) + ")";
     }
     v.add(ref, shown, bw.found && inBand(ref, bandwidth));
   } else if (ref.check == "gain_falls") {
@@ -388,7 +390,8 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
     for (const auto& q : m.wider) {
       lag_wider += q.phase_lag_deg / std::max<std::size_t>(m.wider.size(), 1);
     }
-    v.add(ref, numberText(lag_wider) + " vs " + numberText(lag_reference), lag_wider > lag_reference);
+    v.add(ref, numberText(lag_wider) + " vs " + numberText(lag_reference),
+          lag_wider > lag_reference);
   } else if (ref.check == "staircase_below" || ref.check == "staircase_from") {
     // Stops per cycle beyond the two reversals mean a staircase.
     const bool below = ref.check == "staircase_below";
@@ -435,8 +438,8 @@ void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
     const double ratio = v.mean(ref.runs.at(1), ref.metric) / v.mean(ref.runs.at(0), ref.metric);
     v.add(ref, numberText(ratio), ratio >= *ref.band_min && ratio <= *ref.band_max);
   } else if (ref.check == "best_grid_pair") {
-    const std::string expected =
-        "N=" + numberText(ref.parameter("moving_average")) + ", D=" + numberText(ref.parameter("deadband_mm"));
+    const std::string expected = "N=" + numberText(ref.parameter("moving_average")) +
+                                 ", D=" + numberText(ref.parameter("deadband_mm"));
     v.add(ref, m.best_grid_pair, m.best_grid_pair == expected);
   } else if (m.reference.size() < 3) {
     v.add(ref, "missing Bode data", false);
@@ -456,15 +459,18 @@ void beyondRows(Validation& v, double face_s, double reaction_s) {
         "|\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const char* target : {"groove", "soybean"}) {
     for (const char* speed_text : {"1.5", "2.0", "2.5", "3.0"}) {
-      const std::string key = std::string(speed_text) == "1.5" ? std::string(target) + "_" + speed_text
-                                                       : std::string("beyond_") + target + "_" + speed_text;
+      const std::string key = std::string(speed_text) == "1.5"
+                                  ? std::string(target) + "_" + speed_text
+                                  : std::string("beyond_") + target + "_" + speed_text;
       const double speed = std::stod(speed_text);
-      md << "| " << target << " | " << speed_text << " | " << v.meanSpread(key, metric::kImplementRms.name)
-         << " | " << numberText(v.mean(key, metric::kImplementMax.name)) << " | "
+      md << "| " << target << " | " << speed_text << " | "
+         << v.meanSpread(key, metric::kImplementRms.name) << " | "
+         << numberText(v.mean(key, metric::kImplementMax.name)) << " | "
          << numberText(v.mean(key, metric::kDetectionRms.name)) << " | "
          << numberText(v.mean(key, metric::kDetectionFoundFraction.name), 2) << " | "
          << numberText(v.mean(key, metric::kValveSaturatedFraction.name), 2) << " | "
-         << numberText(speed * face_s * 1e3) << " | " << numberText(speed * reaction_s * 1e3) << " |\n";
+         << numberText(speed * face_s * 1e3) << " | " << numberText(speed * reaction_s * 1e3)
+         << " |\n";
     }
   }
   v.extra_markdown.push_back(md.str());

@@ -1,11 +1,11 @@
 #include "sim/app/validation_references.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <iomanip>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
 
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"

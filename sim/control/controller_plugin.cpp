@@ -13,15 +13,16 @@ template <typename F>
 F symbol(void* handle, const char* name, const std::filesystem::path& library) {
   void* address = dlsym(handle, name);
   if (address == nullptr) {
-    throw InputError(library, std::string("controller plugin lacks the rowguide.h symbol '") +
-                                  name + "'");
+    throw InputError(library,
+                     std::string("controller plugin lacks the rowguide.h symbol '") + name + "'");
   }
   return reinterpret_cast<F>(address);
 }
 
 }  // namespace
 
-ControllerPlugin::ControllerPlugin(const std::filesystem::path& library, const std::string& config) {
+ControllerPlugin::ControllerPlugin(const std::filesystem::path& library,
+                                   const std::string& config) {
   if (library.empty()) {
     api_ = {rg_abi_version, rg_create, rg_step, rg_destroy};
     name_ = "rowguide (built-in)";

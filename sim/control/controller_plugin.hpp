@@ -35,7 +35,7 @@ class ControllerPlugin {
     void (*destroy)(rg_controller*);
   };
   Api api_{};
-  void* handle_ = nullptr;       // dlopen handle; null for the built-in
+  void* handle_ = nullptr;  // dlopen handle; null for the built-in
   rg_controller* controller_ = nullptr;
   std::string name_;
 };

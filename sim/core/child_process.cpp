@@ -77,8 +77,8 @@ void writeToStderr(const std::string& text) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_prefix)
-    : ChildProcess(argv, ChildOutputs{ChildOutputs::Stdout::kPipe, ChildOutputs::Stderr::kPassThrough,
-                                      stderr_prefix}) {}
+    : ChildProcess(argv, ChildOutputs{ChildOutputs::Stdout::kPipe,
+                                      ChildOutputs::Stderr::kPassThrough, stderr_prefix}) {}
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOutputs& outputs)
     : outputs_(outputs) {

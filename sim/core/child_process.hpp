@@ -27,9 +27,9 @@ namespace rowsim {
 struct ChildOutputs {
   enum class Stdout { kPipe, kDiscard };
   enum class Stderr { kPassThrough, kKeepTail };
-  Stdout stdout_to = Stdout::kPipe;             // kPipe: read it with readSome
-  Stderr stderr_to = Stderr::kPassThrough;      // kKeepTail: read it with stderrTail
-  std::string stderr_prefix;                    // kPassThrough: opens each line on ours
+  Stdout stdout_to = Stdout::kPipe;         // kPipe: read it with readSome
+  Stderr stderr_to = Stderr::kPassThrough;  // kKeepTail: read it with stderrTail
+  std::string stderr_prefix;                // kPassThrough: opens each line on ours
 };
 
 class ChildProcess : public ByteStream {

@@ -26,13 +26,15 @@ bool parseNumber(const std::string& text, double& value) {
 double InterpolationTable::at(double x_value) const {
   if (x_value <= x.front()) return y.front();
   if (x_value >= x.back()) return y.back();
-  const auto hi = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), x_value) - x.begin());
+  const auto hi =
+      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), x_value) - x.begin());
   const std::size_t lo = hi - 1;
   const double f = (x_value - x[lo]) / (x[hi] - x[lo]);
   return (1.0 - f) * y[lo] + f * y[hi];
 }
 
-InterpolationTable readInterpolationTable(const std::filesystem::path& file, const std::string& columns) {
+InterpolationTable readInterpolationTable(const std::filesystem::path& file,
+                                          const std::string& columns) {
   std::istringstream in(readInputFile(file, "a CSV file (expected columns: " + columns + ")"));
   InterpolationTable table;
   std::string line;

@@ -18,6 +18,7 @@ struct InterpolationTable {
 // Throws InputError naming the file and line on a missing file, a
 // malformed number, fewer than two rows or a first column that does not
 // ascend. `columns` names the two columns for the messages ("t_s, target_y_m").
-InterpolationTable readInterpolationTable(const std::filesystem::path& file, const std::string& columns);
+InterpolationTable readInterpolationTable(const std::filesystem::path& file,
+                                          const std::string& columns);
 
 }  // namespace rowsim

@@ -31,11 +31,11 @@ void say(const char* text) {
 
 extern "C" void reportCrash(int signal_number) {
   say("rowsim: crashed with ");
-  say(signal_number == SIGSEGV   ? "SIGSEGV"
-      : signal_number == SIGBUS  ? "SIGBUS"
-      : signal_number == SIGFPE  ? "SIGFPE"
-      : signal_number == SIGILL  ? "SIGILL"
-                                 : "SIGABRT");
+  say(signal_number == SIGSEGV  ? "SIGSEGV"
+      : signal_number == SIGBUS ? "SIGBUS"
+      : signal_number == SIGFPE ? "SIGFPE"
+      : signal_number == SIGILL ? "SIGILL"
+                                : "SIGABRT");
   if (g_has_context.load()) {
     say(" inside ");
     say(g_context);

@@ -137,7 +137,9 @@ ForkedCallResult callForked(const std::function<std::string()>& work,
     }
     const ssize_t n = ::read(answer_in.get(), buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw std::runtime_error(std::string("cannot read a child's answer: ") + std::strerror(errno));
+    if (n < 0)
+      throw std::runtime_error(std::string("cannot read a child's answer: ") +
+                               std::strerror(errno));
     if (n == 0) break;
     answer.append(buffer, static_cast<std::size_t>(n));
   }

@@ -19,9 +19,10 @@ extern "C" void recordSignal(int signal_number) {
 }  // namespace
 
 Interrupted::Interrupted(int signal_number)
-    : std::runtime_error(std::string("interrupted by ") +
-                         (signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM"
-                                                                                        : strsignal(signal_number))),
+    : std::runtime_error(std::string("interrupted by ") + (signal_number == SIGINT ? "SIGINT"
+                                                           : signal_number == SIGTERM
+                                                               ? "SIGTERM"
+                                                               : strsignal(signal_number))),
       signal_(signal_number) {}
 
 void installInterruptHandlers() {

@@ -24,7 +24,8 @@ double stepDriver(const DriverParams& params, DriverState& state, double t_s, do
     state.intents.pop_front();
   }
   const double max_change_rad = params.steer_rate_rad_s * dt_s;
-  state.steer_rad += std::clamp(state.wanted_rad - state.steer_rad, -max_change_rad, max_change_rad);
+  state.steer_rad +=
+      std::clamp(state.wanted_rad - state.steer_rad, -max_change_rad, max_change_rad);
   return state.steer_rad;
 }
 

@@ -18,7 +18,10 @@ struct DriverParams {
 };
 
 struct DriverState {
-  struct Intent { double t_s; double steer_rad; };
+  struct Intent {
+    double t_s;
+    double steer_rad;
+  };
   std::deque<Intent> intents;  // steering decided but not yet acted on, oldest first
   double wanted_rad = 0.0;     // steering angle the driver is turning toward [rad, +left]
   double steer_rad = 0.0;      // front wheel angle now [rad, +left]

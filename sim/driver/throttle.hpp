@@ -6,8 +6,8 @@
 namespace rowsim::driver {
 
 struct ThrottleParams {
-  double set_speed_m_s;        // speed the driver holds once pulled away [m/s]
-  double acceleration_m_s2;    // how fast the wanted speed rises from rest [m/s^2]
+  double set_speed_m_s;      // speed the driver holds once pulled away [m/s]
+  double acceleration_m_s2;  // how fast the wanted speed rises from rest [m/s^2]
 };
 
 struct ThrottleState {

@@ -8,7 +8,8 @@
 namespace rowsim::driver {
 namespace {
 
-constexpr double kSpacing_m = 0.05;  // tabulation step: far finer than any wavelength a driver makes
+constexpr double kSpacing_m =
+    0.05;  // tabulation step: far finer than any wavelength a driver makes
 
 // A Gauss-Markov process filtered twice (critically damped second order),
 // so the path is smooth enough to steer along; unit variance is not needed

@@ -12,9 +12,10 @@
 namespace rowsim::driver {
 
 struct WeaveParams {
-  double rms_m = 0.05;           // RMS about the nominal line over [x_begin, x_end] [m]
-  double correlation_m = 4.0;    // correlation length of the wander along travel [m]
-  double drift_fraction = 0.5;   // share of the variance in the slow drift (4x longer correlation) [-]
+  double rms_m = 0.05;         // RMS about the nominal line over [x_begin, x_end] [m]
+  double correlation_m = 4.0;  // correlation length of the wander along travel [m]
+  double drift_fraction =
+      0.5;  // share of the variance in the slow drift (4x longer correlation) [-]
 };
 
 // A lateral offset tabulated along the travel distance (x, world) [m].

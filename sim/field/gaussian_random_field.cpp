@@ -23,14 +23,15 @@ std::vector<float> gaussianKernel(double sigma_cells, int radius) {
   }
   std::vector<float> kernel;
   kernel.reserve(weights.size());
-  for (const double w : weights) kernel.push_back(static_cast<float>(w / std::sqrt(sum_of_squares)));
+  for (const double w : weights)
+    kernel.push_back(static_cast<float>(w / std::sqrt(sum_of_squares)));
   return kernel;
 }
 
 }  // namespace
 
-std::vector<float> gaussianRandomField(int nx, int ny, double spacing_m, double rms_m, double correlation_length_m,
-                                       std::uint64_t seed) {
+std::vector<float> gaussianRandomField(int nx, int ny, double spacing_m, double rms_m,
+                                       double correlation_length_m, std::uint64_t seed) {
   const std::size_t n_x = static_cast<std::size_t>(nx);
   const std::size_t n_y = static_cast<std::size_t>(ny);
   std::vector<float> field(n_x * n_y, 0.0f);

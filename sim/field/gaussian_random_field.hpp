@@ -26,7 +26,7 @@ namespace rowsim::field {
 // spacing): 19 taps per axis for 30 mm at 5 mm. Correlation lengths below
 // about one spacing cannot be resolved; callers check that.
 // Requires nx, ny >= 1, spacing_m > 0, rms_m >= 0, correlation_length_m > 0.
-std::vector<float> gaussianRandomField(int nx, int ny, double spacing_m, double rms_m, double correlation_length_m,
-                                       std::uint64_t seed);
+std::vector<float> gaussianRandomField(int nx, int ny, double spacing_m, double rms_m,
+                                       double correlation_length_m, std::uint64_t seed);
 
 }  // namespace rowsim::field

@@ -14,7 +14,8 @@ struct HeightGrid {
   double spacing_m = 0.005;  // distance between neighbouring samples, the same in x and y [m]
   int nx = 0;                // samples along x
   int ny = 0;                // samples along y
-  std::vector<float> z_m;    // z_m[iy * nx + ix]: height at (x0 + ix*spacing, y0 + iy*spacing) [m, world z]
+  std::vector<float>
+      z_m;  // z_m[iy * nx + ix]: height at (x0 + ix*spacing, y0 + iy*spacing) [m, world z]
 
   // Height at (x, y) [m, world] by bilinear interpolation of the four
   // surrounding samples; outside the grid the point is first clamped onto its

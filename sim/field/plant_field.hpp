@@ -15,7 +15,8 @@ namespace rowsim::field {
 struct PlantFieldSpec {
   // Rows, sown parallel to the target line as a seeder leaves them.
   TargetLine line;
-  std::vector<double> row_offsets_m = {-0.6, 0.0, 0.6};  // row centres, perpendicular to the line [m, +left]
+  std::vector<double> row_offsets_m = {-0.6, 0.0,
+                                       0.6};  // row centres, perpendicular to the line [m, +left]
 
   // Plant positions: slots every spacing_m from x_begin_m up to x_end_m
   // (line abscissa), each plant scattered about its slot.
@@ -27,9 +28,10 @@ struct PlantFieldSpec {
   double gap_probability = 0.05;   // chance that a slot stays empty [1, within [0, 1]]
 
   // Soybean plants.
-  double height_m = 0.060;       // mean height of the top above the ground [m, > 0]
-  double leaf_width_m = 0.100;   // mean canopy width, leaf tip to leaf tip, seen from above [m, > 0]
-  double size_variation = 0.15;  // relative standard deviation of a plant's size (height and width together) [1, >= 0]
+  double height_m = 0.060;      // mean height of the top above the ground [m, > 0]
+  double leaf_width_m = 0.100;  // mean canopy width, leaf tip to leaf tip, seen from above [m, > 0]
+  double size_variation =
+      0.15;  // relative standard deviation of a plant's size (height and width together) [1, >= 0]
 
   // Weeds, scattered uniformly over the strip between the outermost rows
   // (none with a single row) except within weed_row_clearance_m of any row
@@ -66,6 +68,7 @@ struct Plant {
 // naming the file if the leaflet mesh cannot be read or does not extend
 // along +x.
 std::vector<Plant> generatePlants(const PlantFieldSpec& spec,
-                                  const std::function<double(double x_m, double y_m)>& ground_z_m, std::uint64_t seed);
+                                  const std::function<double(double x_m, double y_m)>& ground_z_m,
+                                  std::uint64_t seed);
 
 }  // namespace rowsim::field

@@ -12,9 +12,10 @@
 namespace rowsim::field {
 
 struct LeafShape {
-  double azimuth_rad = 0.0;       // direction the leaf points, from P's +x towards +y [rad]
-  double pitch_rad = 0.0;         // rise of petiole and midrib above the horizontal [rad, tip up > 0]
-  double roll_rad = 0.0;          // twist of the blade about its midrib [rad, right-handed about the midrib]
+  double azimuth_rad = 0.0;  // direction the leaf points, from P's +x towards +y [rad]
+  double pitch_rad = 0.0;    // rise of petiole and midrib above the horizontal [rad, tip up > 0]
+  double roll_rad =
+      0.0;  // twist of the blade about its midrib [rad, right-handed about the midrib]
   double petiole_length_m = 0.0;  // from the stem's top node to the blade's base [m, >= 0]
   double length_m = 0.0;          // blade length, base to tip [m, > 0]
 };
@@ -35,7 +36,8 @@ struct PlantShape {
 // plant on sloping soil shows no gap. Petioles are triangular prisms 1.5 mm
 // across. Triangles: 28 per leaf with the shipped leaflet, 10 for the stem,
 // 7 per petiole.
-geometry::TriangleMesh buildPlantMesh(const PlantShape& shape, const geometry::TriangleMesh& leaflet_L,
+geometry::TriangleMesh buildPlantMesh(const PlantShape& shape,
+                                      const geometry::TriangleMesh& leaflet_L,
                                       double leaflet_length_m);
 
 }  // namespace rowsim::field

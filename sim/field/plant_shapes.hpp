@@ -21,13 +21,13 @@ namespace rowsim::field {
 // soybean leaves have no preferred direction relative to the row), each
 // leaf 10 deg off opposite, pitched up 15 +- 8 deg (within 0-40 deg), its
 // blade rolled +- 10 deg.
-PlantShape sampleSoybeanShape(double height_m, double canopy_width_m, double size_variation, std::mt19937_64& rng,
-                              StandardNormal& normal);
+PlantShape sampleSoybeanShape(double height_m, double canopy_width_m, double size_variation,
+                              std::mt19937_64& rng, StandardNormal& normal);
 
 // A weed seedling: a 1.5 mm stem with two opposite leaflets (cotyledon-like,
 // 20 deg off opposite), pitched up 25 +- 10 deg (within 0-50 deg), reaching
 // width_m / 2 each from the stem, the top at height_m; size varied as above.
-PlantShape sampleWeedShape(double height_m, double width_m, double size_variation, std::mt19937_64& rng,
-                           StandardNormal& normal);
+PlantShape sampleWeedShape(double height_m, double width_m, double size_variation,
+                           std::mt19937_64& rng, StandardNormal& normal);
 
 }  // namespace rowsim::field

@@ -16,10 +16,14 @@ namespace rowsim::field {
 // Seed of an independent random stream derived from a generator's seed
 // (sim/core/seeds.hpp). Separate streams keep, for example, the crop plants
 // unchanged when only the weed density changes.
-inline std::uint64_t substreamSeed(std::uint64_t seed, std::uint64_t stream) { return mixSeed(seed, stream); }
+inline std::uint64_t substreamSeed(std::uint64_t seed, std::uint64_t stream) {
+  return mixSeed(seed, stream);
+}
 
 // Uniform on [0, 1) with 53 random bits.
-inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+inline double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 // Standard normal draws by Marsaglia's polar method (Box-Muller without the
 // sine and cosine, which cost more than the rest of a terrain's noise): a

@@ -14,7 +14,8 @@ double TargetLine::y_m(double x_m) const {
 
 double TargetLine::heading_rad(double x_m) const {
   const double wavenumber_per_m = 2.0 * kPi / meander_wavelength_m;
-  const double slope = meander_amplitude_m * wavenumber_per_m * std::cos(wavenumber_per_m * x_m + meander_phase_rad);
+  const double slope =
+      meander_amplitude_m * wavenumber_per_m * std::cos(wavenumber_per_m * x_m + meander_phase_rad);
   return std::atan(slope);
 }
 

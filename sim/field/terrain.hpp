@@ -11,15 +11,17 @@
 namespace rowsim::field {
 
 struct TerrainSpec {
-  double x_min_m = 0.0;  // extent of the grid along the field [m, world x]; the grid starts at x_min_m
+  double x_min_m =
+      0.0;  // extent of the grid along the field [m, world x]; the grid starts at x_min_m
   double x_max_m = 0.0;  //   and reaches at least x_max_m
   double y_min_m = 0.0;  // extent across the field [m, world y, +left], likewise
   double y_max_m = 0.0;
   double spacing_m = 0.005;  // grid spacing, the same in x and y [m, > 0]
 
   // Harrowed soil: a Gaussian random field (see gaussian_random_field.hpp).
-  double roughness_rms_m = 0.004;         // RMS height about the mean soil level [m, >= 0]
-  double roughness_correlation_m = 0.03;  // lag at which the correlation falls to 1/e [m, >= spacing_m if rough]
+  double roughness_rms_m = 0.004;  // RMS height about the mean soil level [m, >= 0]
+  double roughness_correlation_m =
+      0.03;  // lag at which the correlation falls to 1/e [m, >= spacing_m if rough]
 
   // Line-marker groove: a V cross-section, measured perpendicular to the
   // target line and centred on it; its depth is the bottom's depth below the

@@ -18,15 +18,16 @@ namespace {
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;
-  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return e;
 }
 
 // Appends the triangles of every mesh under `node`; X_FP maps the parent's
 // frame into the file's root frame. A mesh referenced by several nodes is
 // appended once per node, as the scene draws it.
-void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_FP, TriangleMesh& out,
-                const std::filesystem::path& file) {
+void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_FP,
+                TriangleMesh& out, const std::filesystem::path& file) {
   const Eigen::Matrix4d X_FN = X_FP * toEigen(node.mTransformation);
   for (unsigned int i = 0; i < node.mNumMeshes; ++i) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
@@ -49,10 +50,12 @@ void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d&
     for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
-      out.triangles.push_back({offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
+      out.triangles.push_back(
+          {offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
     }
   }
-  for (unsigned int c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], X_FN, out, file);
+  for (unsigned int c = 0; c < node.mNumChildren; ++c)
+    appendNode(scene, *node.mChildren[c], X_FN, out, file);
 }
 
 // Runs assimp on `file` (in the forked child). Throws InputError.
@@ -66,7 +69,8 @@ TriangleMesh importWithAssimp(const std::filesystem::path& file) {
   const aiScene* scene =
       importer.ReadFile(file.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                                            aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+  if (scene == nullptr || scene->mRootNode == nullptr ||
+      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     throw InputError(file, std::string("cannot read mesh: ") + importer.GetErrorString());
   }
   TriangleMesh mesh;
@@ -79,9 +83,8 @@ TriangleMesh importWithAssimp(const std::filesystem::path& file) {
 // the vertices (three doubles each) and the triangles (three std::uint32_t).
 std::string serialize(const TriangleMesh& mesh) {
   const std::uint64_t counts[2] = {mesh.vertices_m.size(), mesh.triangles.size()};
-  std::string bytes(sizeof counts + counts[0] * 3 * sizeof(double) +
-                        counts[1] * 3 * sizeof(std::uint32_t),
-                    '\0');
+  std::string bytes(
+      sizeof counts + counts[0] * 3 * sizeof(double) + counts[1] * 3 * sizeof(std::uint32_t), '\0');
   char* out = bytes.data();
   std::memcpy(out, counts, sizeof counts);
   out += sizeof counts;
@@ -98,7 +101,9 @@ std::string serialize(const TriangleMesh& mesh) {
 
 TriangleMesh deserialize(const std::string& bytes, const std::filesystem::path& file) {
   std::uint64_t counts[2] = {0, 0};
-  const auto broken = [&] { return InputError(file, "the mesh import sent back a malformed answer"); };
+  const auto broken = [&] {
+    return InputError(file, "the mesh import sent back a malformed answer");
+  };
   if (bytes.size() < sizeof counts) throw broken();
   std::memcpy(counts, bytes.data(), sizeof counts);
   const std::uint64_t vertex_bytes = 3 * sizeof(double), triangle_bytes = 3 * sizeof(std::uint32_t);
@@ -137,10 +142,12 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
   return loadTriangleMesh(file, meshImportTimeLimit(ec ? 0 : size));
 }
 
-TriangleMesh loadTriangleMesh(const std::filesystem::path& file, std::chrono::milliseconds time_limit) {
+TriangleMesh loadTriangleMesh(const std::filesystem::path& file,
+                              std::chrono::milliseconds time_limit) {
   std::error_code ec;  // a path that cannot even be examined counts as missing
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(file, "mesh file not found (expected a file assimp reads: OBJ, STL, PLY, glTF, ...)");
+    throw InputError(
+        file, "mesh file not found (expected a file assimp reads: OBJ, STL, PLY, glTF, ...)");
   }
   const ForkedCallResult result =
       callForked([&file] { return serialize(importWithAssimp(file)); }, time_limit);
@@ -154,10 +161,11 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file, std::chrono::mi
       }
       throw InputError(file, "cannot read mesh: " + result.bytes);
     case ForkedCallResult::Outcome::kTimedOut:
-      throw InputError(file, "the mesh importer (assimp) did not finish reading this file within " +
-                                 std::to_string(time_limit.count() / 1000.0).substr(0, 5) +
-                                 " s; it is probably malformed (assimp 5.2.5 never returns on "
-                                 "some broken Collada and PLY files): re-export it, e.g. as OBJ or STL");
+      throw InputError(file,
+                       "the mesh importer (assimp) did not finish reading this file within " +
+                           std::to_string(time_limit.count() / 1000.0).substr(0, 5) +
+                           " s; it is probably malformed (assimp 5.2.5 never returns on "
+                           "some broken Collada and PLY files): re-export it, e.g. as OBJ or STL");
     case ForkedCallResult::Outcome::kDied:
       break;
   }

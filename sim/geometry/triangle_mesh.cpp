@@ -16,7 +16,8 @@ void appendMesh(TriangleMesh& dst, const TriangleMesh& src) {
   const auto offset = static_cast<std::uint32_t>(dst.vertices_m.size());
   dst.vertices_m.insert(dst.vertices_m.end(), src.vertices_m.begin(), src.vertices_m.end());
   dst.triangles.reserve(dst.triangles.size() + src.triangles.size());
-  for (const auto& t : src.triangles) dst.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (const auto& t : src.triangles)
+    dst.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
 Eigen::AlignedBox3d bounds(const TriangleMesh& mesh) {

@@ -14,8 +14,9 @@
 namespace rowsim::geometry {
 
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices_m;              // vertex positions [m, owner's frame]
-  std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into vertices_m, counter-clockwise from the front
+  std::vector<Eigen::Vector3d> vertices_m;  // vertex positions [m, owner's frame]
+  std::vector<std::array<std::uint32_t, 3>>
+      triangles;  // indices into vertices_m, counter-clockwise from the front
 };
 
 // Reads any mesh file assimp reads (OBJ, STL, PLY, glTF, ...): faces are
@@ -31,7 +32,8 @@ struct TriangleMesh {
 // triangle.
 TriangleMesh loadTriangleMesh(const std::filesystem::path& file);
 // The same with a given time limit for the import (tests, fuzzing).
-TriangleMesh loadTriangleMesh(const std::filesystem::path& file, std::chrono::milliseconds time_limit);
+TriangleMesh loadTriangleMesh(const std::filesystem::path& file,
+                              std::chrono::milliseconds time_limit);
 
 // How long an import of a file of this size may take: 10 s plus 1 s per MiB.
 std::chrono::milliseconds meshImportTimeLimit(std::uintmax_t file_size_bytes);

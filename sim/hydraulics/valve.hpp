@@ -23,7 +23,10 @@ struct ValveParams {
 };
 
 struct ValveState {
-  struct Command { double t_s; double voltage_v; };
+  struct Command {
+    double t_s;
+    double voltage_v;
+  };
   std::deque<Command> pending;  // commands not yet through the dead time, oldest first
   double delayed_v = 0.0;       // command that has passed the dead time [V]
   double spool_v = 0.0;         // spool position as an equivalent voltage [V]

@@ -1,9 +1,9 @@
 #include "sim/model/console_log_capture.hpp"
 
+#include <console_bridge/console.h>
+
 #include <algorithm>
 #include <mutex>
-
-#include <console_bridge/console.h>
 
 namespace rowsim::model {
 namespace {
@@ -32,8 +32,7 @@ class ConsoleLogCapture::Handler : public console_bridge::OutputHandler {
     console_bridge::useOutputHandler(this);
     // Errors must reach the capture even where the process silenced them;
     // a lower level the process chose stays, so nothing it wanted is lost.
-    console_bridge::setLogLevel(
-        std::min(previous_level_, console_bridge::CONSOLE_BRIDGE_LOG_WARN));
+    console_bridge::setLogLevel(std::min(previous_level_, console_bridge::CONSOLE_BRIDGE_LOG_WARN));
   }
 
   ~Handler() override {

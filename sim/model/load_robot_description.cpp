@@ -1,10 +1,10 @@
 // loadRobotDescription(): file -> XML check -> urdfdom -> RobotDescription.
 
-#include <fstream>
-#include <sstream>
-
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "sim/core/input_error.hpp"
 #include "sim/model/console_log_capture.hpp"
@@ -68,9 +68,9 @@ RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file) {
   // urdfdom drops some faulty elements with only an error in its log, so a
   // logged error fails the load even when a model came back.
   if (!model || !errors.empty()) {
-    throw InputError(source, "not a valid URDF robot model: " +
-                                 (errors.empty() ? std::string("urdfdom gave no reason")
-                                                 : joinLines(errors)));
+    throw InputError(
+        source, "not a valid URDF robot model: " +
+                    (errors.empty() ? std::string("urdfdom gave no reason") : joinLines(errors)));
   }
   return toRobotDescription(*model, source);
 }

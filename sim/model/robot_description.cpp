@@ -28,11 +28,10 @@ std::string joinItemNames(const Items& items) {
 }  // namespace
 
 const Link& RobotDescription::link(const std::string& link_name) const {
-  const auto found = std::find_if(links.begin(), links.end(),
-                                  [&](const Link& l) { return l.name == link_name; });
+  const auto found =
+      std::find_if(links.begin(), links.end(), [&](const Link& l) { return l.name == link_name; });
   if (found == links.end()) {
-    throw InputError(source, "no link '" + link_name +
-                                 "' (the simulator needs links: tractor: " +
+    throw InputError(source, "no link '" + link_name + "' (the simulator needs links: tractor: " +
                                  joinNames(names::kTractorLinks) +
                                  "; implement: " + joinNames(names::kImplementLinks) +
                                  "; this file has: " + joinItemNames(links) + ")");

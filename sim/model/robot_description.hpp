@@ -9,21 +9,21 @@
 // shape frame, P a joint's parent link frame, J the joint frame (which is
 // also the child link's frame at zero joint position).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
 namespace rowsim::model {
 
 // Mass properties of one link.
 struct Inertial {
-  double mass_kg = 0;                                   // > 0 [kg]
-  Eigen::Vector3d com_L_m = Eigen::Vector3d::Zero();    // centre of mass in L [m]
-  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();  // about the centre of mass, in L's axes [kg m^2]
+  double mass_kg = 0;                                 // > 0 [kg]
+  Eigen::Vector3d com_L_m = Eigen::Vector3d::Zero();  // centre of mass in L [m]
+  Eigen::Matrix3d inertia_kg_m2 =
+      Eigen::Matrix3d::Zero();  // about the centre of mass, in L's axes [kg m^2]
 };
 
 // Colour, each component in [0, 1].
@@ -35,14 +35,16 @@ struct Rgba {
 struct Shape {
   enum class Kind { Box, Cylinder, Sphere, Mesh };
   Kind kind = Kind::Box;
-  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  // Box: full edge lengths along S's x, y, z [m]
-  double radius_m = 0;                                   // Cylinder, Sphere: radius [m]
-  double length_m = 0;                                   // Cylinder: length along S's z axis [m]
-  std::filesystem::path mesh_file;                       // Mesh: absolute path, checked to exist
-  Eigen::Vector3d mesh_scale{1, 1, 1};                   // Mesh: scale of the file's coordinates along S's x, y, z [-]
+  Eigen::Vector3d box_size_m =
+      Eigen::Vector3d::Zero();      // Box: full edge lengths along S's x, y, z [m]
+  double radius_m = 0;              // Cylinder, Sphere: radius [m]
+  double length_m = 0;              // Cylinder: length along S's z axis [m]
+  std::filesystem::path mesh_file;  // Mesh: absolute path, checked to exist
+  Eigen::Vector3d mesh_scale{1, 1,
+                             1};  // Mesh: scale of the file's coordinates along S's x, y, z [-]
   Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  // shape frame S in link frame L [m]
-  Rgba colour{0.6, 0.6, 0.6, 1.0};  // visuals: the URDF material's colour, this grey where it has none;
-                                    // collisions: unused
+  Rgba colour{0.6, 0.6, 0.6, 1.0};  // visuals: the URDF material's colour, this grey where it has
+                                    // none; collisions: unused
 };
 
 struct Link {
@@ -56,9 +58,11 @@ struct Joint {
   enum class Type { Fixed, Continuous, Revolute, Prismatic, Other };  // Other: floating, planar
   std::string name;
   Type type = Type::Fixed;
-  std::string parent, child;                                // link names
-  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();   // joint frame J in parent link frame P [m]
-  Eigen::Vector3d axis_J = Eigen::Vector3d::Zero();         // unit motion axis in J (planar: the plane's normal); zero for fixed and floating joints
+  std::string parent, child;  // link names
+  Eigen::Isometry3d X_PJ =
+      Eigen::Isometry3d::Identity();                 // joint frame J in parent link frame P [m]
+  Eigen::Vector3d axis_J = Eigen::Vector3d::Zero();  // unit motion axis in J (planar: the plane's
+                                                     // normal); zero for fixed and floating joints
   // Limits from the URDF's <limit>; all zero where it has none. Prismatic:
   // m, N, m/s; Revolute and Continuous: rad, N m, rad/s (Continuous has no
   // position limits).
@@ -68,11 +72,11 @@ struct Joint {
 };
 
 struct RobotDescription {
-  std::string name;                 // the URDF's robot name
-  std::filesystem::path source;     // absolute path of the URDF file it came from
-  std::string root_link;            // the link no joint moves
-  std::vector<Link> links;          // parent before child, the root first
-  std::vector<Joint> joints;        // each before the joints below its child link
+  std::string name;              // the URDF's robot name
+  std::filesystem::path source;  // absolute path of the URDF file it came from
+  std::string root_link;         // the link no joint moves
+  std::vector<Link> links;       // parent before child, the root first
+  std::vector<Joint> joints;     // each before the joints below its child link
 
   // The link or joint with this name. Throws InputError naming `source`, the
   // missing name, the names the simulator needs and those this file has.

@@ -1,9 +1,8 @@
 #include "sim/model/urdf_conversion.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
 
 #include "sim/core/input_error.hpp"
 #include "sim/model/mesh_path.hpp"
@@ -86,7 +85,7 @@ Inertial toInertial(const urdf::Inertial& inertial, const std::filesystem::path&
     throw InputError(source, "link '" + link_name + "': mass is " + number(inertial.mass) +
                                  " kg, expected a positive mass");
   }
-  Eigen::Matrix3d inertia_I;  // in the <inertial> element's own frame I
+  Eigen::Matrix3d inertia_I;                              // in the <inertial> element's own frame I
   inertia_I << inertial.ixx, inertial.ixy, inertial.ixz,  //
       inertial.ixy, inertial.iyy, inertial.iyz,           //
       inertial.ixz, inertial.iyz, inertial.izz;
@@ -146,11 +145,16 @@ Link toLink(const urdf::Link& link, const std::filesystem::path& source) {
 
 Joint::Type toJointType(int urdf_type) {
   switch (urdf_type) {
-    case urdf::Joint::FIXED: return Joint::Type::Fixed;
-    case urdf::Joint::CONTINUOUS: return Joint::Type::Continuous;
-    case urdf::Joint::REVOLUTE: return Joint::Type::Revolute;
-    case urdf::Joint::PRISMATIC: return Joint::Type::Prismatic;
-    default: return Joint::Type::Other;
+    case urdf::Joint::FIXED:
+      return Joint::Type::Fixed;
+    case urdf::Joint::CONTINUOUS:
+      return Joint::Type::Continuous;
+    case urdf::Joint::REVOLUTE:
+      return Joint::Type::Revolute;
+    case urdf::Joint::PRISMATIC:
+      return Joint::Type::Prismatic;
+    default:
+      return Joint::Type::Other;
   }
 }
 

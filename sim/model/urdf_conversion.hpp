@@ -3,9 +3,9 @@
 // with the checks urdfdom does not make (positive mass, a physical inertia,
 // positive shape sizes, existing mesh files, a usable joint axis).
 
-#include <filesystem>
-
 #include <urdf_model/model.h>
+
+#include <filesystem>
 
 #include "sim/model/robot_description.hpp"
 

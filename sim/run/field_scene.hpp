@@ -20,7 +20,7 @@ struct FieldScene {
 struct RigScene {
   struct Prop {
     geometry::TriangleMesh mesh_M;  // in the prop's frame M [m]
-    Eigen::Isometry3d X_WM;        // the prop's pose in the world, as the stage last set it [m]
+    Eigen::Isometry3d X_WM;         // the prop's pose in the world, as the stage last set it [m]
     bool plate = false;             // the sliding plate (drawn lighter)
   };
   std::vector<Prop> props;

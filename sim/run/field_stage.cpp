@@ -173,7 +173,8 @@ class FieldStage : public Stage {
 
   void makeDriverPath() {
     if (s_.driver.mode == "replay") {
-      replay_ = readInterpolationTable(s_.resolve(s_.driver.track_csv), "distance_m, lateral_offset_m");
+      replay_ =
+          readInterpolationTable(s_.resolve(s_.driver.track_csv), "distance_m, lateral_offset_m");
       return;
     }
     driver::WeaveParams weave;

@@ -9,16 +9,16 @@ namespace rowsim::run {
 
 // One row of trace.csv, at the trace rate.
 struct TraceRow {
-  double t_s;                 // simulated time [s]
-  double distance_m;          // tractor travel since the measured run's start [m] (rig: 0)
-  double tractor_y_m;         // tractor centre (rear axle centre) [m, world y] (rig: frame)
-  double tractor_nominal_y_m; // where the tractor centre should be without weave [m, world y]
-  double implement_y_m;       // sensor centre [m, world y]
-  double target_y_m;          // target line (or V-model) at the sensor [m, world y]
-  double detected_y_m;        // last detected target [m, world y]; NaN when lost
-  double voltage_v;           // controller's last valve command [V]
-  double slide_m;             // slide position [m, +left of the tractor frame]
-  double cylinder_speed_m_s;  // speed the valve asks of the cylinder [m/s, +left]
+  double t_s;                  // simulated time [s]
+  double distance_m;           // tractor travel since the measured run's start [m] (rig: 0)
+  double tractor_y_m;          // tractor centre (rear axle centre) [m, world y] (rig: frame)
+  double tractor_nominal_y_m;  // where the tractor centre should be without weave [m, world y]
+  double implement_y_m;        // sensor centre [m, world y]
+  double target_y_m;           // target line (or V-model) at the sensor [m, world y]
+  double detected_y_m;         // last detected target [m, world y]; NaN when lost
+  double voltage_v;            // controller's last valve command [V]
+  double slide_m;              // slide position [m, +left of the tractor frame]
+  double cylinder_speed_m_s;   // speed the valve asks of the cylinder [m/s, +left]
 };
 
 // One station every station_spacing_m of travel (field runs), as the
@@ -31,15 +31,16 @@ struct StationRow {
 
 // One mirror face: what the controller saw and did.
 struct FaceRow {
-  std::int64_t face;          // face index since t = 0
-  double t_s;                 // hand-over time (end of the face's sweep) [s]
-  int samples;                // samples in the window [-]
-  int valid;                  // of those, valid [-]
-  bool found;                 // the controller found a target
-  double detected_y_m;        // detected target relative to the sensor [m, +left] (0 if lost)
-  double truth_y_m;           // true target relative to the sensor at the detected point [m]; NaN if none visible
-  double voltage_v;           // command [V]
-  bool in_run;                // inside the measured run (field) / analysis window (rig)
+  std::int64_t face;    // face index since t = 0
+  double t_s;           // hand-over time (end of the face's sweep) [s]
+  int samples;          // samples in the window [-]
+  int valid;            // of those, valid [-]
+  bool found;           // the controller found a target
+  double detected_y_m;  // detected target relative to the sensor [m, +left] (0 if lost)
+  double truth_y_m;     // true target relative to the sensor at the detected point [m]; NaN if none
+                        // visible
+  double voltage_v;     // command [V]
+  bool in_run;          // inside the measured run (field) / analysis window (rig)
 };
 
 // Full-rate record for the rig's metrics (every physics step).

@@ -4,11 +4,11 @@
 // value of the wrong type or outside its range is an InputError naming the
 // file, the line and the key.
 
-#include <filesystem>
-#include <string>
-
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "sim/scenario/scenario.hpp"
 

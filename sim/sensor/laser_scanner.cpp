@@ -48,7 +48,8 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
     const Beam beam = beamAt(params_.mirror, t_s);
     if (std::abs(beam.alpha_rad) > params_.half_angle_rad) continue;  // inside the housing
 
-    const Eigen::Isometry3d X_WS = interpolate(X_WS0, X_WS1, span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
+    const Eigen::Isometry3d X_WS =
+        interpolate(X_WS0, X_WS1, span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
     ScanSample sample;
     sample.t_s = t_s;
     sample.angle_rad = beam.alpha_rad;
@@ -58,7 +59,8 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
     const RayAnswer answer = cast(sample.origin_W, direction_W, reach_m);
     const double noise_m = params_.range_noise_m * unit_normal_(noise_rng_);
     const double measured_m = answer.distance_m + noise_m;
-    sample.valid = answer.hit && measured_m >= params_.range_min_m && measured_m <= params_.range_max_m;
+    sample.valid =
+        answer.hit && measured_m >= params_.range_min_m && measured_m <= params_.range_max_m;
     sample.range_m = sample.valid ? measured_m : 0.0;
     sample.hit_W = sample.origin_W + direction_W * (answer.hit ? answer.distance_m : reach_m);
     sample.truth_y_m = truth(t_s, X_WS);

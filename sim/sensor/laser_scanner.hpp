@@ -27,7 +27,7 @@ struct LaserParams {
   double half_angle_rad;  // beam angle from vertical where the housing window ends [rad]
   double range_min_m;     // measuring range [m]
   double range_max_m;
-  double range_noise_m;   // range noise std-dev [m]
+  double range_noise_m;  // range noise std-dev [m]
 };
 
 struct ScanSample {
@@ -41,8 +41,8 @@ struct ScanSample {
 };
 
 struct Scan {
-  std::int64_t face = 0;      // face index since t = 0
-  double t_end_s = 0;         // when the face's sweep ended and the scan is handed over [s]
+  std::int64_t face = 0;  // face index since t = 0
+  double t_end_s = 0;     // when the face's sweep ended and the scan is handed over [s]
   std::vector<ScanSample> samples;
 };
 

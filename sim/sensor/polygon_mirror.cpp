@@ -17,18 +17,21 @@ double mirrorAngle_rad(const PolygonMirrorParams& params, double t_s) {
 }  // namespace
 
 std::int64_t faceAt(const PolygonMirrorParams& params, double t_s) {
-  return static_cast<std::int64_t>(std::floor(mirrorAngle_rad(params, t_s) / (2.0 * kPi / params.faces)));
+  return static_cast<std::int64_t>(
+      std::floor(mirrorAngle_rad(params, t_s) / (2.0 * kPi / params.faces)));
 }
 
 double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face) {
-  return (static_cast<double>(face + 1) * 2.0 * kPi / params.faces - params.phase_rad) / params.speed_rad_s;
+  return (static_cast<double>(face + 1) * 2.0 * kPi / params.faces - params.phase_rad) /
+         params.speed_rad_s;
 }
 
 Beam beamAt(const PolygonMirrorParams& params, double t_s) {
   const double face_span_rad = 2.0 * kPi / params.faces;
   Beam beam;
   beam.face = faceAt(params, t_s);
-  const double turned_rad = mirrorAngle_rad(params, t_s) - static_cast<double>(beam.face) * face_span_rad;
+  const double turned_rad =
+      mirrorAngle_rad(params, t_s) - static_cast<double>(beam.face) * face_span_rad;
   beam.face_angle_rad = turned_rad - 0.5 * face_span_rad;
   beam.alpha_rad = 2.0 * beam.face_angle_rad;
 
@@ -45,7 +48,8 @@ Beam beamAt(const PolygonMirrorParams& params, double t_s) {
   const Eigen::Vector3d axis_S = -params.inradius_m * n0;
   const Eigen::Vector3d incident(0.0, -1.0, 0.0);
   // Face plane: normal . (p - axis) = inradius; incident line p = (0, y, 0).
-  const double y_hit = axis_S.y() + (params.inradius_m - normal.z() * (0.0 - axis_S.z())) / normal.y();
+  const double y_hit =
+      axis_S.y() + (params.inradius_m - normal.z() * (0.0 - axis_S.z())) / normal.y();
   beam.origin_S = Eigen::Vector3d(0.0, y_hit, 0.0);
   beam.direction_S = incident - 2.0 * incident.dot(normal) * normal;
   return beam;

@@ -11,9 +11,8 @@
 // real and the controller, which assumes one origin, sees it as a small
 // error.
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace rowsim::sensor {
 
@@ -28,8 +27,8 @@ struct PolygonMirrorParams {
 struct Beam {
   std::int64_t face = 0;        // index of the face in use since t = 0 [-]
   double face_angle_rad = 0.0;  // face rotation from square, in [-pi/faces, pi/faces) [rad]
-  double alpha_rad = 0.0;       // beam angle from straight down, +left: what the encoder reports [rad]
-  Eigen::Vector3d origin_S;     // reflection point, sensor frame [m]
+  double alpha_rad = 0.0;    // beam angle from straight down, +left: what the encoder reports [rad]
+  Eigen::Vector3d origin_S;  // reflection point, sensor frame [m]
   Eigen::Vector3d direction_S;  // unit beam direction, sensor frame
 };
 

@@ -23,7 +23,8 @@ Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
                      const ImplementMount& mount) {
   const model::Joint& slide = urdf.joint(model::names::kSideShift);
   if (slide.type != model::Joint::Type::Prismatic || slide.child != model::names::kImplementFrame) {
-    throw InputError(urdf.source, "joint 'side_shift' must be prismatic with child 'implement_frame'");
+    throw InputError(urdf.source,
+                     "joint 'side_shift' must be prismatic with child 'implement_frame'");
   }
   const model::Link& frame = urdf.link(model::names::kImplementFrame);
   if (!frame.inertial) throw InputError(urdf.source, "link 'implement_frame' needs an <inertial>");
@@ -81,7 +82,8 @@ double Implement::slidePosition_m() const {
 
 double Implement::slideVelocity_m_s() const {
   const btRigidBody& carrier = slider_->getRigidBodyA();
-  const Eigen::Vector3d axis_W = toEigen(slider_->getCalculatedTransformA().getBasis().getColumn(0));
+  const Eigen::Vector3d axis_W =
+      toEigen(slider_->getCalculatedTransformA().getBasis().getColumn(0));
   return toEigen(body_->getLinearVelocity() - carrier.getLinearVelocity()).dot(axis_W);
 }
 

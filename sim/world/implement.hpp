@@ -20,11 +20,11 @@
 namespace rowsim::world {
 
 struct ImplementMount {
-  btRigidBody* carrier = nullptr;        // body the slide frame is fixed to
-  Eigen::Isometry3d X_CarrierCom_F;      // slide frame in the carrier's body (COM) frame
-  Eigen::Isometry3d X_WF;               // slide frame in the world at the start
-  double stroke_m = 0.15;                // end stops at +-stroke [m]
-  double sensor_lateral_offset_m = 0;    // sensor left of the frame centre [m]
+  btRigidBody* carrier = nullptr;      // body the slide frame is fixed to
+  Eigen::Isometry3d X_CarrierCom_F;    // slide frame in the carrier's body (COM) frame
+  Eigen::Isometry3d X_WF;              // slide frame in the world at the start
+  double stroke_m = 0.15;              // end stops at +-stroke [m]
+  double sensor_lateral_offset_m = 0;  // sensor left of the frame centre [m]
 };
 
 class Implement {
@@ -38,7 +38,7 @@ class Implement {
   // velocity over the ground [N s/m].
   void applySoilDrag(double drag_n_s_per_m);
 
-  double slidePosition_m() const;   // implement offset along the slide from centre [m, +left]
+  double slidePosition_m() const;  // implement offset along the slide from centre [m, +left]
   double slideVelocity_m_s() const;
   Eigen::Isometry3d X_WI() const;  // implement frame, world
   Eigen::Isometry3d X_WS() const;  // sensor frame, world

@@ -102,8 +102,8 @@ btRigidBody* PhysicsWorld::addMachineBody(double mass_kg, const Eigen::Vector3d&
                                           const Eigen::Vector3d& box_half_extents_m,
                                           const Eigen::Isometry3d& X_W_com) {
   auto shape = std::make_unique<btBoxShape>(toBt(box_half_extents_m));
-  btRigidBody* body = addBody(std::move(shape), mass_kg, toBt(inertia_diag_kg_m2), toBt(X_W_com),
-                              kMachineGroup, 0);
+  btRigidBody* body =
+      addBody(std::move(shape), mass_kg, toBt(inertia_diag_kg_m2), toBt(X_W_com), kMachineGroup, 0);
   body->setActivationState(DISABLE_DEACTIVATION);
   return body;
 }

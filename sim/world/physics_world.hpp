@@ -3,12 +3,11 @@
 // plants, rig floor), steps with an explicit fixed step, and answers ray
 // queries for the laser and the wheels.
 
-#include <memory>
-#include <vector>
-
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Geometry>
+#include <memory>
+#include <vector>
 
 #include "sim/core/ray_answer.hpp"
 #include "sim/field/terrain.hpp"

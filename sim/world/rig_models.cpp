@@ -31,7 +31,8 @@ geometry::TriangleMesh vModelBoard(const std::vector<double>& v_centres_y_m, dou
     section.emplace_back(c, -v_depth_m);
     section.emplace_back(c + 0.5 * v_width_m, 0.0);
   }
-  if (section.back().first > outline.y_max_m) throw std::invalid_argument("V-model leaves the board");
+  if (section.back().first > outline.y_max_m)
+    throw std::invalid_argument("V-model leaves the board");
   section.emplace_back(outline.y_max_m, 0.0);
 
   geometry::TriangleMesh mesh;

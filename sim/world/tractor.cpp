@@ -38,18 +38,19 @@ class GroundRaycaster : public btVehicleRaycaster {
 
 // Suspension of a tractor is its tyres: stiff, lightly damped. Bullet's
 // suspension parameters are per unit chassis mass.
-constexpr double kStaticDeflection_m = 0.02;   // tyre deflection under the static load
-constexpr double kDampingRatio = 0.3;          // tyre damping
-constexpr double kSuspensionRest_m = 0.10;     // ray start above the wheel centre
-constexpr double kTyreFriction = 0.9;          // tyre-soil friction coefficient
+constexpr double kStaticDeflection_m = 0.02;  // tyre deflection under the static load
+constexpr double kDampingRatio = 0.3;         // tyre damping
+constexpr double kSuspensionRest_m = 0.10;    // ray start above the wheel centre
+constexpr double kTyreFriction = 0.9;         // tyre-soil friction coefficient
 constexpr double kGravity_m_s2 = 9.81;
 
 double wheelRadius(const model::RobotDescription& urdf, const model::Link& link) {
   for (const auto& shape : link.collisions) {
     if (shape.kind == model::Shape::Kind::Cylinder) return shape.radius_m;
   }
-  throw InputError(urdf.source, "link '" + link.name +
-                                    "' needs a cylinder collision geometry giving the wheel radius");
+  throw InputError(
+      urdf.source,
+      "link '" + link.name + "' needs a cylinder collision geometry giving the wheel radius");
 }
 
 }  // namespace
@@ -74,14 +75,16 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
   }
   const Eigen::Vector3d com_C = moment_m_kg / mass_kg;
   const Eigen::Vector3d offset = inertial.com_L_m - com_C;
-  Eigen::Vector3d inertia_diag = inertial.inertia_kg_m2.diagonal() +
-                                 inertial.mass_kg * Eigen::Vector3d(offset.y() * offset.y() + offset.z() * offset.z(),
-                                                                    offset.x() * offset.x() + offset.z() * offset.z(),
-                                                                    offset.x() * offset.x() + offset.y() * offset.y());
+  Eigen::Vector3d inertia_diag =
+      inertial.inertia_kg_m2.diagonal() +
+      inertial.mass_kg * Eigen::Vector3d(offset.y() * offset.y() + offset.z() * offset.z(),
+                                         offset.x() * offset.x() + offset.z() * offset.z(),
+                                         offset.x() * offset.x() + offset.y() * offset.y());
   for (const auto& [m, p] : wheel_masses) {
     const Eigen::Vector3d d = p - com_C;
-    inertia_diag += m * Eigen::Vector3d(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(),
-                                        d.x() * d.x() + d.y() * d.y());
+    inertia_diag +=
+        m * Eigen::Vector3d(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(),
+                            d.x() * d.x() + d.y() * d.y());
   }
   geometry_.mass_kg = mass_kg;
   geometry_.p_C_hitch_m = urdf.X_RootLink(model::names::kHitch).translation();
@@ -91,8 +94,8 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
   // A centimetre of drop onto the tyres, so no wheel starts in the ground.
   constexpr double kDrop_m = 0.01;
   Eigen::Isometry3d X_WC = X_W_ground;
-  X_WC.translation() +=
-      (wheelRadius(urdf, urdf.link(model::names::kWheelRearLeft)) + kDrop_m) * X_W_ground.linear().col(2);
+  X_WC.translation() += (wheelRadius(urdf, urdf.link(model::names::kWheelRearLeft)) + kDrop_m) *
+                        X_W_ground.linear().col(2);
   const Eigen::Isometry3d X_W_com = X_WC * X_Com_C_.inverse();
   body_ = world.addMachineBody(mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
 

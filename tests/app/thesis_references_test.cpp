@@ -9,12 +9,12 @@
 // - a row with only a thesis text ("<= about 37"): the scenario's range and
 //   the band overlap.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "sim/app/validation_references.hpp"
 #include "sim/scenario/load.hpp"

@@ -39,13 +39,13 @@ class CsvTable : public test::TempFolderTest {
 
 TEST_F(CsvTable, ReadsRowsWithAHeaderCommentsAndBlankLines) {
   const InterpolationTable table = readInterpolationTable(write("track.csv",
-                                        "t_s,target_y_m\n"
-                                        "0, 0.0\n"
-                                        "\n"
-                                        "# the plate is pulled\n"
-                                        "1.0,0.06   # step\n"
-                                        " 2.5 , -0.02\r\n"),
-                                  "t_s, target_y_m");
+                                                                "t_s,target_y_m\n"
+                                                                "0, 0.0\n"
+                                                                "\n"
+                                                                "# the plate is pulled\n"
+                                                                "1.0,0.06   # step\n"
+                                                                " 2.5 , -0.02\r\n"),
+                                                          "t_s, target_y_m");
   ASSERT_EQ(table.x.size(), 3u);
   EXPECT_EQ(table.x[0], 0.0);
   EXPECT_EQ(table.x[1], 1.0);
@@ -56,24 +56,27 @@ TEST_F(CsvTable, ReadsRowsWithAHeaderCommentsAndBlankLines) {
 }
 
 TEST_F(CsvTable, ReadsAFileWithoutAHeader) {
-  const InterpolationTable table = readInterpolationTable(write("plain.csv", "0,1\n1,2\n"), "t_s, target_y_m");
+  const InterpolationTable table =
+      readInterpolationTable(write("plain.csv", "0,1\n1,2\n"), "t_s, target_y_m");
   ASSERT_EQ(table.x.size(), 2u);
 }
 
 TEST_F(CsvTable, AllowsAHeaderAfterLeadingComments) {
   // "A header line is allowed; '#' starts a comment": a file that opens
   // with a comment line says what it is and then names its columns.
-  const InterpolationTable table = readInterpolationTable(write("commented.csv",
-                                        "# recorded 2009-06-01, soybean field\n"
-                                        "distance_m,lateral_offset_m\n"
-                                        "0,0\n"
-                                        "1,0.01\n"),
-                                  "distance_m, lateral_offset_m");
+  const InterpolationTable table =
+      readInterpolationTable(write("commented.csv",
+                                   "# recorded 2009-06-01, soybean field\n"
+                                   "distance_m,lateral_offset_m\n"
+                                   "0,0\n"
+                                   "1,0.01\n"),
+                             "distance_m, lateral_offset_m");
   EXPECT_EQ(table.x.size(), 2u);
 }
 
 TEST_F(CsvTable, InterpolatesLinearlyAndHoldsTheEnds) {
-  const InterpolationTable table = readInterpolationTable(write("t.csv", "0,0\n1,2\n3,-2\n"), "t_s, target_y_m");
+  const InterpolationTable table =
+      readInterpolationTable(write("t.csv", "0,0\n1,2\n3,-2\n"), "t_s, target_y_m");
   EXPECT_NEAR(table.at(0.5), 1.0, kExact);
   EXPECT_NEAR(table.at(1.0), 2.0, kExact);
   EXPECT_NEAR(table.at(2.0), 0.0, kExact);

@@ -31,7 +31,8 @@ TEST(ValidateVideoSettings, RejectsZeroOrOddSizesAndFrameRatesOutOfRange) {
 
 TEST(ValidateVideoSettings, ReportsAMissingFfmpegBeforeARun) {
   // A PATH holding no ffmpeg: an empty folder of the test's own.
-  const std::filesystem::path empty = std::filesystem::path(::testing::TempDir()) / "no_ffmpeg_here";
+  const std::filesystem::path empty =
+      std::filesystem::path(::testing::TempDir()) / "no_ffmpeg_here";
   std::filesystem::create_directories(empty);
   const ScopedEnvironment path("PATH", empty.string());
   EXPECT_THROW(validateVideoSettings(1280, 720, 30), std::runtime_error);

@@ -34,7 +34,9 @@ constexpr double kAcfToleranceTwo = 0.055;
 constexpr double kWithinOneSigma = 0.6827;
 constexpr double kWithinOneSigmaTolerance = 0.015;
 
-double gaussianAcf(double lag_m) { return std::exp(-(lag_m * lag_m) / (kCorrelation_m * kCorrelation_m)); }
+double gaussianAcf(double lag_m) {
+  return std::exp(-(lag_m * lag_m) / (kCorrelation_m * kCorrelation_m));
+}
 
 TEST(GaussianRandomField, HasZeroMeanAndTheExactRms) {
   const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 7);
@@ -44,16 +46,20 @@ TEST(GaussianRandomField, HasZeroMeanAndTheExactRms) {
 }
 
 TEST(GaussianRandomField, AutocorrelationFollowsTheGaussianModelAlongBothAxes) {
-  const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 11);
+  const std::vector<float> z =
+      gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 11);
   struct Lag {
     int cells;
     double tolerance;
   };
-  for (const Lag lag : {Lag{kCorrelationCells / 2, kAcfToleranceHalf}, Lag{kCorrelationCells, kAcfToleranceOne},
-                        Lag{2 * kCorrelationCells, kAcfToleranceTwo}}) {
+  for (const Lag lag :
+       {Lag{kCorrelationCells / 2, kAcfToleranceHalf}, Lag{kCorrelationCells, kAcfToleranceOne},
+        Lag{2 * kCorrelationCells, kAcfToleranceTwo}}) {
     const double expected = gaussianAcf(lag.cells * kSpacing_m);
-    EXPECT_NEAR(autocorrelation(z, kNx, kNy, lag.cells, 0), expected, lag.tolerance) << "x lag " << lag.cells;
-    EXPECT_NEAR(autocorrelation(z, kNx, kNy, 0, lag.cells), expected, lag.tolerance) << "y lag " << lag.cells;
+    EXPECT_NEAR(autocorrelation(z, kNx, kNy, lag.cells, 0), expected, lag.tolerance)
+        << "x lag " << lag.cells;
+    EXPECT_NEAR(autocorrelation(z, kNx, kNy, 0, lag.cells), expected, lag.tolerance)
+        << "y lag " << lag.cells;
   }
 }
 
@@ -71,7 +77,8 @@ TEST(GaussianRandomField, SameSeedSameFieldOtherSeedOtherField) {
 }
 
 TEST(GaussianRandomField, ZeroRmsIsFlat) {
-  for (const float v : gaussianRandomField(50, 20, kSpacing_m, 0.0, kCorrelation_m, 1)) EXPECT_EQ(v, 0.0f);
+  for (const float v : gaussianRandomField(50, 20, kSpacing_m, 0.0, kCorrelation_m, 1))
+    EXPECT_EQ(v, 0.0f);
 }
 
 }  // namespace

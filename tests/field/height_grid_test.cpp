@@ -45,9 +45,12 @@ TEST(HeightGrid, InterpolatesBilinearly) {
 
 TEST(HeightGrid, ClampsOutsideTheGrid) {
   const HeightGrid grid = smallGrid();
-  EXPECT_NEAR(grid.heightAt(-5.0, -9.0), grid.z_m[0], kRoundingTolerance_m);               // beyond the first corner
-  EXPECT_NEAR(grid.heightAt(9.0, 9.0), grid.z_m[5], kRoundingTolerance_m);                 // beyond the last corner
-  EXPECT_NEAR(grid.heightAt(1.25, 3.0), grid.heightAt(1.25, -0.5), kRoundingTolerance_m);  // above the top edge
+  EXPECT_NEAR(grid.heightAt(-5.0, -9.0), grid.z_m[0],
+              kRoundingTolerance_m);  // beyond the first corner
+  EXPECT_NEAR(grid.heightAt(9.0, 9.0), grid.z_m[5],
+              kRoundingTolerance_m);  // beyond the last corner
+  EXPECT_NEAR(grid.heightAt(1.25, 3.0), grid.heightAt(1.25, -0.5),
+              kRoundingTolerance_m);  // above the top edge
 }
 
 TEST(HeightGrid, MinAndMaxAreTheExtremeSamples) {

@@ -11,7 +11,8 @@
 namespace rowsim::field {
 namespace {
 
-const std::filesystem::path kLeafletFile = std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
+const std::filesystem::path kLeafletFile =
+    std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
 
 // Sloping ground, so a foot placed at the wrong point shows.
 double slopedGround_m(double x_m, double y_m) { return 0.02 + 0.01 * x_m - 0.005 * y_m; }
@@ -44,12 +45,14 @@ LineCoordinates lineCoordinates(const TargetLine& line, const Eigen::Vector3d& p
 
 std::vector<Plant> crops(const std::vector<Plant>& plants) {
   std::vector<Plant> out;
-  std::copy_if(plants.begin(), plants.end(), std::back_inserter(out), [](const Plant& p) { return !p.weed; });
+  std::copy_if(plants.begin(), plants.end(), std::back_inserter(out),
+               [](const Plant& p) { return !p.weed; });
   return out;
 }
 std::vector<Plant> weeds(const std::vector<Plant>& plants) {
   std::vector<Plant> out;
-  std::copy_if(plants.begin(), plants.end(), std::back_inserter(out), [](const Plant& p) { return p.weed; });
+  std::copy_if(plants.begin(), plants.end(), std::back_inserter(out),
+               [](const Plant& p) { return p.weed; });
   return out;
 }
 
@@ -90,16 +93,19 @@ TEST(GeneratePlants, LeavesGapsAtTheGapProbability) {
   spec.gap_probability = 0.3;
   const double slots = 3 * 251;
   const double expected = slots * (1 - spec.gap_probability);
-  const double binomial_sd = std::sqrt(slots * spec.gap_probability * (1 - spec.gap_probability));  // 12.6
+  const double binomial_sd =
+      std::sqrt(slots * spec.gap_probability * (1 - spec.gap_probability));  // 12.6
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
-    EXPECT_NEAR(static_cast<double>(generatePlants(spec, slopedGround_m, seed).size()), expected, 4 * binomial_sd);
+    EXPECT_NEAR(static_cast<double>(generatePlants(spec, slopedGround_m, seed).size()), expected,
+                4 * binomial_sd);
   }
 }
 
 TEST(GeneratePlants, PlantsFollowTheirRowsAlongTheMeander) {
   PlantFieldSpec spec = threeRows();
   spec.line.offset_y_m = 0.1;
-  spec.line.meander_amplitude_m = 0.3;  // far beyond the scatter: a row ignoring the meander would miss by 0.3 m
+  spec.line.meander_amplitude_m =
+      0.3;  // far beyond the scatter: a row ignoring the meander would miss by 0.3 m
   spec.line.meander_wavelength_m = 8.0;
   spec.line.meander_phase_rad = 1.0;
   const std::vector<Plant> plants = generatePlants(spec, slopedGround_m, 4);
@@ -107,7 +113,8 @@ TEST(GeneratePlants, PlantsFollowTheirRowsAlongTheMeander) {
   for (const Plant& plant : crops(plants)) {
     const LineCoordinates c = lineCoordinates(spec.line, plant.base_W);
     across_m.push_back(c.offset_m - plant.row_offset_m);
-    const double slot_m = spec.x_begin_m + std::round((c.x_m - spec.x_begin_m) / spec.spacing_m) * spec.spacing_m;
+    const double slot_m =
+        spec.x_begin_m + std::round((c.x_m - spec.x_begin_m) / spec.spacing_m) * spec.spacing_m;
     along_m.push_back(c.x_m - slot_m);
     EXPECT_NEAR(plant.base_W.z(), slopedGround_m(plant.base_W.x(), plant.base_W.y()), 1e-12);
   }
@@ -138,7 +145,8 @@ TEST(GeneratePlants, SoybeansHaveTheSpecifiedHeightAndCanopyWidth) {
   spec.size_variation = 0.0;
   for (const Plant& plant : generatePlants(spec, slopedGround_m, 6)) {
     const Eigen::AlignedBox3d box = geometry::bounds(plant.mesh_W);
-    EXPECT_NEAR(box.max().z() - plant.base_W.z(), spec.height_m, 1e-12);  // the top is placed at the height
+    EXPECT_NEAR(box.max().z() - plant.base_W.z(), spec.height_m,
+                1e-12);  // the top is placed at the height
     // Tip to tip the two unifoliates span leaf_width, each reach varied by
     // 5 % and the pair 10 deg off opposite; the blades' width adds a little.
     const double span_m = spanSeenFromAbove_m(plant.mesh_W);
@@ -172,13 +180,15 @@ TEST(GeneratePlants, WeedsStayBetweenTheRowsAndOffTheirBands) {
   // Strip between the outer rows: 1.2 m wide, less 0.1 m bands at the
   // outer rows and 0.2 m at the middle one: 0.8 m x 25 m = 20 m^2.
   const double expected = spec.weeds_per_m2 * 0.8 * 25.0;
-  EXPECT_NEAR(static_cast<double>(found.size()), expected, 4 * std::sqrt(expected));  // Poisson: sd = sqrt(mean)
+  EXPECT_NEAR(static_cast<double>(found.size()), expected,
+              4 * std::sqrt(expected));  // Poisson: sd = sqrt(mean)
   for (const Plant& weed : found) {
     const LineCoordinates c = lineCoordinates(spec.line, weed.base_W);
     EXPECT_NEAR(c.offset_m, weed.row_offset_m, 1e-9);
     EXPECT_GE(c.offset_m, -0.6);
     EXPECT_LE(c.offset_m, 0.6);
-    for (const double row_m : spec.row_offsets_m) EXPECT_GE(std::abs(c.offset_m - row_m), spec.weed_row_clearance_m);
+    for (const double row_m : spec.row_offsets_m)
+      EXPECT_GE(std::abs(c.offset_m - row_m), spec.weed_row_clearance_m);
     // Smaller than a crop plant: the size factor (15 % log-normal) stays below 2.5 beyond 6 sd.
     EXPECT_LT(geometry::bounds(weed.mesh_W).max().z() - weed.base_W.z(), 2.5 * spec.weed_height_m);
     EXPECT_LT(weed.mesh_W.triangles.size(), 100u);
@@ -191,7 +201,8 @@ TEST(GeneratePlants, AddingWeedsLeavesTheCropAlone) {
   spec.weeds_per_m2 = 5.0;
   const std::vector<Plant> with = crops(generatePlants(spec, slopedGround_m, 9));
   ASSERT_EQ(with.size(), without.size());
-  for (std::size_t i = 0; i < with.size(); ++i) ASSERT_EQ(with[i].mesh_W.vertices_m, without[i].mesh_W.vertices_m);
+  for (std::size_t i = 0; i < with.size(); ++i)
+    ASSERT_EQ(with[i].mesh_W.vertices_m, without[i].mesh_W.vertices_m);
 }
 
 TEST(GeneratePlants, SameSeedSamePlantsOtherSeedOtherPlants) {
@@ -218,7 +229,8 @@ TEST(GeneratePlants, RejectsABadSpecNamingTheField) {
     generatePlants(spec, slopedGround_m, 1);
     FAIL() << "spacing 0 accepted";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("PlantFieldSpec.spacing_m"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("PlantFieldSpec.spacing_m"), std::string::npos)
+        << error.what();
   }
   spec = threeRows();
   spec.gap_probability = 1.5;
@@ -236,7 +248,8 @@ TEST(GeneratePlants, MissingLeafletIsAnInputErrorNamingTheFile) {
     generatePlants(spec, slopedGround_m, 1);
     FAIL() << "missing leaflet accepted";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("no_such_leaflet.obj"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("no_such_leaflet.obj"), std::string::npos)
+        << error.what();
   }
 }
 

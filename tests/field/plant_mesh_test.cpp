@@ -7,9 +7,11 @@
 namespace rowsim::field {
 namespace {
 
-constexpr double kRoundingTolerance_m = 1e-12;  // sums and rotations of centimetre-sized coordinates
+constexpr double kRoundingTolerance_m =
+    1e-12;  // sums and rotations of centimetre-sized coordinates
 
-const std::filesystem::path kLeafletFile = std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
+const std::filesystem::path kLeafletFile =
+    std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
 
 class PlantMeshTest : public ::testing::Test {
  protected:
@@ -32,7 +34,8 @@ class PlantMeshTest : public ::testing::Test {
 
 TEST_F(PlantMeshTest, TopIsAtTheHeightAndTheStemReachesIntoTheSoil) {
   for (const double pitch_rad : {0.0, 0.3, 0.7}) {
-    const geometry::TriangleMesh mesh = buildPlantMesh(oneLeaf(1.0, pitch_rad), leaflet_L_, leaflet_length_m_);
+    const geometry::TriangleMesh mesh =
+        buildPlantMesh(oneLeaf(1.0, pitch_rad), leaflet_L_, leaflet_length_m_);
     const Eigen::AlignedBox3d box = geometry::bounds(mesh);
     EXPECT_NEAR(box.max().z(), 0.06, kRoundingTolerance_m) << "pitch " << pitch_rad;
     EXPECT_NEAR(box.min().z(), -0.005, kRoundingTolerance_m) << "pitch " << pitch_rad;
@@ -59,14 +62,17 @@ TEST_F(PlantMeshTest, LeafPointsAlongItsAzimuthAndPitch) {
   // The leaf's first vertex is the template's petiole point: the petiole's
   // end, at the petiole length from the stem top along the leaf direction.
   const Eigen::Vector3d leaf_base = mesh.vertices_m.front();
-  const Eigen::Vector3d stem_top(0.0, 0.0, leaf_base.z() - shape.leaves[0].petiole_length_m * std::sin(pitch_rad));
-  EXPECT_NEAR((leaf_base - stem_top - shape.leaves[0].petiole_length_m * direction).norm(), 0.0, kRoundingTolerance_m);
+  const Eigen::Vector3d stem_top(
+      0.0, 0.0, leaf_base.z() - shape.leaves[0].petiole_length_m * std::sin(pitch_rad));
+  EXPECT_NEAR((leaf_base - stem_top - shape.leaves[0].petiole_length_m * direction).norm(), 0.0,
+              kRoundingTolerance_m);
   // The midrib runs along the same direction, bent only by the template's
   // 2 mm tip droop over 50 mm: within 0.05 rad.
   constexpr double kDroopAngle_rad = 0.05;
   const Eigen::Vector3d tip = mesh.vertices_m[leaflet_L_.vertices_m.size() - 1];
   EXPECT_NEAR(std::acos((tip - leaf_base).normalized().dot(direction)), 0.0, kDroopAngle_rad);
-  EXPECT_NEAR((tip - leaf_base).norm(), shape.leaves[0].length_m, 0.001);  // 1 mm: the droop shortens the chord
+  EXPECT_NEAR((tip - leaf_base).norm(), shape.leaves[0].length_m,
+              0.001);  // 1 mm: the droop shortens the chord
 }
 
 TEST_F(PlantMeshTest, LeavesTooSteepForTheHeightKeepAQuarterOfItAsStem) {

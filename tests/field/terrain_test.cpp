@@ -69,14 +69,18 @@ TEST(GenerateTerrain, GridCoversTheSpecAsBulletExpectsIt) {
 TEST(GenerateTerrain, RoughnessHasTheSpecifiedRmsAndCorrelation) {
   const TerrainSpec spec = smallPlot();
   const HeightGrid grid = generateTerrain(spec, 5);
-  constexpr double kRmsRelativeTolerance = 1e-5;  // rescaled to the exact RMS, float rounding remains
-  EXPECT_NEAR(stats::rms(grid.z_m), spec.roughness_rms_m, kRmsRelativeTolerance * spec.roughness_rms_m);
+  constexpr double kRmsRelativeTolerance =
+      1e-5;  // rescaled to the exact RMS, float rounding remains
+  EXPECT_NEAR(stats::rms(grid.z_m), spec.roughness_rms_m,
+              kRmsRelativeTolerance * spec.roughness_rms_m);
   // Correlation 1/e at one correlation length (6 samples); over 30 seeds
   // the sample value on this 4 m x 1 m grid scattered by 0.0094.
   constexpr double kAcfTolerance = 0.05;
   const int lag = static_cast<int>(std::lround(spec.roughness_correlation_m / spec.spacing_m));
-  EXPECT_NEAR(stats::autocorrelation(grid.z_m, grid.nx, grid.ny, lag, 0), std::exp(-1.0), kAcfTolerance);
-  EXPECT_NEAR(stats::autocorrelation(grid.z_m, grid.nx, grid.ny, 0, lag), std::exp(-1.0), kAcfTolerance);
+  EXPECT_NEAR(stats::autocorrelation(grid.z_m, grid.nx, grid.ny, lag, 0), std::exp(-1.0),
+              kAcfTolerance);
+  EXPECT_NEAR(stats::autocorrelation(grid.z_m, grid.nx, grid.ny, 0, lag), std::exp(-1.0),
+              kAcfTolerance);
 }
 
 TEST(GenerateTerrain, RoughnessBesideTheGrooveIsUntouched) {
@@ -88,7 +92,8 @@ TEST(GenerateTerrain, RoughnessBesideTheGrooveIsUntouched) {
   const int centre_row = static_cast<int>(std::lround(-spec.y_min_m / spec.spacing_m));
   for (int iy = 0; iy < grooved.ny; ++iy) {
     if (std::abs(iy - centre_row) < groove_rows) continue;
-    for (int ix = 0; ix < grooved.nx; ix += 97) ASSERT_EQ(sampleAt(grooved, ix, iy), sampleAt(plain, ix, iy));
+    for (int ix = 0; ix < grooved.nx; ix += 97)
+      ASSERT_EQ(sampleAt(grooved, ix, iy), sampleAt(plain, ix, iy));
   }
 }
 
@@ -98,7 +103,8 @@ TEST(GenerateTerrain, SmoothGrooveHasTheSpecifiedDepthAndWidth) {
   const int centre_row = static_cast<int>(std::lround(-spec.y_min_m / spec.spacing_m));
   for (const double x_m : {0.0, 0.7, 2.35, 4.0}) {
     const int ix = static_cast<int>(std::lround(x_m / spec.spacing_m));
-    EXPECT_NEAR(sampleAt(grid, ix, centre_row), -spec.groove_depth_m, kFloatTolerance_m) << "x = " << x_m;
+    EXPECT_NEAR(sampleAt(grid, ix, centre_row), -spec.groove_depth_m, kFloatTolerance_m)
+        << "x = " << x_m;
     // The walls are straight, so the crossings of half depth interpolate
     // exactly: the V is half as wide there as at the surface.
     const auto [low_y_m, high_y_m] = crossings(grid, ix, -0.5 * spec.groove_depth_m);
@@ -121,17 +127,19 @@ TEST(GenerateTerrain, GrooveFollowsTheMeander) {
   const HeightGrid grid = generateTerrain(spec, 1);
   // The V's walls slope by depth / half width; the deepest sample sits at
   // most half a spacing off the centre line, so at most this much higher.
-  const double apex_tolerance_m = spec.groove_depth_m / (0.5 * spec.groove_width_m) * 0.5 * spec.spacing_m;
+  const double apex_tolerance_m =
+      spec.groove_depth_m / (0.5 * spec.groove_width_m) * 0.5 * spec.spacing_m;
   // The column's cross-section of the V is straight-walled except within the
   // first order of the meander's curvature: 0.1 mm here.
   constexpr double kCentreTolerance_m = 1e-4;
   for (int ix = 0; ix < grid.nx; ix += 37) {
     const double x_m = grid.x0_m + ix * grid.spacing_m;
     const auto [low_y_m, high_y_m] = crossings(grid, ix, -0.5 * spec.groove_depth_m);
-    EXPECT_NEAR(0.5 * (low_y_m + high_y_m), spec.line.y_m(x_m), kCentreTolerance_m) << "x = " << x_m;
+    EXPECT_NEAR(0.5 * (low_y_m + high_y_m), spec.line.y_m(x_m), kCentreTolerance_m)
+        << "x = " << x_m;
     // Cut perpendicular to the line: wider in y where the line runs slanted.
-    EXPECT_NEAR((high_y_m - low_y_m) * std::cos(spec.line.heading_rad(x_m)), 0.5 * spec.groove_width_m,
-                kCentreTolerance_m)
+    EXPECT_NEAR((high_y_m - low_y_m) * std::cos(spec.line.heading_rad(x_m)),
+                0.5 * spec.groove_width_m, kCentreTolerance_m)
         << "x = " << x_m;
     double deepest_m = 0.0;
     for (int iy = 0; iy < grid.ny; ++iy) deepest_m = std::min(deepest_m, sampleAt(grid, ix, iy));
@@ -147,7 +155,8 @@ TEST(GenerateTerrain, GrooveBottomIsPressedSmootherThanTheSoil) {
   const HeightGrid grid = generateTerrain(spec, 13);
   const int centre_row = static_cast<int>(std::lround(-spec.y_min_m / spec.spacing_m));
   std::vector<float> bottom_m;
-  for (int ix = 0; ix < grid.nx; ++ix) bottom_m.push_back(static_cast<float>(sampleAt(grid, ix, centre_row)));
+  for (int ix = 0; ix < grid.nx; ++ix)
+    bottom_m.push_back(static_cast<float>(sampleAt(grid, ix, centre_row)));
   // Over 30 seeds the bottom's mean scattered by 0.055 mm about -depth and
   // its RMS by 0.025 mm about the expected fraction of the soil's 4 mm
   // (1 mm); the tolerances are 4-5 of those.

@@ -13,7 +13,8 @@ namespace {
 // The OBJ file writes coordinates with 6 decimals [m].
 constexpr double kFileRounding_m = 1e-6;
 
-const std::filesystem::path kLeafletFile = std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
+const std::filesystem::path kLeafletFile =
+    std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
 
 std::filesystem::path writeTempFile(const std::string& name, const std::string& content) {
   const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / name;
@@ -40,7 +41,7 @@ TEST(LoadTriangleMesh, ReadsTheSoybeanLeafletAsDocumented) {
   EXPECT_NEAR(box.min().x(), 0.0, kFileRounding_m);                    // petiole at the origin ...
   EXPECT_NEAR(box.max().x(), 0.050, kFileRounding_m);                  // ... tip 50 mm along +x
   EXPECT_NEAR(box.max().y() - box.min().y(), 0.030, kFileRounding_m);  // 30 mm wide
-  EXPECT_LT(box.max().z() - box.min().z(), 0.005);                     // slightly cupped, not a bowl
+  EXPECT_LT(box.max().z() - box.min().z(), 0.005);  // slightly cupped, not a bowl
   for (const auto& t : leaflet.triangles) {
     for (const std::uint32_t index : t) ASSERT_LT(index, leaflet.vertices_m.size());
     const Eigen::Vector3d normal = (leaflet.vertices_m[t[1]] - leaflet.vertices_m[t[0]])
@@ -52,7 +53,8 @@ TEST(LoadTriangleMesh, ReadsTheSoybeanLeafletAsDocumented) {
 TEST(LoadTriangleMesh, AppliesNodeTransformsAndMergesMeshes) {
   // One triangle instanced twice: under a translated node inside another
   // translated node, and under a third node. Z_UP must not rotate anything.
-  const std::filesystem::path file = writeTempFile("two_instances.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+  const std::filesystem::path file =
+      writeTempFile("two_instances.dae", R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><up_axis>Z_UP</up_axis></asset>
   <library_geometries>
@@ -93,7 +95,8 @@ TEST(LoadTriangleMesh, AppliesNodeTransformsAndMergesMeshes) {
 }
 
 TEST(LoadTriangleMesh, TriangulatesPolygons) {
-  const std::filesystem::path file = writeTempFile("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const std::filesystem::path file =
+      writeTempFile("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   const TriangleMesh mesh = loadTriangleMesh(file);
   EXPECT_EQ(mesh.triangles.size(), 2u);
   EXPECT_EQ(mesh.vertices_m.size(), 4u);
@@ -108,7 +111,8 @@ TEST(LoadTriangleMesh, DirectoryIsAnInputErrorNamingIt) {
 }
 
 TEST(LoadTriangleMesh, GarbageIsAnInputErrorNamingIt) {
-  expectInputErrorNaming(writeTempFile("garbage.obj", std::string("not a mesh\n\x01\x02\xff\xfe garbage\n", 24)));
+  expectInputErrorNaming(
+      writeTempFile("garbage.obj", std::string("not a mesh\n\x01\x02\xff\xfe garbage\n", 24)));
   expectInputErrorNaming(writeTempFile("garbage.bin", std::string(200, '\x7f')));
 }
 
@@ -132,7 +136,8 @@ TEST(LoadTriangleMesh, OffFileMissingItsAnnouncedFaceIsAnInputErrorNamingIt) {
 // Files that crash or hang assimp 5.2.5 itself (found by fuzz_mesh): the
 // import runs in a child process, so each is an InputError naming the file
 // within the time limit, and rowsim lives on.
-const std::filesystem::path kBrokenMeshes = std::filesystem::path(ROWSIM_TESTS_DIR) / "geometry/broken_meshes";
+const std::filesystem::path kBrokenMeshes =
+    std::filesystem::path(ROWSIM_TESTS_DIR) / "geometry/broken_meshes";
 
 // Long enough for a healthy import of these small files under sanitizers,
 // short enough that the hanging ones keep the test quick [ms].
@@ -150,7 +155,8 @@ std::string importErrorOf(const std::filesystem::path& file) {
 TEST(LoadTriangleMesh, AnImporterCrashIsAnInputError) {
   const std::filesystem::path file = kBrokenMeshes / "collada_float_array_count_0.dae";
   const std::string message = importErrorOf(file);
-  EXPECT_EQ(message.rfind(file.string() + ": the mesh importer (assimp) crashed", 0), 0u) << message;
+  EXPECT_EQ(message.rfind(file.string() + ": the mesh importer (assimp) crashed", 0), 0u)
+      << message;
 }
 
 TEST(LoadTriangleMesh, AnImporterThatNeverReturnsIsStoppedAtTheTimeLimit) {

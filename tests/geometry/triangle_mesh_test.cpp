@@ -20,12 +20,15 @@ TriangleMesh unitTriangle() {
 TEST(TransformMesh, MovesEveryVertexAndKeepsTriangles) {
   TriangleMesh mesh = unitTriangle();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));  // quarter turn about z, then ...
-  X.pretranslate(Eigen::Vector3d(1, 2, 3));                         // ... a shift
+  X.rotate(
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));  // quarter turn about z, then ...
+  X.pretranslate(Eigen::Vector3d(1, 2, 3));                    // ... a shift
   transformMesh(mesh, X);
   EXPECT_TRUE(mesh.vertices_m[0].isApprox(Eigen::Vector3d(1, 2, 3), kRoundingTolerance_m));
-  EXPECT_NEAR((mesh.vertices_m[1] - Eigen::Vector3d(1, 3, 3)).norm(), 0.0, kRoundingTolerance_m);  // +x turned to +y
-  EXPECT_NEAR((mesh.vertices_m[2] - Eigen::Vector3d(0, 2, 3)).norm(), 0.0, kRoundingTolerance_m);  // +y turned to -x
+  EXPECT_NEAR((mesh.vertices_m[1] - Eigen::Vector3d(1, 3, 3)).norm(), 0.0,
+              kRoundingTolerance_m);  // +x turned to +y
+  EXPECT_NEAR((mesh.vertices_m[2] - Eigen::Vector3d(0, 2, 3)).norm(), 0.0,
+              kRoundingTolerance_m);  // +y turned to -x
   EXPECT_EQ(mesh.triangles, unitTriangle().triangles);
 }
 

@@ -1,9 +1,9 @@
 // models/tractor/kubota_zl1_33.urdf: the names, dimensions and masses the
 // simulator relies on, as chosen in docs/models.md.
 
-#include <algorithm>
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "sim/model/model_names.hpp"
 #include "sim/model/robot_description.hpp"
@@ -16,12 +16,12 @@ namespace fs = std::filesystem;
 // Dimensions come straight from the file; only rounding separates them.
 constexpr double kLengthTolerance_m = 1e-9;
 
-constexpr double kRearTyreRadius_m = 0.565;   // 12.4-24
+constexpr double kRearTyreRadius_m = 0.565;  // 12.4-24
 constexpr double kRearTyreWidth_m = 0.315;
 constexpr double kFrontTyreRadius_m = 0.330;  // 6-14
 constexpr double kFrontTyreWidth_m = 0.155;
 constexpr double kWheelbase_m = 1.75;
-constexpr double kTread_m = 1.20;             // two 600 mm rows between the tyres
+constexpr double kTread_m = 1.20;  // two 600 mm rows between the tyres
 constexpr double kHitchBehindRearAxle_m = 0.70;
 constexpr double kHitchAboveGround_m = 0.45;
 
@@ -48,8 +48,8 @@ TEST(KubotaZl133Urdf, HasTheLinksTheSimulatorNeeds) {
 
 TEST(KubotaZl133Urdf, WheelsSpinAboutTheirYAxisOnContinuousJoints) {
   const RobotDescription robot = tractor();
-  for (const char* wheel : {names::kWheelFrontLeft, names::kWheelFrontRight,
-                            names::kWheelRearLeft, names::kWheelRearRight}) {
+  for (const char* wheel : {names::kWheelFrontLeft, names::kWheelFrontRight, names::kWheelRearLeft,
+                            names::kWheelRearRight}) {
     const auto joint = std::find_if(robot.joints.begin(), robot.joints.end(),
                                     [&](const Joint& j) { return j.child == wheel; });
     ASSERT_NE(joint, robot.joints.end()) << wheel;
@@ -97,8 +97,8 @@ TEST(KubotaZl133Urdf, WheelbaseAndTread) {
 TEST(KubotaZl133Urdf, AllFourTyresStandOnOneGround) {
   const RobotDescription robot = tractor();
   const double ground_z_m = -kRearTyreRadius_m;  // below the rear axle centre
-  for (const char* wheel : {names::kWheelFrontLeft, names::kWheelFrontRight,
-                            names::kWheelRearLeft, names::kWheelRearRight}) {
+  for (const char* wheel : {names::kWheelFrontLeft, names::kWheelFrontRight, names::kWheelRearLeft,
+                            names::kWheelRearRight}) {
     const double bottom_z_m =
         wheelCentre_Chassis_m(robot, wheel).z() - wheelCylinder(robot, wheel).radius_m;
     EXPECT_NEAR(bottom_z_m, ground_z_m, kLengthTolerance_m) << wheel;

@@ -28,8 +28,8 @@ class LoadRobotDescription : public test::TempFolderTest {
  protected:
   // A robot named "test" with these elements inside <robot>.
   fs::path writeRobot(const std::string& body) const {
-    return write("robot.urdf", "<?xml version=\"1.0\"?>\n<robot name=\"test\">\n" + body +
-                                   "\n</robot>\n");
+    return write("robot.urdf",
+                 "<?xml version=\"1.0\"?>\n<robot name=\"test\">\n" + body + "\n</robot>\n");
   }
 
   // The message of the InputError that loading `file` throws.
@@ -121,7 +121,8 @@ TEST_F(LoadRobotDescription, ExpressesInertiaInTheLinkFrame) {
 TEST_F(LoadRobotDescription, ConvertsJointsAndListsParentsFirst) {
   const fs::path file = writeRobot(std::string(R"(
     <link name="tip"/>
-    <link name="base">)") + kPlainInertial + R"(</link>
+    <link name="base">)") + kPlainInertial +
+                                   R"(</link>
     <link name="arm"/>
     <joint name="swing" type="revolute">
       <parent link="base"/><child link="arm"/>
@@ -159,8 +160,8 @@ TEST_F(LoadRobotDescription, ConvertsJointsAndListsParentsFirst) {
   EXPECT_DOUBLE_EQ(slide.upper, 0.15);
 
   // tip: 0.5 m along arm's x, which the swing joint turned onto base's y.
-  EXPECT_TRUE(robot.X_RootLink("tip").translation().isApprox(Eigen::Vector3d(1, 0.5, 0),
-                                                             kParseTolerance));
+  EXPECT_TRUE(
+      robot.X_RootLink("tip").translation().isApprox(Eigen::Vector3d(1, 0.5, 0), kParseTolerance));
 }
 
 TEST_F(LoadRobotDescription, FixedJointHasNoAxisAndContinuousNoPositionLimits) {
@@ -205,7 +206,8 @@ TEST_F(LoadRobotDescription, FolderInsteadOfFileNamesTheFolder) {
 }
 
 TEST_F(LoadRobotDescription, MalformedXmlNamesFileAndLine) {
-  const fs::path file = write("broken.urdf", "<robot name=\"test\">\n  <link name=\"a\">\n</robot>\n");
+  const fs::path file =
+      write("broken.urdf", "<robot name=\"test\">\n  <link name=\"a\">\n</robot>\n");
   const std::string message = loadError(file);
   EXPECT_THAT(message, HasSubstr(file.string() + ":"));
   EXPECT_THAT(message, HasSubstr("malformed XML"));
@@ -250,8 +252,9 @@ TEST_F(LoadRobotDescription, PackageUriMeshIsRefusedWithAHint) {
 
 TEST_F(LoadRobotDescription, FileUriMeshIsResolved) {
   const fs::path mesh = write("part.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const fs::path file = writeRobot("<link name=\"body\"><visual><geometry><mesh filename=\"file://" +
-                                   mesh.string() + "\"/></geometry></visual></link>");
+  const fs::path file =
+      writeRobot("<link name=\"body\"><visual><geometry><mesh filename=\"file://" + mesh.string() +
+                 "\"/></geometry></visual></link>");
   EXPECT_EQ(loadRobotDescription(file).link("body").visuals.at(0).mesh_file, mesh);
 }
 
@@ -290,7 +293,8 @@ TEST_F(LoadRobotDescription, InertiaNoBodyCanHaveIsRefused) {
 
 TEST_F(LoadRobotDescription, VisualWithoutGeometryIsRefused) {
   // urdfdom only logs this and drops the visual; the loader must not.
-  const fs::path file = writeRobot(R"(<link name="hood"><visual><origin xyz="0 0 1"/></visual></link>)");
+  const fs::path file =
+      writeRobot(R"(<link name="hood"><visual><origin xyz="0 0 1"/></visual></link>)");
   const std::string message = loadError(file);
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("hood"));

@@ -2,10 +2,10 @@
 
 #include "sim/model/robot_description.hpp"
 
-#include <functional>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <functional>
 
 #include "sim/core/input_error.hpp"
 
@@ -78,8 +78,8 @@ TEST(RobotDescription, UnknownJointNamesFileNeededAndPresentJoints) {
 }
 
 TEST(RobotDescription, RootLinkIsAtIdentity) {
-  EXPECT_TRUE(twoJointChain().X_RootLink("root").isApprox(Eigen::Isometry3d::Identity(),
-                                                         kPoseTolerance));
+  EXPECT_TRUE(
+      twoJointChain().X_RootLink("root").isApprox(Eigen::Isometry3d::Identity(), kPoseTolerance));
 }
 
 TEST(RobotDescription, ComposesJointOriginsFromTheRoot) {

@@ -1,9 +1,9 @@
 // models/implement/side_shift_implement.urdf: the slide, the frame and the
 // sensor mounting the simulator relies on, and how it fits the tractor.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "sim/model/model_names.hpp"
 #include "sim/model/robot_description.hpp"
@@ -16,13 +16,13 @@ namespace fs = std::filesystem;
 // Dimensions come straight from the file; only rounding separates them.
 constexpr double kLengthTolerance_m = 1e-9;
 
-constexpr double kStroke_m = 0.15;              // each way from the centre
+constexpr double kStroke_m = 0.15;  // each way from the centre
 constexpr double kReliefPressure_Pa = 14e6;
 constexpr double kBore_m = 0.040;
-constexpr double kEffortRounding_N = 10;        // the file rounds the force to 17.6 kN
+constexpr double kEffortRounding_N = 10;  // the file rounds the force to 17.6 kN
 constexpr double kVelocityLimit_m_per_s = 0.3;
 const Eigen::Vector3d kSensor_HitchFrame_m(-0.40, 0.0, -0.05);  // mirror axis, docs/models.md
-constexpr double kSensorAboveSoil_m = 0.40;     // every trial of the thesis
+constexpr double kSensorAboveSoil_m = 0.40;                     // every trial of the thesis
 
 RobotDescription implement() {
   return loadRobotDescription(fs::path(ROWSIM_MODELS_DIR) / "implement/side_shift_implement.urdf");
@@ -63,8 +63,8 @@ TEST(SideShiftImplementUrdf, FrameMassAndWidth) {
   double half_width_m = 0;
   for (const Shape& visual : frame.visuals) {
     if (visual.kind != Shape::Kind::Box) continue;
-    half_width_m = std::max(half_width_m, std::abs(visual.X_LS.translation().y()) +
-                                              0.5 * visual.box_size_m.y());
+    half_width_m = std::max(half_width_m,
+                            std::abs(visual.X_LS.translation().y()) + 0.5 * visual.box_size_m.y());
   }
   EXPECT_GE(2 * half_width_m, 1.5);
   EXPECT_LE(2 * half_width_m, 2.0);
@@ -87,8 +87,8 @@ TEST(SideShiftImplementUrdf, OnTheTractorTheSensorIs400MillimetresAboveTheSoil) 
       loadRobotDescription(fs::path(ROWSIM_MODELS_DIR) / "tractor/kubota_zl1_33.urdf");
   const RobotDescription robot = implement();
   const double rear_tyre_radius_m = tractor.link(names::kWheelRearLeft).collisions.at(0).radius_m;
-  const double ground_z_Chassis_m = tractor.X_RootLink(names::kWheelRearLeft).translation().z() -
-                                    rear_tyre_radius_m;
+  const double ground_z_Chassis_m =
+      tractor.X_RootLink(names::kWheelRearLeft).translation().z() - rear_tyre_radius_m;
   // The implement's root frame coincides with the tractor's hitch frame.
   const Eigen::Isometry3d X_ChassisSensor =
       tractor.X_RootLink(names::kHitch) * robot.X_RootLink(names::kLaserSensor);

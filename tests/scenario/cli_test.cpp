@@ -69,16 +69,20 @@ TEST(Cli, RenderingChangesNoResult) {
   EXPECT_TRUE(std::filesystem::exists(plain / "field_run.png"));
 
   if (std::system("command -v ffprobe > /dev/null") != 0) GTEST_SKIP() << "ffprobe not installed";
-  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                            "stream=nb_read_frames,width,height -of csv=p=0 " +
-                            (rendered / "video.mp4").string() + " > " + (rendered / "probe.txt").string();
+  const std::string probe =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 " +
+      (rendered / "video.mp4").string() + " > " + (rendered / "probe.txt").string();
   ASSERT_EQ(std::system(probe.c_str()), 0);
   int width = 0, height = 0, frames = 0;
-  ASSERT_EQ(std::sscanf(readFile(rendered / "probe.txt").c_str(), "%d,%d,%d", &width, &height, &frames), 3);
+  ASSERT_EQ(
+      std::sscanf(readFile(rendered / "probe.txt").c_str(), "%d,%d,%d", &width, &height, &frames),
+      3);
   EXPECT_EQ(width, 320);
   EXPECT_EQ(height, 240);
   // One frame at t = 0 and one every 1/fps of simulated time after it.
-  const double sim_time_s = readJson(rendered / "summary.json")["metrics"]["sim_time_s"].get<double>();
+  const double sim_time_s =
+      readJson(rendered / "summary.json")["metrics"]["sim_time_s"].get<double>();
   EXPECT_NEAR(frames, static_cast<int>(sim_time_s * 10) + 1, 1);
 }
 
@@ -104,7 +108,8 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   const nlohmann::json b = readJson(parallel / "sweep.json");
   ASSERT_EQ(a["cases"].size(), b["cases"].size());
   for (std::size_t i = 0; i < a["cases"].size(); ++i) {
-    EXPECT_EQ(simulationMetrics(a["cases"][i]["metrics"]), simulationMetrics(b["cases"][i]["metrics"]));
+    EXPECT_EQ(simulationMetrics(a["cases"][i]["metrics"]),
+              simulationMetrics(b["cases"][i]["metrics"]));
   }
   // The thesis's frequency response: gain falls and lag grows with frequency.
   const nlohmann::json& points = a["bode"][0]["points"];
@@ -112,7 +117,8 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   for (std::size_t i = 1; i < points.size(); ++i) {
     EXPECT_LT(points[i]["gain_db"].get<double>(), points[i - 1]["gain_db"].get<double>() + 0.2)
         << "gain must not rise with frequency (0.2 dB allows the dead band's low-frequency ripple)";
-    EXPECT_GT(points[i]["phase_lag_deg"].get<double>(), points[i - 1]["phase_lag_deg"].get<double>());
+    EXPECT_GT(points[i]["phase_lag_deg"].get<double>(),
+              points[i - 1]["phase_lag_deg"].get<double>());
   }
   EXPECT_TRUE(std::filesystem::exists(serial / "bode.png"));
   EXPECT_TRUE(std::filesystem::exists(serial / "sweep.csv"));
@@ -121,9 +127,10 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
 
 TEST(Cli, AReplayedTrackIsDrivenAsRecorded) {
   const auto out = freshDir("replay");
-  const CommandResult r = runRowsim("run --quiet --no-report --set tractor.run_length_m=12 --set driver.mode=replay "
-                                    "--set driver.track_csv=" + std::string(SCENARIO_TEST_DIR) +
-                                    "/replay_track.csv --out " + out.string());
+  const CommandResult r = runRowsim(
+      "run --quiet --no-report --set tractor.run_length_m=12 --set driver.mode=replay "
+      "--set driver.track_csv=" +
+      std::string(SCENARIO_TEST_DIR) + "/replay_track.csv --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // stations.csv: distance_m, tractor_offset_m, implement_offset_m. The
   // driver steers along the recorded 40 mm, 12 m sine as a person would:
@@ -179,7 +186,8 @@ TEST_P(CliBadInput, IsExitTwoWithAClearMessageAndNoFolder) {
   const CommandResult r = runRowsim(GetParam().arguments + " --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   for (const auto& part : GetParam().message_parts) {
-    EXPECT_NE(r.output.find(part), std::string::npos) << "'" << part << "' missing from: " << r.output;
+    EXPECT_NE(r.output.find(part), std::string::npos)
+        << "'" << part << "' missing from: " << r.output;
   }
   EXPECT_FALSE(std::filesystem::exists(out)) << "a failed run must not leave an output folder";
   for (const auto& entry : std::filesystem::directory_iterator(out.parent_path())) {
@@ -194,19 +202,39 @@ const std::string kTests = SCENARIO_TEST_DIR;
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadInput,
     ::testing::Values(
-        BadInput{"malformed_yaml", "run " + kTests + "/bad/malformed.yaml", {"malformed.yaml:", "invalid YAML"}},
+        BadInput{"malformed_yaml",
+                 "run " + kTests + "/bad/malformed.yaml",
+                 {"malformed.yaml:", "invalid YAML"}},
         BadInput{"empty_file", "run " + kTests + "/bad/empty.yaml", {"empty.yaml", "empty"}},
-        BadInput{"unknown_key", "run " + kTests + "/bad/typo.yaml", {"typo.yaml:4", "tractor.sped_m_s", "unknown key"}},
-        BadInput{"wrong_type", "run " + kTests + "/bad/wrong_type.yaml", {"wrong_type.yaml:3", "sensor.mirror_rpm", "expected"}},
-        BadInput{"out_of_range", "run --set tractor.speed_m_s=12", {"tractor.speed_m_s", "out of range", "m/s"}},
-        BadInput{"missing_mesh", "run --set field.leaflet_mesh=/nonexistent/leaf.obj", {"/nonexistent/leaf.obj"}},
-        BadInput{"broken_urdf", "run --set tractor.urdf=" + kTests + "/bad/broken.urdf", {"broken.urdf"}},
-        BadInput{"missing_urdf_link", "run --set tractor.urdf=" + kTests + "/bad/no_wheels.urdf", {"no_wheels.urdf", "wheel_front_left"}},
-        BadInput{"missing_plugin", "run --controller /nonexistent/libmine.so", {"/nonexistent/libmine.so"}},
-        BadInput{"bad_controller_value", "run --set controller.extra=threshold_mm=-5", {"threshold_mm"}},
-        BadInput{"unknown_camera", "run --render --set render.camera=fisheye", {"render.camera", "fisheye"}},
+        BadInput{"unknown_key",
+                 "run " + kTests + "/bad/typo.yaml",
+                 {"typo.yaml:4", "tractor.sped_m_s", "unknown key"}},
+        BadInput{"wrong_type",
+                 "run " + kTests + "/bad/wrong_type.yaml",
+                 {"wrong_type.yaml:3", "sensor.mirror_rpm", "expected"}},
+        BadInput{"out_of_range",
+                 "run --set tractor.speed_m_s=12",
+                 {"tractor.speed_m_s", "out of range", "m/s"}},
+        BadInput{"missing_mesh",
+                 "run --set field.leaflet_mesh=/nonexistent/leaf.obj",
+                 {"/nonexistent/leaf.obj"}},
+        BadInput{"broken_urdf",
+                 "run --set tractor.urdf=" + kTests + "/bad/broken.urdf",
+                 {"broken.urdf"}},
+        BadInput{"missing_urdf_link",
+                 "run --set tractor.urdf=" + kTests + "/bad/no_wheels.urdf",
+                 {"no_wheels.urdf", "wheel_front_left"}},
+        BadInput{"missing_plugin",
+                 "run --controller /nonexistent/libmine.so",
+                 {"/nonexistent/libmine.so"}},
+        BadInput{
+            "bad_controller_value", "run --set controller.extra=threshold_mm=-5", {"threshold_mm"}},
+        BadInput{"unknown_camera",
+                 "run --render --set render.camera=fisheye",
+                 {"render.camera", "fisheye"}},
         BadInput{"odd_frame_size", "run --render --set render.width_px=641", {"even"}},
-        BadInput{"missing_scenario", "run /nonexistent/scenario.yaml", {"/nonexistent/scenario.yaml"}}),
+        BadInput{
+            "missing_scenario", "run /nonexistent/scenario.yaml", {"/nonexistent/scenario.yaml"}}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
 
 }  // namespace

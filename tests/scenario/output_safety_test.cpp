@@ -25,8 +25,9 @@ namespace fs = std::filesystem;
 
 const std::string kShortRun = "run --set tractor.run_length_m=4 --quiet --no-report";
 // Long enough (several seconds of wall time) to be interrupted half-way.
-const std::vector<std::string> kLongRun{"run",   "--set", "tractor.run_length_m=120", "--set",
-                                        "field.length_m=130", "--quiet", "--no-report"};
+const std::vector<std::string> kLongRun{
+    "run",     "--set",      "tractor.run_length_m=120", "--set", "field.length_m=130",
+    "--quiet", "--no-report"};
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -133,9 +134,9 @@ TEST(OutputSafety, TheCurrentFolderIsRefused) {
   const fs::path here = scratch("safety_dot");
   fs::create_directories(here);
   fs::copy_file(fs::path(ROWSIM_SOURCE_DIR) / "scenarios/field/soybean_1.0.yaml", here / "s.yaml");
-  const CommandResult r = runRowsim("run " + (here / "s.yaml").string() +
-                                    " --set tractor.run_length_m=4 --quiet --no-report --out " +
-                                    here.string() + "/.");
+  const CommandResult r =
+      runRowsim("run " + (here / "s.yaml").string() +
+                " --set tractor.run_length_m=4 --quiet --no-report --out " + here.string() + "/.");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(fs::exists(here / "s.yaml"));
 }
@@ -197,10 +198,10 @@ TEST(OutputSafety, SigtermStopsARunAndRemovesItsPartialFolder) {
 
 TEST(OutputSafety, SigtermStopsASweepAndItsCases) {
   const fs::path out = scratch("safety_sweep_sigterm");
-  const Background b = spawnRowsim(
-      {"sweep", std::string(SCENARIO_TEST_DIR) + "/reduced_frequency_response.yaml", "-j", "2",
-       "--quiet", "--out", out.string()},
-      out.string() + ".log");
+  const Background b =
+      spawnRowsim({"sweep", std::string(SCENARIO_TEST_DIR) + "/reduced_frequency_response.yaml",
+                   "-j", "2", "--quiet", "--out", out.string()},
+                  out.string() + ".log");
   // Wait until a case is running inside the sweep's staging folder.
   ASSERT_TRUE(waitUntil([&] {
     for (const auto& p : partialsBelow(out.parent_path())) {
@@ -256,10 +257,10 @@ TEST(PluginFaults, ExitInsideAPluginIsNeverSuccess) {
 
 TEST(PluginFaults, ACrashInsideAPluginNamesItAndLeavesNothingComplete) {
   const fs::path out = scratch("safety_crash_plugin");
-  const Background b = spawnRowsim({"run", "--set", "tractor.run_length_m=4", "--quiet",
-                                    "--no-report", "--controller", FAULT_PLUGIN_CRASH, "--out",
-                                    out.string()},
-                                   out.string() + ".log");
+  const Background b =
+      spawnRowsim({"run", "--set", "tractor.run_length_m=4", "--quiet", "--no-report",
+                   "--controller", FAULT_PLUGIN_CRASH, "--out", out.string()},
+                  out.string() + ".log");
   const int status = waitFor(b, std::chrono::seconds(60));
   const std::string log = readFile(b.log);
 #if defined(ROWSIM_SANITIZED)

@@ -2,9 +2,8 @@
 // Running the rowsim command line from tests and reading what it wrote.
 
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace rowsim::test {
 

@@ -227,7 +227,8 @@ TEST(StrictSeed, TheSeedOptionOverridesSimSeed) {
   const auto by_key = freshDir("strict_seed_key");
   const auto by_option = freshDir("strict_seed_option");
   ASSERT_EQ(runRowsim("run --set tractor.run_length_m=4 --quiet --no-report --set sim.seed=5 "
-                      "--seed 6 --out " + by_option.string())
+                      "--seed 6 --out " +
+                      by_option.string())
                 .exit_code,
             0);
   ASSERT_EQ(runRowsim("run --set tractor.run_length_m=4 --quiet --no-report --seed 6 --out " +

@@ -5,11 +5,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -28,8 +27,8 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   const std::string out = std::string(VALIDATION_OUT);
   // Two seeds keep CI short; the bands apply to the mean, so they are a
   // little noisier than docs/validation.md's ten.
-  const std::string command =
-      std::string(ROWSIM_EXE) + " validate --seeds 2 --no-beyond -j 2 --quiet --out " + out + " 2>&1";
+  const std::string command = std::string(ROWSIM_EXE) +
+                              " validate --seeds 2 --no-beyond -j 2 --quiet --out " + out + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
@@ -53,11 +52,12 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
     if (verdict == "report") continue;
     ++checked;
     if (known.count(id) > 0) {
-      if (verdict == "pass") std::printf("note: documented deviation now passes: %s\n", name.c_str());
+      if (verdict == "pass")
+        std::printf("note: documented deviation now passes: %s\n", name.c_str());
       continue;
     }
-    EXPECT_EQ(verdict, "pass") << name << ": thesis " << row["thesis"] << ", rowsim " << row["rowsim"]
-                               << ", band " << row["band"];
+    EXPECT_EQ(verdict, "pass") << name << ": thesis " << row["thesis"] << ", rowsim "
+                               << row["rowsim"] << ", band " << row["band"];
   }
   EXPECT_GT(checked, 40) << "the validation table lost its rows";
 }

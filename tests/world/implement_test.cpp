@@ -72,9 +72,7 @@ struct Rig {
 
   // The implement's offset along the slide (the frame's y), from its pose
   // now: the implement frame sits at (-0.12, y, 0) in the slide frame.
-  double offsetFromPose_m() const {
-    return (X_WF.inverse() * implement.X_WI().translation()).y();
-  }
+  double offsetFromPose_m() const { return (X_WF.inverse() * implement.X_WI().translation()).y(); }
 
   // Drives the cylinder for `duration_s`; returns the slide position.
   double drive(double speed_m_s, double force_n, double duration_s) {

@@ -10,7 +10,6 @@
 namespace rowsim::render {
 namespace {
 
-
 // Below this, |forward x up| leaves the image's roll undefined: up_W is
 // (nearly) along the line of sight. sin(0.06 deg) is about 1e-3.
 constexpr float kMinUpSine = 1e-3f;

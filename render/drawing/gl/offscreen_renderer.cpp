@@ -18,7 +18,6 @@
 namespace rowsim::render {
 namespace {
 
-
 // Overlays are moved towards the eye by this many of their own half sizes
 // before the depth test. A dot of radius r lying on a surface seen at a
 // grazing angle a is overlapped by surface up to r / tan(a) nearer than its

@@ -11,7 +11,6 @@
 namespace rowsim::render {
 namespace {
 
-
 void requirePositiveLength(float value_m, const char* what) {
   if (!(value_m > 0.0f) || !std::isfinite(value_m)) {
     throw std::invalid_argument(std::string(what) + " is " + std::to_string(value_m) +

@@ -16,7 +16,7 @@ namespace rowsim::render {
 void checkRenderSettings(const scenario::Scenario& s);
 
 // The video and still recorder for a run, writing into `dir`.
-std::vector<std::unique_ptr<run::RunObserver>> makeRenderObservers(const run::Simulation& sim,
-                                                                   const std::filesystem::path& dir);
+std::vector<std::unique_ptr<run::RunObserver>> makeRenderObservers(
+    const run::Simulation& sim, const std::filesystem::path& dir);
 
 }  // namespace rowsim::render

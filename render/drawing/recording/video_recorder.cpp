@@ -37,7 +37,8 @@ const scenario::RenderParams& keepLargeBlocks(const scenario::RenderParams& para
 class VideoRecorder : public run::RunObserver {
  public:
   VideoRecorder(const run::Simulation& sim, const std::filesystem::path& dir)
-      : params_(keepLargeBlocks(sim.scenario().render)), scene_(sim, params_),
+      : params_(keepLargeBlocks(sim.scenario().render)),
+        scene_(sim, params_),
         video_(dir / "video.mp4", params_.width_px, params_.height_px, params_.fps),
         frames_dir_(dir / "frames") {
     std::filesystem::create_directories(frames_dir_);
@@ -85,7 +86,8 @@ class VideoRecorder : public run::RunObserver {
 void checkRenderSettings(const scenario::Scenario& s) {
   const std::string where = s.source.empty() ? std::string("render settings") : s.source.string();
   if (!isCameraPreset(s.render.camera)) {
-    throw InputError(where, "render.camera: '" + s.render.camera + "'; expected chase, top, sensor or side");
+    throw InputError(
+        where, "render.camera: '" + s.render.camera + "'; expected chase, top, sensor or side");
   }
   try {
     validateVideoSettings(s.render.width_px, s.render.height_px, s.render.fps);
@@ -94,8 +96,8 @@ void checkRenderSettings(const scenario::Scenario& s) {
   }
 }
 
-std::vector<std::unique_ptr<run::RunObserver>> makeRenderObservers(const run::Simulation& sim,
-                                                                   const std::filesystem::path& dir) {
+std::vector<std::unique_ptr<run::RunObserver>> makeRenderObservers(
+    const run::Simulation& sim, const std::filesystem::path& dir) {
   std::vector<std::unique_ptr<run::RunObserver>> observers;
   observers.push_back(std::make_unique<VideoRecorder>(sim, dir));
   return observers;

@@ -8,8 +8,8 @@ namespace {
 
 struct Preset {
   const char* name;
-  Eigen::Vector3d eye_S;     // eye, from the sensor along world axes [m]
-  Eigen::Vector3d look_S;    // look-at point, from the sensor [m]
+  Eigen::Vector3d eye_S;   // eye, from the sensor along world axes [m]
+  Eigen::Vector3d look_S;  // look-at point, from the sensor [m]
   Eigen::Vector3d up_W;
   double fov_y_deg;
 };
@@ -43,7 +43,8 @@ Camera presetCamera(const scenario::RenderParams& params, const Eigen::Isometry3
   // roll or pitch (a camera that shakes with the implement is unwatchable).
   const Eigen::Matrix3d R = X_WS.linear();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
-  const Eigen::Matrix3d heading = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d heading =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Eigen::Vector3d eye = preset.eye_S;
   Eigen::Vector3d look = preset.look_S;
   if (params.eye_offset_x_m) eye.x() = *params.eye_offset_x_m;

@@ -7,9 +7,8 @@
 // Each can be moved by the scenario's render.eye_* / render.look_* offsets
 // and render.fov_deg.
 
-#include <string>
-
 #include <Eigen/Geometry>
+#include <string>
 
 #include "render/drawing/gl/scene_types.hpp"
 #include "sim/scenario/scenario.hpp"

@@ -111,11 +111,10 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(
     visual.X_Root_L = urdf.X_RootLink(link.name);
     visual.on_implement =
         has_implement && std::find(riding.begin(), riding.end(), link.name) != riding.end();
-    visual.X_IL =
-        visual.on_implement
-            ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() *
-                                visual.X_Root_L)
-            : Eigen::Isometry3d::Identity();
+    visual.X_IL = visual.on_implement
+                      ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() *
+                                          visual.X_Root_L)
+                      : Eigen::Isometry3d::Identity();
     for (const model::Shape& shape : link.visuals) {
       MeshData mesh;
       switch (shape.kind) {

@@ -35,7 +35,7 @@ class SceneRenderer {
     std::string link;
     Eigen::Isometry3d X_Root_L;  // link in the model's root frame at zero joint positions
     bool on_implement = false;   // below the side-shift joint: moves with the implement frame
-    Eigen::Isometry3d X_IL;     // link in the implement frame (when on_implement)
+    Eigen::Isometry3d X_IL;      // link in the implement frame (when on_implement)
     std::vector<Part> parts;
   };
 

@@ -42,8 +42,7 @@ void requireSeries(const std::string& what, const std::vector<double>& x,
 
 std::vector<double> toMm(const std::vector<double>& values_m) {
   std::vector<double> mm(values_m.size());
-  std::transform(values_m.begin(), values_m.end(), mm.begin(),
-                 [](double m) { return mToMm(m); });
+  std::transform(values_m.begin(), values_m.end(), mm.begin(), [](double m) { return mToMm(m); });
   return mm;
 }
 

@@ -1,14 +1,15 @@
 // A run's report plots (thesis figure styles) and its report.html.
 
+#include "render/reports/run/run_report.hpp"
+
 #include <algorithm>
 #include <iomanip>
 #include <map>
 #include <sstream>
 
-#include "render/reports/run/run_report.hpp"
+#include "render/reports/html/report.hpp"
 #include "render/reports/plot/figure_writer.hpp"
 #include "render/reports/plot/thesis_figures.hpp"
-#include "render/reports/html/report.hpp"
 #include "sim/metrics/metric_table.hpp"
 
 namespace rowsim::render {

@@ -3,7 +3,6 @@
 // SVG) and report.html.
 
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "sim/run/simulation.hpp"
