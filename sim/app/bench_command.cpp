@@ -1,5 +1,7 @@
 #include "sim/app/bench_command.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -7,8 +9,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "render/drawing/image/png_writer.hpp"
 #include "render/drawing/recording/run_recording.hpp"
 #include "render/drawing/scene/scene_renderer.hpp"
+#include "render/drawing/video/video_encoder.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
 #include "sim/app/transport_bench.hpp"
@@ -75,6 +79,30 @@ Timing measure(const scenario::Scenario& s) {
   return t;
 }
 
+// What a recorded frame costs after it is drawn: a PNG still, and H.264
+// encoding by ffmpeg (which runs beside the renderer, in its own process).
+void benchFrameOutputs(const render::SceneRenderer& scene, const scenario::RenderParams& params) {
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("rowsim_bench_frame." + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const auto a = Clock::now();
+  render::writePng(folder / "still.png", scene.width(), scene.height(), scene.rgb(),
+                   render::kStillCompression);
+  const auto b = Clock::now();
+  constexpr int kEncodedFrames = 30;
+  {
+    render::VideoEncoder video(folder / "frames.mp4", scene.width(), scene.height(), params.fps);
+    for (int i = 0; i < kEncodedFrames; ++i) video.addFrame(scene.rgb());
+    video.finish();
+  }
+  const auto c = Clock::now();
+  std::filesystem::remove_all(folder);
+  std::printf("  PNG still             %6.1f ms (compression level %d)\n", 1e3 * seconds(a, b),
+              render::kStillCompression);
+  std::printf("  H.264 encoding        %6.1f ms a frame (%d frames through ffmpeg, libx264)\n",
+              1e3 * seconds(b, c) / kEncodedFrames, kEncodedFrames);
+}
+
 void benchRendering(scenario::Scenario s) {
   s.render.enabled = true;
   render::checkRenderSettings(s);
@@ -83,17 +111,32 @@ void benchRendering(scenario::Scenario s) {
   run::Simulation sim(s);
   render::SceneRenderer scene(sim, s.render);
   double frame_s = 1e9;
+  double assembly_s = 0;  // of the best frame
+  render::FrameTimes best;
   int frames = 0;
   for (int i = 0; i < 8 && !sim.finished(); ++i) {
     for (int k = 0; k < 500 && !sim.finished(); ++k) sim.step();
     const auto a = Clock::now();
     scene.draw(sim);
-    frame_s = std::min(frame_s, seconds(a, Clock::now()));
+    const double took_s = seconds(a, Clock::now());
+    if (took_s < frame_s) {
+      frame_s = took_s;
+      assembly_s = scene.lastAssembly_s();
+      best = scene.lastFrameTimes();
+    }
     ++frames;
   }
   std::printf("render: one %dx%d %s frame   %.1f ms (best of %d, readback included)\n",
               s.render.width_px, s.render.height_px, s.render.camera.c_str(), 1e3 * frame_s,
               frames);
+  std::printf("  scene assembly        %6.1f ms (terrain window, poses)\n", 1e3 * assembly_s);
+  std::printf("  draw + rasterise      %6.1f ms (%ld triangles, llvmpipe)\n", 1e3 * best.draw_s,
+              best.triangles);
+  std::printf("  anti-aliasing         %6.1f ms (%s)\n", 1e3 * best.antialias_s,
+              render::kSceneAntiAliasing == render::AntiAliasing::kFxaa ? "FXAA pass"
+                                                                        : "multisample resolve");
+  std::printf("  readback              %6.1f ms\n", 1e3 * best.readback_s);
+  benchFrameOutputs(scene, s.render);
   // The whole run, rendered and encoded, into a throwaway folder.
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "rowsim_bench_render";
   RunOptions options;

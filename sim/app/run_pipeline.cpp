@@ -28,7 +28,11 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   std::vector<std::unique_ptr<run::RunObserver>> observers;
   if (options.observers) observers = options.observers(sim, folder.staging());
 
-  Progress progress(s.name, !options.quiet);
+  // A rendered run takes minutes: its progress also goes to logs.
+  const Progress::Mode mode = options.quiet       ? Progress::Mode::kQuiet
+                              : observers.empty() ? Progress::Mode::kTerminal
+                                                  : Progress::Mode::kLogged;
+  Progress progress(s.name, mode);
   const auto start = std::chrono::steady_clock::now();
   double observed_s = 0;  // wall time spent in observers (rendering), not in the simulation
   while (!sim.finished()) {
@@ -40,16 +44,20 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
       observed_s +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
     }
-    progress.update(sim.progress(), sim.time_s());
+    progress.update(sim.progress(), sim.time_s(),
+                    observers.empty() ? std::string() : observers.front()->progressNote());
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - observed_s;
   progress.finish();
+  const auto finishing = std::chrono::steady_clock::now();
   for (auto& o : observers) o->finish(sim);
+  observed_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - finishing).count();
 
   nlohmann::json metrics = sim.metrics();
   metrics[metric::kWallTime.name] = wall_s;
   metrics[metric::kRealTimeFactor.name] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
+  if (!observers.empty()) metrics[metric::kRenderTime.name] = observed_s;
 
   RunOutcome outcome;
   outcome.failed = checkExpectations(s, metrics);

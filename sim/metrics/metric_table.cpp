@@ -58,7 +58,8 @@ const std::vector<MetricSpec>& metricTable() {
                                                 kPhysicsSteps,
                                                 kLaserRays,
                                                 kWallTime,
-                                                kRealTimeFactor};
+                                                kRealTimeFactor,
+                                                kRenderTime};
   return table;
 }
 

@@ -121,6 +121,10 @@ inline constexpr MetricSpec kWallTime{
     "wall_time_s", "s", "wall-clock time of the simulation, rendering excluded", kAnyRun, kNoRun};
 inline constexpr MetricSpec kRealTimeFactor{"real_time_factor", "-",
                                             "simulated time over wall_time_s", kAnyRun, kAnyRun};
+inline constexpr MetricSpec kRenderTime{
+    "render_time_s", "s",
+    "wall-clock time of rendering (drawing, stills, video encoding); rendered runs only", kAnyRun,
+    kNoRun};
 }  // namespace metric
 
 // The whole table, in the order above.

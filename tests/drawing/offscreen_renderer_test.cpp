@@ -366,6 +366,34 @@ TEST(OffscreenRenderer, AntiAliasesEdgesWithMultisampling) {
   }
 }
 
+TEST(OffscreenRenderer, AntiAliasesEdgesWithFxaaAndLeavesFlatAreasAlone) {
+  // The same turned box: FXAA blends along its edges (fewer pixels than 4x
+  // multisampling, which also catches the shallowest steps), and the box's
+  // inside and the background stay their colours.
+  constexpr int kMinBlendedEdgePixels = 20;
+  const Pixel box_colour = toPixel(shade(kWhite, Eigen::Vector3f::UnitZ(), testLighting()));
+  OffscreenRenderer renderer(kWidth_px, kHeight_px, AntiAliasing::kFxaa);
+  const MeshId box = renderer.uploadMesh(boxMesh({1.0f, 1.0f, 0.2f}));
+  renderer.render({placed(box, Eigen::Vector3f::Zero(), kWhite, static_cast<float>(kPi / 6))}, {},
+                  {}, topDownCamera(), testLighting());
+  EXPECT_GT(blendedPixels(renderer, toPixel(kBackground), box_colour), kMinBlendedEdgePixels);
+  EXPECT_TRUE(pixelNear(pixelAt(renderer, kWidth_px / 2, kHeight_px / 2), box_colour,
+                        kShadingTolerance_levels));
+  EXPECT_TRUE(pixelNear(pixelAt(renderer, 1, 1), toPixel(kBackground), kClearTolerance_levels));
+}
+
+TEST(OffscreenRenderer, TimesEachStageOfAFrame) {
+  OffscreenRenderer renderer(kWidth_px, kHeight_px, AntiAliasing::kFxaa);
+  const MeshId box = renderer.uploadMesh(boxMesh({1.0f, 1.0f, 0.2f}));
+  renderer.render({placed(box, Eigen::Vector3f::Zero(), kWhite), placed(box, {1, 1, 0}, kRed)}, {},
+                  {}, topDownCamera(), testLighting());
+  const FrameTimes& times = renderer.lastFrameTimes();
+  EXPECT_GT(times.draw_s, 0.0);
+  EXPECT_GT(times.antialias_s, 0.0);
+  EXPECT_GT(times.readback_s, 0.0);
+  EXPECT_EQ(times.triangles, 2 * 12);  // a box is 6 faces of 2 triangles
+}
+
 TEST(OffscreenRenderer, ReplacedMeshIsDrawnInsteadOfTheOldOne) {
   OffscreenRenderer renderer(kWidth_px, kHeight_px);
   const MeshId mesh = renderer.uploadMesh(boxMesh({1.0f, 1.0f, 0.2f}));

@@ -26,6 +26,7 @@ const std::string kShortRun = kShortRunNoSeed + " --seed 7";
 nlohmann::json simulationMetrics(nlohmann::json metrics) {
   metrics.erase("wall_time_s");
   metrics.erase("real_time_factor");
+  metrics.erase("render_time_s");
   return metrics;
 }
 
@@ -65,6 +66,9 @@ TEST(Cli, RenderingChangesNoResult) {
   expectSameRun(plain, rendered);
   ASSERT_TRUE(std::filesystem::exists(rendered / "video.mp4"));
   ASSERT_TRUE(std::filesystem::exists(rendered / "frames" / "00000.png"));
+  // Rendering's wall time is reported apart from the simulation's.
+  EXPECT_GT(readJson(rendered / "summary.json")["metrics"]["render_time_s"].get<double>(), 0.0);
+  EXPECT_FALSE(readJson(plain / "summary.json")["metrics"].contains("render_time_s"));
   EXPECT_TRUE(std::filesystem::exists(rendered / "report.html"));
   EXPECT_TRUE(std::filesystem::exists(plain / "field_run.png"));
 
@@ -84,6 +88,22 @@ TEST(Cli, RenderingChangesNoResult) {
   const double sim_time_s =
       readJson(rendered / "summary.json")["metrics"]["sim_time_s"].get<double>();
   EXPECT_NEAR(frames, static_cast<int>(sim_time_s * 10) + 1, 1);
+}
+
+TEST(Cli, ARenderedRunLogsItsProgressEveryTenPercentWhereStderrIsNoTerminal) {
+  // The test's pipe is not a terminal: a rendered run (minutes long in
+  // earnest) writes one line per 10 % instead of a redrawn one.
+  const auto out = freshDir("render_progress");
+  const CommandResult r = runRowsim(
+      "run --set tractor.run_length_m=4 --seed 7 --no-report --render --set render.width_px=64 "
+      "--set render.height_px=48 --set render.fps=5 --out " +
+      out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* percent : {": 10 %  t = ", ": 50 %  t = ", ": 90 %  t = "}) {
+    EXPECT_NE(r.output.find(percent), std::string::npos) << percent << " in:\n" << r.output;
+  }
+  EXPECT_NE(r.output.find("  frame "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << "no redrawn line on a pipe";
 }
 
 TEST(Cli, ThePluginLibraryBehavesLikeTheBuiltInController) {

@@ -124,8 +124,9 @@ WatchedRun watchRun(const std::vector<std::string>& arguments) {
     ::_exit(127);
   }
   WatchedRun run;
-  // A whole line: rowsim writes each with one fprintf and a flush.
-  const std::regex progress(R"((\d+)%  t = ([0-9.]+) s$)");
+  // Up to the simulated time: rowsim writes each line with one fprintf and
+  // a flush; what may follow (", 2 min 05 s left") is not needed.
+  const std::regex progress(R"((\d+)%  t = ([0-9.]+) s(\s|$))");
   std::string line;  // since the last carriage return
   for (bool open = true; open;) {
     pollfd ready{terminal, POLLIN, 0};

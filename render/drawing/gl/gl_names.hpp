@@ -1,5 +1,5 @@
 // Owners of OpenGL object names (buffers, vertex arrays, framebuffers,
-// renderbuffers): generated on construction, deleted on destruction, movable
+// renderbuffers, textures): generated on construction, deleted on destruction, movable
 // so they can live in containers. The owning context must be current for
 // both.
 #pragma once
@@ -42,5 +42,6 @@ using GlBuffer = GlName<glGenBuffers, glDeleteBuffers>;
 using GlVertexArray = GlName<glGenVertexArrays, glDeleteVertexArrays>;
 using GlFramebuffer = GlName<glGenFramebuffers, glDeleteFramebuffers>;
 using GlRenderbuffer = GlName<glGenRenderbuffers, glDeleteRenderbuffers>;
+using GlTexture = GlName<glGenTextures, glDeleteTextures>;
 
 }  // namespace rowsim::render

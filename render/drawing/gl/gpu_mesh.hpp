@@ -20,6 +20,7 @@ class GpuMesh {
 
   // Draws all triangles with the currently bound program.
   void draw() const;
+  long triangleCount() const { return index_count_ / 3; }
 
  private:
   void upload(const MeshData& mesh, GLenum usage);

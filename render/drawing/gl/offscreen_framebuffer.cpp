@@ -20,19 +20,40 @@ void requireComplete(GLenum target, const char* what) {
 
 }  // namespace
 
-OffscreenFramebuffer::OffscreenFramebuffer(int width_px, int height_px, int samples)
+OffscreenFramebuffer::OffscreenFramebuffer(int width_px, int height_px, int samples,
+                                           bool sampled_image)
     : width_px_(width_px),
       height_px_(height_px),
+      sampled_image_(sampled_image),
       bottom_up_(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3) {
   // OpenGL's 0 samples is a plain renderbuffer; 1 could give a multisampled one.
   const GLsizei gl_samples = samples > 1 ? samples : 0;
-  glBindRenderbuffer(GL_RENDERBUFFER, colour_.get());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width_px, height_px);
+  if (sampled_image && gl_samples != 0) {
+    throw std::invalid_argument("a sampled framebuffer image (FXAA) cannot be multisampled");
+  }
+  if (sampled_image) {
+    glBindTexture(GL_TEXTURE_2D, image_.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_px, height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 nullptr);
+    // FXAA samples between pixels; at the border it repeats the edge.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  } else {
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_.get());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width_px, height_px);
+  }
   glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_DEPTH_COMPONENT24, width_px,
                                    height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.get());
+  if (sampled_image) {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, image_.get(), 0);
+  } else {
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.get());
+  }
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
   requireComplete(GL_FRAMEBUFFER, "drawing");
 
@@ -49,12 +70,19 @@ void OffscreenFramebuffer::bindForDrawing() const {
   glViewport(0, 0, width_px_, height_px_);
 }
 
-void OffscreenFramebuffer::readRgbTopDown(std::vector<std::uint8_t>& rgb) {
-  // The blit averages the samples (a plain copy without multisampling).
+void OffscreenFramebuffer::bindResolvedForDrawing() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
+  glViewport(0, 0, width_px_, height_px_);
+}
+
+void OffscreenFramebuffer::resolve() {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.get());
   glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_COLOR_BUFFER_BIT,
                     GL_NEAREST);
+}
+
+void OffscreenFramebuffer::readRgbTopDown(std::vector<std::uint8_t>& rgb) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.get());
   // Rows of 3-byte pixels are not 4-byte aligned for every width.
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

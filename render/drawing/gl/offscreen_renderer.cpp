@@ -1,6 +1,7 @@
 #include "render/drawing/gl/offscreen_renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -121,8 +122,11 @@ void throwOnGlError(const char* during) {
 
 // Members are destroyed in reverse order: every GL object before the context.
 struct OffscreenRenderer::Impl {
-  Impl(int width, int height, int msaa_samples)
-      : width_px(width), height_px(height), framebuffer(makeFramebuffer(msaa_samples)) {
+  Impl(int width, int height, int msaa_samples, bool fxaa_pass)
+      : width_px(width),
+        height_px(height),
+        fxaa(fxaa_pass),
+        framebuffer(makeFramebuffer(msaa_samples)) {
     // Lines and dots are drawn after the meshes and must be hidden by what is
     // nearer, so one depth test serves all.
     glEnable(GL_DEPTH_TEST);
@@ -144,7 +148,7 @@ struct OffscreenRenderer::Impl {
 
   OffscreenFramebuffer makeFramebuffer(int msaa_samples) {
     validateSamples(msaa_samples);
-    return OffscreenFramebuffer(width_px, height_px, msaa_samples);
+    return OffscreenFramebuffer(width_px, height_px, msaa_samples, fxaa);
   }
 
   GpuMesh& mesh(MeshId id) {
@@ -211,13 +215,33 @@ struct OffscreenRenderer::Impl {
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   }
 
+  // The FXAA pass over the finished image (fxaa only).
+  void applyFxaa() {
+    framebuffer.bindResolvedForDrawing();
+    glDisable(GL_DEPTH_TEST);
+    fxaa_program.use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, framebuffer.image());
+    glUniform1i(fxaa_program.uniform("u_image"), 0);
+    glUniform2f(fxaa_program.uniform("u_texel_size"), 1.0f / static_cast<float>(width_px),
+                1.0f / static_cast<float>(height_px));
+    glBindVertexArray(fxaa_vertex_array.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glEnable(GL_DEPTH_TEST);
+  }
+
   int width_px;
   int height_px;
+  bool fxaa;
   OsMesaContext context;  // current from here on, for the members below
   OffscreenFramebuffer framebuffer;
   ShaderProgram mesh_program{"mesh", meshVertexShaderSource(), meshFragmentShaderSource()};
   ShaderProgram overlay_program{"overlay", overlayVertexShaderSource(),
                                 overlayFragmentShaderSource()};
+  ShaderProgram fxaa_program{"fxaa", fxaaVertexShaderSource(), fxaaFragmentShaderSource()};
+  GlVertexArray fxaa_vertex_array;  // none of its attributes is used; core GL needs one bound
   OverlayVertices line_vertices;
   OverlayVertices marker_vertices;
   std::vector<GpuMesh> meshes;  // indexed by MeshId
@@ -225,11 +249,20 @@ struct OffscreenRenderer::Impl {
   float max_line_width_px = 1.0f;
   float max_point_size_px = 1.0f;
   std::vector<std::uint8_t> rgb;
+  FrameTimes times;
 };
 
 OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, int msaa_samples) {
   validateSize(width_px, height_px);
-  impl_ = std::make_unique<Impl>(width_px, height_px, msaa_samples);
+  impl_ = std::make_unique<Impl>(width_px, height_px, msaa_samples, false);
+  impl_->rgb.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3,
+                    0);
+}
+
+OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, AntiAliasing anti_aliasing) {
+  validateSize(width_px, height_px);
+  const bool fxaa = anti_aliasing == AntiAliasing::kFxaa;
+  impl_ = std::make_unique<Impl>(width_px, height_px, fxaa ? 1 : 4, fxaa);
   impl_->rgb.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3,
                     0);
 }
@@ -278,6 +311,8 @@ void OffscreenRenderer::render(const std::vector<DrawItem>& items,
   const Eigen::Matrix4f clip_from_view = clipFromView(
       camera, static_cast<float>(impl_->width_px) / static_cast<float>(impl_->height_px));
 
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   impl_->framebuffer.bindForDrawing();
   // Cleared to the background as the shaders would write it (sRGB).
   glClearColor(linearToSrgb(lighting.background.r), linearToSrgb(lighting.background.g),
@@ -285,9 +320,28 @@ void OffscreenRenderer::render(const std::vector<DrawItem>& items,
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   impl_->drawMeshes(items, clip_from_view * view_from_world, lighting);
   impl_->drawOverlays(lines, markers, camera, view_from_world, clip_from_view);
+  // llvmpipe rasterises when the commands are flushed: wait for it here, so
+  // that drawing and readback are timed apart (the readback would wait anyway).
+  glFinish();
+  const auto drawn = Clock::now();
+  if (impl_->fxaa) {
+    impl_->applyFxaa();
+  } else {
+    impl_->framebuffer.resolve();
+  }
+  glFinish();
+  const auto smoothed = Clock::now();
   impl_->framebuffer.readRgbTopDown(impl_->rgb);
   throwOnGlError("render");
+  impl_->times.draw_s = std::chrono::duration<double>(drawn - start).count();
+  impl_->times.antialias_s = std::chrono::duration<double>(smoothed - drawn).count();
+  impl_->times.readback_s = std::chrono::duration<double>(Clock::now() - smoothed).count();
+  impl_->times.triangles = 0;
+  for (const DrawItem& item : items)
+    impl_->times.triangles += impl_->meshes[item.mesh].triangleCount();
 }
+
+const FrameTimes& OffscreenRenderer::lastFrameTimes() const { return impl_->times; }
 
 const std::vector<std::uint8_t>& OffscreenRenderer::rgb() const { return impl_->rgb; }
 

@@ -15,6 +15,21 @@
 
 namespace rowsim::render {
 
+// How a frame's edges are smoothed.
+enum class AntiAliasing {
+  kMultisample,  // msaa_samples per pixel (1: none), resolved by averaging
+  kFxaa,         // one sample per pixel, then an FXAA pass over the image
+};
+
+// Where the last frame's wall time went [s].
+struct FrameTimes {
+  double draw_s = 0;       // clearing, draw calls and llvmpipe's rasterisation (to glFinish)
+  double antialias_s = 0;  // the multisample resolve, or the FXAA pass
+  double readback_s = 0;   // glReadPixels and the row flip
+  // Triangles drawn, lines and markers not counted.
+  long triangles = 0;
+};
+
 class OffscreenRenderer {
  public:
   static constexpr int kMinSize_px = 16;
@@ -27,6 +42,9 @@ class OffscreenRenderer {
   // or a sample count outside 1..GL_MAX_SAMPLES (4 with llvmpipe), and
   // std::runtime_error if no OpenGL context can be made.
   OffscreenRenderer(int width_px, int height_px, int msaa_samples = 4);
+  // With FXAA (AntiAliasing::kFxaa): one sample per pixel and a pass over
+  // the image, a fraction of 4x multisampling's cost on llvmpipe.
+  OffscreenRenderer(int width_px, int height_px, AntiAliasing anti_aliasing);
   ~OffscreenRenderer();
   OffscreenRenderer(OffscreenRenderer&&) noexcept;
   OffscreenRenderer& operator=(OffscreenRenderer&&) noexcept;
@@ -51,6 +69,9 @@ class OffscreenRenderer {
   // sun direction; std::runtime_error if OpenGL reports an error.
   void render(const std::vector<DrawItem>& items, const std::vector<LineSegment>& lines,
               const std::vector<Marker>& markers, const Camera& camera, const Lighting& lighting);
+
+  // How long the last render() took, stage by stage.
+  const FrameTimes& lastFrameTimes() const;
 
   // The last frame: sRGB, 3 bytes a pixel, rows top-down, width() * height()
   // pixels; all zero before the first render().

@@ -105,4 +105,64 @@ void main() {
 )";
 }
 
+std::string fxaaVertexShaderSource() {
+  return std::string(kVersion) + R"(
+out vec2 v_uv;  // image coordinates, 0..1
+void main() {
+  // Vertices (-1, -1), (3, -1), (-1, 3): one triangle covering the image.
+  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  v_uv = 0.5 * p + 0.5;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+}
+
+std::string fxaaFragmentShaderSource() {
+  return std::string(kVersion) + R"(
+in vec2 v_uv;
+uniform sampler2D u_image;   // sRGB-encoded, as the other programs write it
+uniform vec2 u_texel_size;   // one pixel in image coordinates
+out vec4 frag_colour;
+// How far along an edge the blend reaches [px]; the floor and share of the
+// local luma that keep the gradient direction stable in dark areas.
+const float kSpanMax_px = 8.0;
+const float kReduceMin = 1.0 / 128.0;
+const float kReduceShare = 1.0 / 8.0;
+// A pixel whose neighbourhood's luma range is below both of these is no
+// edge and is left as it is: most of the image, for the price of 5 reads.
+const float kEdgeMin = 1.0 / 16.0;
+const float kEdgeShare = 1.0 / 8.0;
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+vec3 at(vec2 uv) { return texture(u_image, uv).rgb; }
+vec3 pixel(ivec2 p) { return texelFetch(u_image, clamp(p, ivec2(0), textureSize(u_image, 0) - 1), 0).rgb; }
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 centre = texelFetch(u_image, p, 0).rgb;
+  float l_nw = luma(pixel(p + ivec2(-1, 1)));
+  float l_ne = luma(pixel(p + ivec2(1, 1)));
+  float l_sw = luma(pixel(p + ivec2(-1, -1)));
+  float l_se = luma(pixel(p + ivec2(1, -1)));
+  float l_m = luma(centre);
+  float l_min = min(l_m, min(min(l_nw, l_ne), min(l_sw, l_se)));
+  float l_max = max(l_m, max(max(l_nw, l_ne), max(l_sw, l_se)));
+  if (l_max - l_min < max(kEdgeMin, l_max * kEdgeShare)) {
+    frag_colour = vec4(centre, 1.0);
+    return;
+  }
+  // The luma gradient's normal: the direction along the edge.
+  vec2 along = vec2(-((l_nw + l_ne) - (l_sw + l_se)), (l_nw + l_sw) - (l_ne + l_se));
+  float reduce = max((l_nw + l_ne + l_sw + l_se) * 0.25 * kReduceShare, kReduceMin);
+  float scale = 1.0 / (min(abs(along.x), abs(along.y)) + reduce);
+  along = clamp(along * scale, vec2(-kSpanMax_px), vec2(kSpanMax_px)) * u_texel_size;
+  // Two taps close to the pixel, and two more at the span's ends (linear
+  // filtering blends neighbours).
+  vec3 near = 0.5 * (at(v_uv + along * (1.0 / 3.0 - 0.5)) + at(v_uv + along * (2.0 / 3.0 - 0.5)));
+  vec3 wide = 0.5 * near + 0.25 * (at(v_uv - 0.5 * along) + at(v_uv + 0.5 * along));
+  // A wide blend that leaves the neighbourhood's range crossed another edge.
+  float l_wide = luma(wide);
+  frag_colour = vec4((l_wide < l_min || l_wide > l_max) ? near : wide, 1.0);
+}
+)";
+}
+
 }  // namespace rowsim::render

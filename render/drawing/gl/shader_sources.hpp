@@ -1,4 +1,4 @@
-// GLSL 3.30 core sources of the renderer's two programs.
+// GLSL 3.30 core sources of the renderer's programs.
 #pragma once
 
 #include <string>
@@ -14,5 +14,14 @@ std::string meshFragmentShaderSource();
 // Attributes: 0 position (world frame, m), 1 linear colour.
 std::string overlayVertexShaderSource();
 std::string overlayFragmentShaderSource();
+
+// Fast approximate anti-aliasing (FXAA, after T. Lottes, 2009), a pass over
+// the finished single-sample image: where the luma of a pixel's diagonal
+// neighbours says an edge crosses it, the pixel is blended along the edge.
+// The vertex shader draws one triangle over the whole image from
+// gl_VertexID alone (no attributes). Uniforms: u_image (the sRGB image,
+// linear filtering), u_texel_size (1 / image size).
+std::string fxaaVertexShaderSource();
+std::string fxaaFragmentShaderSource();
 
 }  // namespace rowsim::render

@@ -11,6 +11,10 @@
 
 namespace rowsim::render {
 
+// PNG compression for stills: level 3 is a fraction of the default's cost
+// for a file a few percent larger (platform notes).
+inline constexpr int kStillCompression = 3;
+
 // Throws InputError before a run starts when a render setting cannot work
 // (zero or odd size, unknown camera, fps out of range, ffmpeg missing).
 void checkRenderSettings(const scenario::Scenario& s);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "render/drawing/image/png_writer.hpp"
 #include "render/drawing/recording/run_recording.hpp"
@@ -17,10 +18,6 @@
 
 namespace rowsim::render {
 namespace {
-
-// PNG compression for stills: level 3 is a fraction of the default's cost
-// for a file a few percent larger (platform notes).
-constexpr int kStillCompression = 3;
 
 // Mesa's software rasteriser allocates and frees large buffers on every
 // draw; glibc maps each afresh and the page faults cost more than drawing
@@ -48,6 +45,8 @@ class VideoRecorder : public run::RunObserver {
   void afterStep(const run::Simulation& sim) override {
     if (sim.time_s() + 1e-9 >= static_cast<double>(frame_) / params_.fps) capture(sim);
   }
+
+  std::string progressNote() const override { return "frame " + std::to_string(frame_); }
 
   void finish(const run::Simulation& sim) override {
     scene_.draw(sim);

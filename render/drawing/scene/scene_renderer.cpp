@@ -1,6 +1,7 @@
 #include "render/drawing/scene/scene_renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -29,6 +30,13 @@ constexpr double kAhead_m = 7.0;        // and this far ahead (the chase camera 
 constexpr double kCloseBehind_m = 0.6;  // the sensor camera's window, drawn at full resolution
 constexpr double kCloseAhead_m = 0.8;
 constexpr double kRebuild_m = 1.0;  // the window moves in steps of this
+// The terrain window keeps every kNearDecimation-th grid sample; for the
+// chase camera, from kFineAhead_m ahead of the sensor on, every
+// kFarDecimation-th (a multiple of it): two thirds of the frame's triangles
+// were terrain the camera sees from 5-10 m away.
+constexpr int kNearDecimation = 4;
+constexpr int kFarDecimation = 8;
+constexpr double kFineAhead_m = 2.0;
 
 MeshData toMeshData(const geometry::TriangleMesh& mesh) {
   MeshData out;
@@ -44,7 +52,7 @@ Eigen::Isometry3f toFloat(const Eigen::Isometry3d& X) { return X.cast<float>(); 
 }  // namespace
 
 SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderParams& params)
-    : params_(params), renderer_(params.width_px, params.height_px) {
+    : params_(params), renderer_(params.width_px, params.height_px, kSceneAntiAliasing) {
   const scenario::Scenario& s = sim.scenario();
   const model::RobotDescription implement_urdf =
       model::loadRobotDescription(s.resolve(s.implement.urdf));
@@ -149,16 +157,20 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
   if (field == nullptr) return;
   const field::HeightGrid& grid = field->terrain;
   const bool close = params_.camera == "sensor";
-  const int decimation = close ? 1 : 4;
+  // Only the chase camera looks along the window, so that its far end is
+  // small on screen: it alone gets a coarser far band.
+  const bool far_band = params_.camera == "chase";
+  const int decimation = close ? 1 : kNearDecimation;
   const double x_s = sim.implement().X_WS().translation().x();
   const double behind = close ? kCloseBehind_m : kBehind_m;
   const double ahead = close ? kCloseAhead_m : kAhead_m;
-  // The window starts on a whole metre and a multiple of the decimation,
-  // so its samples do not shimmer as it moves.
+  // The window starts on a whole metre and a multiple of the coarsest
+  // decimation, so its samples do not shimmer as it moves.
+  const int alignment = far_band ? kFarDecimation : decimation;
   const double start_x = std::floor((x_s - behind) / kRebuild_m) * kRebuild_m;
   int ix0 = static_cast<int>(std::floor((start_x - grid.x0_m) / grid.spacing_m));
-  ix0 = std::clamp(ix0 - ix0 % decimation, 0, grid.nx - 2);
-  if (!terrain_uploaded_ || ix0 != terrain_ix0_) {
+  ix0 = std::clamp(ix0 - ix0 % alignment, 0, grid.nx - 2);
+  if (terrain_meshes_.empty() || ix0 != terrain_ix0_) {
     const int span = static_cast<int>(std::ceil((behind + ahead + kRebuild_m) / grid.spacing_m));
     const int nx = std::min(span, grid.nx - ix0);
     int iy0 = 0;
@@ -169,25 +181,48 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
                        grid.ny - 2);
       ny = std::min(static_cast<int>(1.0 / grid.spacing_m), grid.ny - iy0);
     }
-    HeightGridView<float> view;
-    view.heights_m = grid.z_m.data() + static_cast<std::size_t>(iy0) * grid.nx + ix0;
-    view.nx = nx;
-    view.ny = ny;
-    view.row_stride = grid.nx;
-    view.origin_m =
-        Eigen::Vector2d(grid.x0_m + ix0 * grid.spacing_m, grid.y0_m + iy0 * grid.spacing_m);
-    view.spacing_x_m = grid.spacing_m;
-    view.spacing_y_m = grid.spacing_m;
-    const MeshData mesh = gridMesh(view, decimation);
-    if (terrain_uploaded_) {
-      renderer_.replaceMesh(terrain_mesh_, mesh);
-    } else {
-      terrain_mesh_ = renderer_.uploadMesh(mesh);
-      terrain_uploaded_ = true;
+    // Columns [first, first + count) of the window, as a grid view.
+    const auto columns = [&](int first, int count) {
+      HeightGridView<float> view;
+      view.heights_m = grid.z_m.data() + static_cast<std::size_t>(iy0) * grid.nx + first;
+      view.nx = count;
+      view.ny = ny;
+      view.row_stride = grid.nx;
+      view.origin_m =
+          Eigen::Vector2d(grid.x0_m + first * grid.spacing_m, grid.y0_m + iy0 * grid.spacing_m);
+      view.spacing_x_m = grid.spacing_m;
+      view.spacing_y_m = grid.spacing_m;
+      return view;
+    };
+    std::vector<MeshData> bands;
+    // The near band ends kFineAhead_m ahead of the window's sensor position,
+    // on a far-band sample; the far band starts one coarse cell earlier, so
+    // the two overlap and no crack between their edges can show.
+    int near_count = nx;
+    if (far_band) {
+      const int split =
+          (static_cast<int>((behind + kFineAhead_m) / grid.spacing_m) / kFarDecimation) *
+          kFarDecimation;
+      if (split + kFarDecimation < nx) near_count = split + 1;
     }
+    bands.push_back(gridMesh(columns(ix0, near_count), decimation));
+    if (near_count < nx) {
+      const int far_first = near_count - 1 - kFarDecimation;
+      bands.push_back(gridMesh(columns(ix0 + far_first, nx - far_first), kFarDecimation));
+    }
+    for (std::size_t i = 0; i < bands.size(); ++i) {
+      if (i < terrain_meshes_.size()) {
+        renderer_.replaceMesh(terrain_meshes_[i], bands[i]);
+      } else {
+        terrain_meshes_.push_back(renderer_.uploadMesh(bands[i]));
+      }
+    }
+    terrain_bands_ = bands.size();
     terrain_ix0_ = ix0;
   }
-  items.push_back({terrain_mesh_, Eigen::Isometry3f::Identity(), kSoil});
+  for (std::size_t i = 0; i < terrain_bands_; ++i) {
+    items.push_back({terrain_meshes_[i], Eigen::Isometry3f::Identity(), kSoil});
+  }
   for (const auto& [x, item] : plant_chunks_) {
     if (x > x_s - behind - kChunk_m && x < x_s + ahead + kChunk_m) items.push_back(item);
   }
@@ -258,6 +293,7 @@ void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment
 }
 
 void SceneRenderer::draw(const run::Simulation& sim) {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<DrawItem> items;
   std::vector<LineSegment> lines;
   std::vector<Marker> markers;
@@ -272,7 +308,9 @@ void SceneRenderer::draw(const run::Simulation& sim) {
   Lighting lighting;
   // A low sun from the front left brings out the soil's relief and the groove.
   lighting.sun_direction_W = Eigen::Vector3f(0.5f, 0.6f, 0.6f).normalized();
-  renderer_.render(items, lines, markers, presetCamera(params_, sim.implement().X_WS()), lighting);
+  const Camera camera = presetCamera(params_, sim.implement().X_WS());
+  assembly_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  renderer_.render(items, lines, markers, camera, lighting);
 }
 
 }  // namespace rowsim::render

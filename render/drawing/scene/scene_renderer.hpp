@@ -15,12 +15,20 @@
 
 namespace rowsim::render {
 
+// A scene frame's anti-aliasing: FXAA, at about a quarter of the cost of 4x
+// multisampling on llvmpipe (docs/performance.md).
+inline constexpr AntiAliasing kSceneAntiAliasing = AntiAliasing::kFxaa;
+
 class SceneRenderer {
  public:
   SceneRenderer(const run::Simulation& sim, const scenario::RenderParams& params);
 
   // Renders the simulation's current state with the scenario's camera.
   void draw(const run::Simulation& sim);
+  // The last draw's wall time for building the scene (the terrain window,
+  // posing the parts) [s], and the renderer's own stages.
+  double lastAssembly_s() const { return assembly_s_; }
+  const FrameTimes& lastFrameTimes() const { return renderer_.lastFrameTimes(); }
   const std::vector<std::uint8_t>& rgb() const { return renderer_.rgb(); }
   int width() const { return renderer_.width(); }
   int height() const { return renderer_.height(); }
@@ -54,9 +62,10 @@ class SceneRenderer {
   // Rig props, posed by the rig stage's X_WM (the prop's frame M in the
   // world), and fixed scenery (null pose).
   std::vector<std::pair<DrawItem, const Eigen::Isometry3d*>> props_;
-  MeshId terrain_mesh_ = 0;
-  bool terrain_uploaded_ = false;
-  int terrain_ix0_ = -1;  // first grid column of the current terrain window
+  std::vector<MeshId> terrain_meshes_;  // the terrain window's bands, near to far
+  std::size_t terrain_bands_ = 0;       // how many of them the current window uses
+  int terrain_ix0_ = -1;                // first grid column of the current terrain window
+  double assembly_s_ = 0;
 };
 
 }  // namespace rowsim::render
