@@ -8,11 +8,16 @@
 
 set(fuzz_scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 
-# rowsim_fuzz_target(<name> LIBRARIES <libraries...> [ENVIRONMENT <VAR=value...>]):
+# rowsim_fuzz_target(<name> LIBRARIES <libraries...> [ENVIRONMENT <VAR=value...>]
+#                    [RUNS <inputs>]):
 # fuzz_<name> from <name>_fuzz.cpp, its corpus corpus/<name>/, its crash
-# inputs regressions/<name>/; ENVIRONMENT is set for both of its tests.
+# inputs regressions/<name>/; ENVIRONMENT is set for both of its tests; RUNS
+# inputs (default 2000) in the corpus test.
 function(rowsim_fuzz_target name)
-  cmake_parse_arguments(PARSE_ARGV 1 fuzz "" "" "LIBRARIES;ENVIRONMENT")
+  cmake_parse_arguments(PARSE_ARGV 1 fuzz "" "RUNS" "LIBRARIES;ENVIRONMENT")
+  if(NOT fuzz_RUNS)
+    set(fuzz_RUNS 2000)
+  endif()
   add_executable(fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ${fuzz_LIBRARIES})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -26,7 +31,7 @@ function(rowsim_fuzz_target name)
   # -seed fixes the run; a single input running 10 s is a finding (a hang),
   # and max_total_time guards the whole run.
   add_test(NAME fuzz.${name}.corpus
-           COMMAND fuzz_${name} -runs=2000 -seed=1 -timeout=10 -max_total_time=120
+           COMMAND fuzz_${name} -runs=${fuzz_RUNS} -seed=1 -timeout=10 -max_total_time=120
                    -rss_limit_mb=2048 -create_missing_dirs=1
                    -artifact_prefix=${scratch}/
                    ${scratch} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
@@ -51,4 +56,6 @@ rowsim_fuzz_target(rowguide_step LIBRARIES rowguide::rowguide)
 rowsim_fuzz_target(urdf LIBRARIES rowsim_model)
 # assimp's importers leak what they had parsed when they give up on a file:
 # not rowsim's to fix, and LeakSanitizer would fail every run.
-rowsim_fuzz_target(mesh LIBRARIES rowsim_geometry ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+# Every mesh input forks assimp's import (about 60 ms under the sanitizers):
+# 500 inputs keep the CI stage short.
+rowsim_fuzz_target(mesh LIBRARIES rowsim_geometry ENVIRONMENT ASAN_OPTIONS=detect_leaks=0 RUNS 500)
