@@ -17,7 +17,7 @@ namespace rowsim::render {
 
 // How a frame's edges are smoothed.
 enum class AntiAliasing {
-  kMultisample,  // msaa_samples per pixel (1: none), resolved by averaging
+  kMultisample,  // 4 samples per pixel, resolved by averaging
   kFxaa,         // one sample per pixel, then an FXAA pass over the image
 };
 
@@ -42,8 +42,9 @@ class OffscreenRenderer {
   // or a sample count outside 1..GL_MAX_SAMPLES (4 with llvmpipe), and
   // std::runtime_error if no OpenGL context can be made.
   OffscreenRenderer(int width_px, int height_px, int msaa_samples = 4);
-  // With FXAA (AntiAliasing::kFxaa): one sample per pixel and a pass over
-  // the image, a fraction of 4x multisampling's cost on llvmpipe.
+  // kMultisample is the constructor above with 4 samples; kFxaa draws one
+  // sample per pixel and makes a pass over the image, about a third of 4x
+  // multisampling's cost on llvmpipe (docs/performance.md).
   OffscreenRenderer(int width_px, int height_px, AntiAliasing anti_aliasing);
   ~OffscreenRenderer();
   OffscreenRenderer(OffscreenRenderer&&) noexcept;
