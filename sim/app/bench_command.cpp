@@ -168,6 +168,8 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
       "compare the controller transports: in-process, isolate:, exec: Python reference");
   bench->add_option("--controller", request.controllers,
                     "compare these controller specs (repeatable) with the in-process rowguide");
+  bench->add_option("--set", request.sets,
+                    "override a scenario key, e.g. --set sim.physics_rate_hz=500 (repeatable)");
 }
 
 int benchCommand(const BenchRequest& request) {
@@ -189,6 +191,8 @@ int benchCommand(const BenchRequest& request) {
     s.name = "soybean_0.5_bench";
     s.tractor.speed_m_s = 0.5;
   }
+  for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
+  scenario::validateScenario(s);
   Timing best;
   for (int i = 0; i < request.repeat; ++i) {
     const Timing t = measure(s);

@@ -23,6 +23,7 @@ struct BenchRequest {
   int repeat = 3;             // best of this many
   bool render = false;        // also time rendering: one chase frame, and the whole run at 30 fps
   bool transports = false;    // compare the standard transports instead (transport_bench.hpp)
+  std::vector<std::string> sets;         // --set KEY=VALUE overrides, applied in order
   std::vector<std::string> controllers;  // compare these controller specs instead
 };
 

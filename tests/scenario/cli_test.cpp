@@ -106,6 +106,23 @@ TEST(Cli, ARenderedRunLogsItsProgressEveryTenPercentWhereStderrIsNoTerminal) {
   EXPECT_EQ(r.output.find('\r'), std::string::npos) << "no redrawn line on a pipe";
 }
 
+TEST(Cli, BenchRunsWithSetOverridesAndRefusesBadOnes) {
+  // Half the physics rate: half the steps of the default bench run (47.4 s
+  // simulated), give or take the settling and the last step.
+  const CommandResult half = runRowsim("bench --repeat 1 --set sim.physics_rate_hz=500");
+  ASSERT_EQ(half.exit_code, 0) << half.output;
+  long long steps = 0;
+  const std::size_t at = half.output.find(" s in ");
+  ASSERT_NE(at, std::string::npos) << half.output;
+  ASSERT_EQ(std::sscanf(half.output.c_str() + at, " s in %lld physics steps", &steps), 1);
+  EXPECT_NEAR(static_cast<double>(steps), 47.4 * 500, 50.0) << half.output;
+
+  const CommandResult bad = runRowsim("bench --set sim.physics_rate_hz=7");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("sim.physics_rate_hz"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("out of range"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, ThePluginLibraryBehavesLikeTheBuiltInController) {
   const auto builtin = freshDir("controller_builtin");
   const auto plugin = freshDir("controller_plugin");
