@@ -1,13 +1,13 @@
 #include "sim/app/bench_command.hpp"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 
 #include "render/drawing/image/png_writer.hpp"
 #include "render/drawing/recording/run_recording.hpp"
@@ -82,9 +82,15 @@ Timing measure(const scenario::Scenario& s) {
 // What a recorded frame costs after it is drawn: a PNG still, and H.264
 // encoding by ffmpeg (which runs beside the renderer, in its own process).
 void benchFrameOutputs(const render::SceneRenderer& scene, const scenario::RenderParams& params) {
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() / ("rowsim_bench_frame." + std::to_string(::getpid()));
-  std::filesystem::create_directories(folder);
+  // A new folder of our own (mkdtemp never returns one that existed), so
+  // removing it afterwards removes nothing rowsim did not make.
+  std::string name =
+      (std::filesystem::temp_directory_path() / "rowsim_bench_frame.XXXXXX").string();
+  if (::mkdtemp(name.data()) == nullptr) {
+    throw std::runtime_error("rowsim bench: cannot make a scratch folder in " +
+                             std::filesystem::temp_directory_path().string());
+  }
+  const std::filesystem::path folder = name;
   const auto a = Clock::now();
   render::writePng(folder / "still.png", scene.width(), scene.height(), scene.rgb(),
                    render::kStillCompression);

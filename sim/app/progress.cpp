@@ -33,26 +33,26 @@ Progress::Progress(std::string label, Mode mode)
 
 Progress::~Progress() { finish(); }
 
-void Progress::update(double fraction, double sim_time_s, const std::string& note) {
+void Progress::update(double fraction, double sim_time_s,
+                      const std::function<std::string()>& note) {
   if (!terminal_ && !logged_) return;
   const auto now = std::chrono::steady_clock::now();
+  const int tenths = static_cast<int>(fraction * 10);
+  if (logged_ ? tenths <= logged_tenths_ : now - last_ < std::chrono::milliseconds(200)) return;
+  last_ = now;
+  logged_tenths_ = tenths;
   const double elapsed_s = std::chrono::duration<double>(now - start_).count();
-  const int percent = static_cast<int>(fraction * 100 + 0.5);
-  std::string details = note;
+  std::string details = note ? note() : std::string();
   const std::string left = timeLeftText(elapsed_s, fraction);
   if (!left.empty()) details += (details.empty() ? "" : ", ") + left;
   if (logged_) {
-    const int tenths = static_cast<int>(fraction * 10);
-    if (tenths <= logged_tenths_) return;
-    logged_tenths_ = tenths;
     std::fprintf(stderr, "%s: %d %%  t = %.1f s%s%s\n", label_.c_str(), tenths * 10, sim_time_s,
                  details.empty() ? "" : "  ", details.c_str());
     return;
   }
-  if (now - last_ < std::chrono::milliseconds(200)) return;
-  last_ = now;
   constexpr int kWidth = 30;
   const int filled = static_cast<int>(fraction * kWidth + 0.5);
+  const int percent = static_cast<int>(fraction * 100 + 0.5);
   char line[512];
   const int length =
       std::snprintf(line, sizeof line, "%s [%.*s%*s] %3d%%  t = %.1f s%s%s", label_.c_str(), filled,

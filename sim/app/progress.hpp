@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <string>
 
 namespace rowsim::app {
@@ -20,9 +21,10 @@ class Progress {
   ~Progress();  // clears the line, also when the run ends by an exception
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
-  // fraction 0..1; `note` a few words ("frame 120"). Redraws at most a few
-  // times a second.
-  void update(double fraction, double sim_time_s, const std::string& note = {});
+  // fraction 0..1; `note`, if given, says a few words ("frame 120") and is
+  // asked only when a line is written. Redraws at most a few times a second.
+  void update(double fraction, double sim_time_s,
+              const std::function<std::string()>& note = nullptr);
   void finish();
 
  private:

@@ -1,6 +1,7 @@
 #include "sim/app/run_pipeline.hpp"
 
 #include <chrono>
+#include <functional>
 
 #include "sim/app/output_folder.hpp"
 #include "sim/app/progress.hpp"
@@ -33,6 +34,9 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
                               : observers.empty() ? Progress::Mode::kTerminal
                                                   : Progress::Mode::kLogged;
   Progress progress(s.name, mode);
+  // The recorder's frame count, asked for only when a progress line is written.
+  std::function<std::string()> note;
+  if (!observers.empty()) note = [&observers] { return observers.front()->progressNote(); };
   const auto start = std::chrono::steady_clock::now();
   double observed_s = 0;  // wall time spent in observers (rendering), not in the simulation
   while (!sim.finished()) {
@@ -44,8 +48,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
       observed_s +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
     }
-    progress.update(sim.progress(), sim.time_s(),
-                    observers.empty() ? std::string() : observers.front()->progressNote());
+    progress.update(sim.progress(), sim.time_s(), note);
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - observed_s;

@@ -135,10 +135,8 @@ std::chrono::milliseconds meshImportTimeLimit(std::uintmax_t file_size_bytes) {
 }
 
 TriangleMesh loadTriangleMesh(const std::filesystem::path& file) {
-  std::error_code ec;  // a path that cannot even be examined counts as missing
-  const std::uintmax_t size = std::filesystem::is_regular_file(file, ec)
-                                  ? std::filesystem::file_size(file, ec)
-                                  : std::uintmax_t{0};
+  std::error_code ec;  // no size (no such file): the overload below says so
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
   return loadTriangleMesh(file, meshImportTimeLimit(ec ? 0 : size));
 }
 

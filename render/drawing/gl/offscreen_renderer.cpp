@@ -252,17 +252,16 @@ struct OffscreenRenderer::Impl {
   FrameTimes times;
 };
 
-OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, int msaa_samples) {
-  validateSize(width_px, height_px);
-  impl_ = std::make_unique<Impl>(width_px, height_px, msaa_samples, false);
-  impl_->rgb.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3,
-                    0);
-}
+OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, int msaa_samples)
+    : OffscreenRenderer(width_px, height_px, msaa_samples, false) {}
 
-OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, AntiAliasing anti_aliasing) {
+OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, AntiAliasing anti_aliasing)
+    : OffscreenRenderer(width_px, height_px, anti_aliasing == AntiAliasing::kFxaa ? 1 : 4,
+                        anti_aliasing == AntiAliasing::kFxaa) {}
+
+OffscreenRenderer::OffscreenRenderer(int width_px, int height_px, int msaa_samples, bool fxaa) {
   validateSize(width_px, height_px);
-  const bool fxaa = anti_aliasing == AntiAliasing::kFxaa;
-  impl_ = std::make_unique<Impl>(width_px, height_px, fxaa ? 1 : 4, fxaa);
+  impl_ = std::make_unique<Impl>(width_px, height_px, msaa_samples, fxaa);
   impl_->rgb.assign(static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px) * 3,
                     0);
 }

@@ -81,6 +81,9 @@ class OffscreenRenderer {
   int height() const;
 
  private:
+  // msaa_samples, and an FXAA pass (which needs msaa_samples == 1).
+  OffscreenRenderer(int width_px, int height_px, int msaa_samples, bool fxaa);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
