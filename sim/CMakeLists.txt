@@ -64,6 +64,7 @@ add_library(rowsim_app
   app/sweep_command.cpp
   app/bench_command.cpp
   app/transport_bench.cpp
+  app/length_bench.cpp
   app/validate_command.cpp
   app/validation_references.cpp
 )

@@ -13,6 +13,7 @@
 #include "render/drawing/recording/run_recording.hpp"
 #include "render/drawing/scene/scene_renderer.hpp"
 #include "render/drawing/video/video_encoder.hpp"
+#include "sim/app/length_bench.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
 #include "sim/app/transport_bench.hpp"
@@ -174,6 +175,10 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
       "compare the controller transports: in-process, isolate:, exec: Python reference");
   bench->add_option("--controller", request.controllers,
                     "compare these controller specs (repeatable) with the in-process rowguide");
+  bench
+      ->add_option("--length-m", request.length_m,
+                   "time a run this long (field 10 m longer): peak memory, time per metre")
+      ->check(CLI::Range(20.0, 4990.0));
   bench->add_option("--set", request.sets,
                     "override a scenario key, e.g. --set sim.physics_rate_hz=500 (repeatable)");
 }
@@ -197,8 +202,16 @@ int benchCommand(const BenchRequest& request) {
     s.name = "soybean_0.5_bench";
     s.tractor.speed_m_s = 0.5;
   }
+  if (request.length_m > 0) {
+    s.field.length_m = request.length_m + 10.0;
+    s.tractor.run_length_m = request.length_m;
+  }
   for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
   scenario::validateScenario(s);
+  if (request.length_m > 0) {
+    benchLength(s);
+    return 0;
+  }
   Timing best;
   for (int i = 0; i < request.repeat; ++i) {
     const Timing t = measure(s);

@@ -5,6 +5,7 @@ add_library(rowsim_field
   height_grid.cpp
   gaussian_random_field.cpp
   terrain.cpp
+  field_tiles.cpp
   plant_mesh.cpp
   plant_shapes.cpp
   plant_field.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -61,60 +62,79 @@ void checkSpec(const PlantFieldSpec& spec) {
   requireNonNegative("PlantFieldSpec.weed_row_clearance_m", spec.weed_row_clearance_m);
 }
 
-// The template leaflet and its length along +x from the petiole [m, frame L].
-struct Leaflet {
-  geometry::TriangleMesh mesh_L;
-  double length_m = 0.0;
-};
-
-Leaflet loadLeaflet(const std::filesystem::path& file) {
-  Leaflet leaflet;
-  leaflet.mesh_L = geometry::loadTriangleMesh(file);
-  leaflet.length_m = geometry::bounds(leaflet.mesh_L).max().x();
-  if (!(leaflet.length_m > 0.0)) {
-    throw InputError(file,
-                     "a leaflet template must extend along +x from its petiole at the origin");
-  }
-  return leaflet;
-}
-
-Plant placePlant(const PlantShape& shape, const Leaflet& leaflet, const Eigen::Vector2d& foot_xy_W,
+Plant placePlant(const PlantShape& shape, const geometry::TriangleMesh& leaflet_L,
+                 double leaflet_length_m, const Eigen::Vector2d& foot_xy_W,
                  const std::function<double(double, double)>& ground_z_m) {
   Plant plant;
   plant.base_W =
       Eigen::Vector3d(foot_xy_W.x(), foot_xy_W.y(), ground_z_m(foot_xy_W.x(), foot_xy_W.y()));
-  plant.mesh_W = buildPlantMesh(shape, leaflet.mesh_L, leaflet.length_m);
+  plant.mesh_W = buildPlantMesh(shape, leaflet_L, leaflet_length_m);
   for (Eigen::Vector3d& p : plant.mesh_W.vertices_m)
     p += plant.base_W;  // frame P is the world's, moved to the foot
   return plant;
 }
 
-void addCrop(const PlantFieldSpec& spec, const Leaflet& leaflet,
-             const std::function<double(double, double)>& ground_z_m, std::uint64_t seed,
-             std::vector<Plant>& plants) {
-  std::mt19937_64 rng(substreamSeed(seed, kCropStream));
-  StandardNormal normal;
+// The first slot at or after x_m, in [0, slots]: slot k lies at x_begin +
+// k * spacing, computed so everywhere, so neighbouring stretches never
+// share a slot nor miss one.
+long firstSlotFrom(const PlantFieldSpec& spec, double x_m) {
   const auto slots = static_cast<long>(slotsPerRow(spec));
-  for (const double row_offset_m : spec.row_offsets_m) {
-    for (long slot = 0; slot < slots; ++slot) {
+  if (!(x_m > spec.x_begin_m)) return 0;
+  if (!(x_m <= spec.x_begin_m + (slots - 1) * spec.spacing_m)) return slots;
+  long slot = static_cast<long>(std::floor((x_m - spec.x_begin_m) / spec.spacing_m));
+  while (spec.x_begin_m + slot * spec.spacing_m < x_m) ++slot;
+  while (slot > 0 && spec.x_begin_m + (slot - 1) * spec.spacing_m >= x_m) --slot;
+  return slot;
+}
+
+}  // namespace
+
+PlantGenerator::PlantGenerator(const PlantFieldSpec& spec, std::uint64_t seed)
+    : spec_(spec), seed_(seed) {
+  checkSpec(spec_);
+  leaflet_L_ = geometry::loadTriangleMesh(spec_.leaflet_mesh);
+  leaflet_length_m_ = geometry::bounds(leaflet_L_).max().x();
+  if (!(leaflet_length_m_ > 0.0)) {
+    throw InputError(spec_.leaflet_mesh,
+                     "a leaflet template must extend along +x from its petiole at the origin");
+  }
+}
+
+std::vector<Plant> PlantGenerator::plantsIn(
+    double x_begin_m, double x_end_m,
+    const std::function<double(double x_m, double y_m)>& ground_z_m) const {
+  if (!ground_z_m)
+    throw std::invalid_argument("PlantGenerator: ground_z_m must be a callable height function");
+  std::vector<Plant> plants;
+  const PlantFieldSpec& spec = spec_;
+
+  // Crops: each slot's draws come from a stream of its own (row, slot).
+  const std::uint64_t crop_seed = substreamSeed(seed_, kCropStream);
+  const long first_slot = firstSlotFrom(spec, x_begin_m);
+  const long end_slot = firstSlotFrom(spec, x_end_m);
+  for (std::size_t row = 0; row < spec.row_offsets_m.size(); ++row) {
+    const double row_offset_m = spec.row_offsets_m[row];
+    const std::uint64_t row_seed = substreamSeed(crop_seed, row);
+    for (long slot = first_slot; slot < end_slot; ++slot) {
+      std::mt19937_64 rng(substreamSeed(row_seed, static_cast<std::uint64_t>(slot)));
+      StandardNormal normal;
       if (uniform01(rng) < spec.gap_probability) continue;
       const double x_m =
           spec.x_begin_m + slot * spec.spacing_m + spec.scatter_along_m * normal(rng);
       const double offset_m = row_offset_m + spec.scatter_across_m * normal(rng);
       const PlantShape shape =
           sampleSoybeanShape(spec.height_m, spec.leaf_width_m, spec.size_variation, rng, normal);
-      plants.push_back(
-          placePlant(shape, leaflet, pointBesideLine(spec.line, x_m, offset_m), ground_z_m));
+      plants.push_back(placePlant(shape, leaflet_L_, leaflet_length_m_,
+                                  pointBesideLine(spec.line, x_m, offset_m), ground_z_m));
       plants.back().row_offset_m = row_offset_m;
     }
   }
-}
 
-void addWeeds(const PlantFieldSpec& spec, const Leaflet& leaflet,
-              const std::function<double(double, double)>& ground_z_m, std::uint64_t seed,
-              std::vector<Plant>& plants) {
+  // Weeds: a Poisson process over the strip between the outermost rows,
+  // drawn cell by cell (each cell's gaps from a stream of its own), thinned
+  // by the row bands: a Poisson process of the same density on what remains.
   const double strip_width_m = weedStripWidth_m(spec);
-  if (strip_width_m == 0.0 || spec.weeds_per_m2 == 0.0) return;
+  if (strip_width_m == 0.0 || spec.weeds_per_m2 == 0.0) return plants;
   const double lowest_offset_m =
       *std::min_element(spec.row_offsets_m.begin(), spec.row_offsets_m.end());
   const auto onARow = [&spec](double offset_m) {
@@ -122,38 +142,40 @@ void addWeeds(const PlantFieldSpec& spec, const Leaflet& leaflet,
       return std::abs(offset_m - row_m) < spec.weed_row_clearance_m;
     });
   };
-  // A Poisson process over the whole strip, thinned by the row bands, is a
-  // Poisson process of the same density on what remains.
-  std::mt19937_64 rng(substreamSeed(seed, kWeedStream));
-  StandardNormal normal;
+  const std::uint64_t weed_seed = substreamSeed(seed_, kWeedStream);
   const double rate_per_m = spec.weeds_per_m2 * strip_width_m;
-  for (double x_m = spec.x_begin_m;;) {
-    x_m += -std::log(1.0 - uniform01(rng)) / rate_per_m;  // exponential gap along the line
-    if (x_m > spec.x_end_m) break;
-    const double offset_m = lowest_offset_m + strip_width_m * uniform01(rng);
-    if (onARow(offset_m)) continue;
-    const PlantShape shape =
-        sampleWeedShape(spec.weed_height_m, spec.weed_width_m, spec.size_variation, rng, normal);
-    plants.push_back(
-        placePlant(shape, leaflet, pointBesideLine(spec.line, x_m, offset_m), ground_z_m));
-    plants.back().weed = true;
-    plants.back().row_offset_m = offset_m;
+  const double from_m = std::max(x_begin_m, spec.x_begin_m);
+  const double to_m = std::min(x_end_m, spec.x_end_m);
+  if (from_m > to_m) return plants;
+  const long first_cell = static_cast<long>(std::floor((from_m - spec.x_begin_m) / kWeedCell_m));
+  const long last_cell = static_cast<long>(std::floor((to_m - spec.x_begin_m) / kWeedCell_m));
+  for (long cell = std::max(first_cell, 0L); cell <= last_cell; ++cell) {
+    std::mt19937_64 rng(substreamSeed(weed_seed, static_cast<std::uint64_t>(cell)));
+    StandardNormal normal;
+    const double cell_end_m = spec.x_begin_m + (cell + 1) * kWeedCell_m;
+    for (double x_m = spec.x_begin_m + cell * kWeedCell_m;;) {
+      x_m += -std::log(1.0 - uniform01(rng)) / rate_per_m;  // exponential gap along the line
+      if (x_m >= cell_end_m || x_m > spec.x_end_m) break;
+      const double offset_m = lowest_offset_m + strip_width_m * uniform01(rng);
+      if (onARow(offset_m)) continue;
+      const PlantShape shape =
+          sampleWeedShape(spec.weed_height_m, spec.weed_width_m, spec.size_variation, rng, normal);
+      if (x_m < x_begin_m || x_m >= x_end_m) continue;  // another stretch's weed
+      plants.push_back(placePlant(shape, leaflet_L_, leaflet_length_m_,
+                                  pointBesideLine(spec.line, x_m, offset_m), ground_z_m));
+      plants.back().weed = true;
+      plants.back().row_offset_m = offset_m;
+    }
   }
+  return plants;
 }
-
-}  // namespace
 
 std::vector<Plant> generatePlants(const PlantFieldSpec& spec,
                                   const std::function<double(double x_m, double y_m)>& ground_z_m,
                                   std::uint64_t seed) {
-  checkSpec(spec);
-  if (!ground_z_m)
-    throw std::invalid_argument("generatePlants: ground_z_m must be a callable height function");
-  const Leaflet leaflet = loadLeaflet(spec.leaflet_mesh);
-  std::vector<Plant> plants;
-  addCrop(spec, leaflet, ground_z_m, seed, plants);
-  addWeeds(spec, leaflet, ground_z_m, seed, plants);
-  return plants;
+  const PlantGenerator generator(spec, seed);
+  return generator.plantsIn(-std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(), ground_z_m);
 }
 
 }  // namespace rowsim::field

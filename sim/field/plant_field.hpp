@@ -54,19 +54,49 @@ struct Plant {
   double row_offset_m = 0.0;
 };
 
-// The plants of the spec, crop rows first (in the order of row_offsets_m,
-// each along x), then weeds along x. A crop plant stands at its slot's
-// abscissa plus its along-row scatter, and at its row offset plus its
-// across-row scatter, both measured along and perpendicular to the (possibly
-// meandering) line; its foot is at ground_z_m(x, y) [m, world z]. Weeds form
-// a Poisson process of the given density in (line abscissa, offset)
-// coordinates (for a straight line, plain area density). Crops and weeds
-// draw from separate random streams of `seed`, so adding weeds leaves the
-// crop unchanged; the same spec and seed give bit-identical plants.
-// Throws std::invalid_argument naming the field ("PlantFieldSpec.spacing_m")
-// for a spec out of range or an empty ground_z_m, and rowsim::InputError
-// naming the file if the leaflet mesh cannot be read or does not extend
-// along +x.
+// Generates the spec's plants for any stretch of the row, so that a long
+// field can be planted tile by tile as the tractor advances. Every plant is
+// a function of the seed and its own place alone: a crop plant of its row's
+// index and its slot's number, a weed of the 1 m cell of line abscissa it
+// falls in (kWeedCell_m). So the plants of [a, b) and [b, c) together are
+// exactly the plants of [a, c), bit for bit, whatever the stretches.
+//
+// A crop plant stands at its slot's abscissa plus its along-row scatter,
+// and at its row offset plus its across-row scatter, both measured along
+// and perpendicular to the (possibly meandering) line; its foot is at
+// ground_z_m(x, y) [m, world z]. Weeds form a Poisson process of the given
+// density in (line abscissa, offset) coordinates (for a straight line,
+// plain area density). Crops and weeds draw from separate random streams
+// of `seed`, so adding weeds leaves the crop unchanged.
+class PlantGenerator {
+ public:
+  // Throws std::invalid_argument naming the field ("PlantFieldSpec.spacing_m")
+  // for a spec out of range, and rowsim::InputError naming the file if the
+  // leaflet mesh cannot be read or does not extend along +x.
+  PlantGenerator(const PlantFieldSpec& spec, std::uint64_t seed);
+
+  // The crop plants whose slot lies in [x_begin_m, x_end_m) (line abscissa,
+  // world x), row by row in the order of row_offsets_m, each along x; then
+  // the weeds whose abscissa lies there, along x. Throws
+  // std::invalid_argument for an empty ground_z_m.
+  std::vector<Plant> plantsIn(
+      double x_begin_m, double x_end_m,
+      const std::function<double(double x_m, double y_m)>& ground_z_m) const;
+
+  const PlantFieldSpec& spec() const { return spec_; }
+
+ private:
+  PlantFieldSpec spec_;
+  std::uint64_t seed_;
+  geometry::TriangleMesh leaflet_L_;  // the template leaflet [m, frame L]
+  double leaflet_length_m_ = 0.0;     // its length along +x from the petiole [m]
+};
+
+// Weeds are drawn cell by cell over this much line abscissa [m].
+inline constexpr double kWeedCell_m = 1.0;
+
+// All the spec's plants at once: PlantGenerator(spec, seed).plantsIn over
+// the whole row.
 std::vector<Plant> generatePlants(const PlantFieldSpec& spec,
                                   const std::function<double(double x_m, double y_m)>& ground_z_m,
                                   std::uint64_t seed);

@@ -2,8 +2,9 @@
 // Random draws built directly on std::mt19937_64 output. The std::
 // distributions' algorithms differ between standard libraries; these depend
 // only on the engine (fully specified) and on the math library's sqrt, log
-// and exp, so a seed gives the same field wherever those agree. Every
-// generator in sim/field draws through these.
+// and exp, so a seed gives the same field wherever those agree. The plant
+// generators draw through these; the terrain's noise is counter-based
+// (gaussian_random_field.cpp), one hash per sample.
 
 #include <cmath>
 #include <cstdint>
@@ -26,9 +27,8 @@ inline double uniform01(std::mt19937_64& rng) {
 }
 
 // Standard normal draws by Marsaglia's polar method (Box-Muller without the
-// sine and cosine, which cost more than the rest of a terrain's noise): a
-// point uniform in the unit disc gives two independent normals; the second
-// is kept for the next call.
+// sine and cosine): a point uniform in the unit disc gives two independent
+// normals; the second is kept for the next call.
 class StandardNormal {
  public:
   double operator()(std::mt19937_64& rng) {

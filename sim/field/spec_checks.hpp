@@ -30,8 +30,8 @@ inline void requireFraction(const std::string& field, double value) {
   requireThat(value >= 0.0 && value <= 1.0, field, "within [0, 1]", value);
 }
 
-// The terrain grid's size limit, also checked by the scenario with its own
-// key names: 2^28 float samples are 1 GiB; anything larger is a unit mistake.
+// The size limit of a terrain grid generated at once (a tile, or a whole
+// field): 2^28 float samples are 1 GiB; anything larger is a unit mistake.
 inline constexpr double kMaxTerrainSamples = 268435456.0;
 
 // Samples needed from `min_m` to reach `max_m`; the tolerance keeps an exact

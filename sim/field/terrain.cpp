@@ -18,10 +18,6 @@ void checkSpec(const TerrainSpec& spec) {
   requireThat(std::isfinite(spec.y_max_m) && spec.y_max_m > spec.y_min_m, "TerrainSpec.y_max_m",
               "finite and > y_min_m", spec.y_max_m);
   requirePositive("TerrainSpec.spacing_m", spec.spacing_m);
-  const double samples = samplesToCover(spec.x_min_m, spec.x_max_m, spec.spacing_m) *
-                         samplesToCover(spec.y_min_m, spec.y_max_m, spec.spacing_m);
-  requireThat(samples <= kMaxTerrainSamples, "TerrainSpec.spacing_m",
-              "coarse enough for at most 2^28 grid samples", spec.spacing_m);
   requireNonNegative("TerrainSpec.roughness_rms_m", spec.roughness_rms_m);
   if (spec.roughness_rms_m > 0.0) {
     requireThat(std::isfinite(spec.roughness_correlation_m) &&
@@ -35,15 +31,16 @@ void checkSpec(const TerrainSpec& spec) {
   checkTargetLine(spec.line, "TerrainSpec");
 }
 
-// Cuts the V-groove into `grid`, column by column. Within a column the line
+// Cuts the V-groove into `grid` (columns from first_column on), column by
+// column; x comes from the global column index, as in every window. Within a column the line
 // is treated as straight with the local heading, so the perpendicular
 // distance from the centre is |y - y_line| cos(heading) (the error is of
 // second order in the meander's curvature).
-void cutGroove(const TerrainSpec& spec, HeightGrid& grid) {
+void cutGroove(const TerrainSpec& spec, std::int64_t first_column, HeightGrid& grid) {
   const double half_width_m = 0.5 * spec.groove_width_m;
   const double smoothing = 1.0 - spec.groove_roughness_fraction;
   for (int ix = 0; ix < grid.nx; ++ix) {
-    const double x_m = grid.x0_m + ix * grid.spacing_m;
+    const double x_m = spec.x_min_m + static_cast<double>(first_column + ix) * grid.spacing_m;
     const double centre_y_m = spec.line.y_m(x_m);
     const double cos_heading = std::cos(spec.line.heading_rad(x_m));
     const double half_width_y_m = half_width_m / cos_heading;
@@ -63,20 +60,72 @@ void cutGroove(const TerrainSpec& spec, HeightGrid& grid) {
   }
 }
 
+// Splits a coordinate into the global index of the sample at or below it
+// and the fraction of the way to the next one, clamped to n samples.
+void locate(double coordinate_m, double origin_m, double spacing_m, std::int64_t n,
+            std::int64_t& index, double& fraction) {
+  const double cells =
+      std::clamp((coordinate_m - origin_m) / spacing_m, 0.0, static_cast<double>(n - 1));
+  index = std::min(static_cast<std::int64_t>(cells), std::max<std::int64_t>(n - 2, 0));
+  fraction = cells - static_cast<double>(index);
+}
+
 }  // namespace
+
+std::int64_t terrainColumns(const TerrainSpec& spec) {
+  return static_cast<std::int64_t>(samplesToCover(spec.x_min_m, spec.x_max_m, spec.spacing_m));
+}
+
+int terrainRows(const TerrainSpec& spec) {
+  return static_cast<int>(samplesToCover(spec.y_min_m, spec.y_max_m, spec.spacing_m));
+}
+
+HeightGrid generateTerrainColumns(const TerrainSpec& spec, std::uint64_t seed,
+                                  std::int64_t first_column, int column_count) {
+  checkSpec(spec);
+  const std::int64_t columns = terrainColumns(spec);
+  requireThat(first_column >= 0 && column_count >= 1 && first_column + column_count <= columns,
+              "TerrainSpec columns", "within the grid's columns",
+              static_cast<double>(first_column));
+  HeightGrid grid;
+  grid.x0_m = spec.x_min_m + static_cast<double>(first_column) * spec.spacing_m;
+  grid.y0_m = spec.y_min_m;
+  grid.spacing_m = spec.spacing_m;
+  grid.nx = column_count;
+  grid.ny = terrainRows(spec);
+  requireThat(static_cast<double>(grid.nx) * grid.ny <= kMaxTerrainSamples, "TerrainSpec.spacing_m",
+              "coarse enough for at most 2^28 grid samples at once", spec.spacing_m);
+  grid.z_m = gaussianRandomField(SampleWindow{first_column, 0, grid.nx, grid.ny}, spec.spacing_m,
+                                 spec.roughness_rms_m, spec.roughness_correlation_m, seed);
+  if (spec.groove) cutGroove(spec, first_column, grid);
+  return grid;
+}
 
 HeightGrid generateTerrain(const TerrainSpec& spec, std::uint64_t seed) {
   checkSpec(spec);
-  HeightGrid grid;
-  grid.x0_m = spec.x_min_m;
-  grid.y0_m = spec.y_min_m;
-  grid.spacing_m = spec.spacing_m;
-  grid.nx = static_cast<int>(samplesToCover(spec.x_min_m, spec.x_max_m, spec.spacing_m));
-  grid.ny = static_cast<int>(samplesToCover(spec.y_min_m, spec.y_max_m, spec.spacing_m));
-  grid.z_m = gaussianRandomField(grid.nx, grid.ny, spec.spacing_m, spec.roughness_rms_m,
-                                 spec.roughness_correlation_m, seed);
-  if (spec.groove) cutGroove(spec, grid);
-  return grid;
+  const std::int64_t columns = terrainColumns(spec);
+  requireThat(static_cast<double>(columns) * terrainRows(spec) <= kMaxTerrainSamples,
+              "TerrainSpec.spacing_m", "coarse enough for at most 2^28 grid samples",
+              spec.spacing_m);
+  return generateTerrainColumns(spec, seed, 0, static_cast<int>(columns));
+}
+
+double terrainHeightAt(const TerrainSpec& spec, const HeightGrid& window, std::int64_t first_column,
+                       double x_m, double y_m) {
+  std::int64_t ix = 0, iy = 0;
+  double fx = 0.0, fy = 0.0;
+  const std::int64_t columns = terrainColumns(spec);
+  locate(x_m, spec.x_min_m, spec.spacing_m, columns, ix, fx);
+  locate(y_m, spec.y_min_m, spec.spacing_m, window.ny, iy, fy);
+  const std::int64_t ix1 = std::min(ix + 1, columns - 1);
+  const std::int64_t iy1 = std::min<std::int64_t>(iy + 1, window.ny - 1);
+  const auto at = [&](std::int64_t i, std::int64_t j) {
+    return static_cast<double>(
+        window.z_m[static_cast<std::size_t>(j * window.nx + (i - first_column))]);
+  };
+  const double z_low_y = (1.0 - fx) * at(ix, iy) + fx * at(ix1, iy);
+  const double z_high_y = (1.0 - fx) * at(ix, iy1) + fx * at(ix1, iy1);
+  return (1.0 - fy) * z_low_y + fy * z_high_y;
 }
 
 }  // namespace rowsim::field

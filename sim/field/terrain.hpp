@@ -37,11 +37,33 @@ struct TerrainSpec {
   TargetLine line;  // the groove's centre line
 };
 
-// Heights of the spec's surface on its grid [m, world z]: nx = the least
-// number of samples from x_min_m that reaches x_max_m (to 1e-9 of a spacing),
-// likewise ny. The same spec and seed give bit-identical heights. Throws
-// std::invalid_argument naming the offending field ("TerrainSpec.spacing_m")
-// when the spec is out of range or the grid would exceed 2^28 samples.
+// The spec's grid: nx = the least number of samples from x_min_m that
+// reaches x_max_m (to 1e-9 of a spacing), likewise ny. Sample (ix, iy) lies
+// at (x_min_m + ix * spacing_m, y_min_m + iy * spacing_m) [m, world].
+std::int64_t terrainColumns(const TerrainSpec& spec);
+int terrainRows(const TerrainSpec& spec);
+
+// Heights of the spec's surface on columns first_column .. first_column +
+// column_count - 1 of its grid, all rows [m, world z]: the grid's x0_m is
+// that first column's x. Any two such windows agree bit for bit where they
+// overlap, and equal the same columns of generateTerrain: a field made in
+// tiles is the field made whole. Throws std::invalid_argument naming the
+// offending field ("TerrainSpec.spacing_m") when the spec is out of range,
+// the columns leave the grid, or the window would exceed 2^28 samples.
+HeightGrid generateTerrainColumns(const TerrainSpec& spec, std::uint64_t seed,
+                                  std::int64_t first_column, int column_count);
+
+// The whole grid: generateTerrainColumns(spec, seed, 0, terrainColumns(spec)).
 HeightGrid generateTerrain(const TerrainSpec& spec, std::uint64_t seed);
+
+// Height at (x, y) [m, world] from a window of the spec's grid whose column
+// 0 is grid column first_column, by bilinear interpolation of the four
+// samples around the point; the point is first clamped onto the whole
+// grid's edge. Located by the point's global grid index, so every window
+// that holds those four samples gives the same height, bit for bit
+// (HeightGrid::heightAt, located from its own x0_m, can differ in the last
+// bit). Requires the four samples to lie in the window.
+double terrainHeightAt(const TerrainSpec& spec, const HeightGrid& window, std::int64_t first_column,
+                       double x_m, double y_m);
 
 }  // namespace rowsim::field

@@ -10,6 +10,7 @@ target_link_libraries(rowsim_part_params
 # rowsim_run: the loop, the field and rig stages, records, stations, metrics
 # and output files: the one room that puts the others together.
 add_library(rowsim_run
+  field_scene.cpp
   field_stage.cpp
   rig_stage.cpp
   simulation.cpp

@@ -2,19 +2,45 @@
 // What a renderer needs to draw a run's scenery, as the stage built it.
 
 #include <Eigen/Geometry>
+#include <deque>
 #include <vector>
 
-#include "sim/field/plant_field.hpp"
+#include "sim/field/field_tiles.hpp"
+#include "sim/field/height_grid.hpp"
 #include "sim/field/target_line.hpp"
 #include "sim/field/terrain.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 
 namespace rowsim::run {
 
+// The field stage keeps the tiles from this far behind the rearmost of the
+// tractor's rear axle and the laser sensor to this far ahead of the
+// foremost [m, along world x]. Behind: the renderer's window reaches 3 m
+// behind the sensor, moved in 1 m steps. Ahead: the front wheels (about
+// 1.6 m ahead of the rear axle) and the renderer's window, 7 m ahead of the
+// sensor plus its 1 m step.
+inline constexpr double kSceneryBehind_m = 5.0;
+inline constexpr double kSceneryAhead_m = 10.0;
+
 struct FieldScene {
-  field::TargetLine line;            // the target line
-  field::HeightGrid terrain;         // soil heights [m, world]
-  std::vector<field::Plant> plants;  // soybean plants and weeds [world]
+  field::TargetLine line;      // the target line
+  field::TerrainSpec terrain;  // the whole field's terrain: its extent, grid and roughness
+  // The tiles made and not yet dropped, in order along x (consecutive
+  // indices): terrain heights [m, world] and soybean plants and weeds.
+  std::deque<field::FieldTile> tiles;
+
+  // Height at (x, y) [m, world] on the live tile holding x; beyond the live
+  // tiles, on the nearest one's edge. 0 with no tile.
+  double heightAt(double x_m, double y_m) const;
+
+  // The live terrain from the grid column at or below x_begin_m to the one
+  // at or above x_end_m, clipped to the live tiles, as one grid (its x0_m
+  // the first column's x) [m, world]. An empty grid with no tile.
+  field::HeightGrid terrainBetween(double x_begin_m, double x_end_m) const;
+
+  // A bound below every height the surface can take [m, world z]: the
+  // groove's bottom (if any) less six roughness RMS.
+  double lowestSurface_m() const;
 };
 
 struct RigScene {

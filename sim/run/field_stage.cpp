@@ -4,7 +4,9 @@
 // RMS and largest offsets.
 
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "sim/core/csv_table.hpp"
@@ -14,6 +16,7 @@
 #include "sim/driver/driver.hpp"
 #include "sim/driver/throttle.hpp"
 #include "sim/driver/weave.hpp"
+#include "sim/field/field_tiles.hpp"
 #include "sim/field/plant_field.hpp"
 #include "sim/field/terrain.hpp"
 #include "sim/model/robot_description.hpp"
@@ -36,6 +39,10 @@ constexpr double kStallGrace_s = 10.0;
 // its scatter along the row stay on the terrain.
 constexpr double kPlantEndMargin_m = 0.3;
 constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per row and metre
+// Tiles of the field generated at a time [m]: small against the scenery
+// kept (kSceneryBehind_m + kSceneryAhead_m), so little more is held than
+// needed; any length gives the same field.
+constexpr double kTileLength_m = 2.0;
 
 class FieldStage : public Stage {
  public:
@@ -48,7 +55,7 @@ class FieldStage : public Stage {
     scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
     sensor_offset_m_ = s.sensorLateralOffset_m();
 
-    field::TerrainSpec terrain;
+    field::TerrainSpec& terrain = scene_.terrain;
     terrain.x_min_m = 0;
     terrain.x_max_m = s.field.length_m;
     terrain.y_min_m = -0.5 * s.field.width_m;
@@ -61,14 +68,14 @@ class FieldStage : public Stage {
     terrain.groove_depth_m = mmToM(s.field.groove_depth_mm);
     terrain.line = scene_.line;
     try {
-      scene_.terrain = field::generateTerrain(terrain, streamSeed(s.sim.seed, Stream::kTerrain));
+      field_.emplace(terrain, streamSeed(s.sim.seed, Stream::kTerrain),
+                     groove ? std::nullopt : std::optional<field::PlantFieldSpec>(plantSpec()),
+                     streamSeed(s.sim.seed, Stream::kPlants), kTileLength_m);
+      keepScenery(kStartX_m, kStartX_m);
     } catch (const std::invalid_argument& e) {
       throw InputError(s.source.empty() ? "scenario" : s.source.string(),
                        std::string("field: ") + e.what());
     }
-    world.addTerrain(scene_.terrain);
-
-    if (!groove) plantRows();
 
     run_start_x_m_ = kStartX_m + s.tractor.run_up_m;
     run_end_x_m_ = run_start_x_m_ + s.tractor.run_length_m;
@@ -120,6 +127,8 @@ class FieldStage : public Stage {
   void afterStep(double, double, double) override {
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const Eigen::Isometry3d X_WS = implement_->X_WS();
+    keepScenery(std::min(X_WC.translation().x(), X_WS.translation().x()),
+                std::max(X_WC.translation().x(), X_WS.translation().x()));
     const double x = X_WC.translation().x();
     const double tractor_offset = X_WC.translation().y() - nominalY_m(x);
     const double implement_offset =
@@ -186,7 +195,7 @@ class FieldStage : public Stage {
                           run_end_x_m_, streamSeed(s_.sim.seed, Stream::kWeave));
   }
 
-  void plantRows() {
+  field::PlantFieldSpec plantSpec() const {
     field::PlantFieldSpec spec;
     spec.line = scene_.line;
     spec.row_offsets_m.clear();
@@ -205,29 +214,48 @@ class FieldStage : public Stage {
     spec.size_variation = s_.field.plant_size_variation;
     spec.weeds_per_m2 = s_.field.weeds_per_m2;
     spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
-    const field::HeightGrid& grid = scene_.terrain;
-    try {
-      scene_.plants = field::generatePlants(
-          spec, [&grid](double x, double y) { return grid.heightAt(x, y); },
-          streamSeed(s_.sim.seed, Stream::kPlants));
-    } catch (const std::invalid_argument& e) {
-      throw InputError(s_.source.empty() ? "scenario" : s_.source.string(),
-                       std::string("field: ") + e.what());
+    return spec;
+  }
+
+  // Makes the tiles from kSceneryBehind_m behind x_rear_m to
+  // kSceneryAhead_m ahead of x_front_m and drops those behind them, in
+  // the scene and in the physics world.
+  void keepScenery(double x_rear_m, double x_front_m) {
+    const std::int64_t first = field_->tileIndexAt(x_rear_m - kSceneryBehind_m);
+    const std::int64_t last = field_->tileIndexAt(x_front_m + kSceneryAhead_m);
+    while (!scene_.tiles.empty() && scene_.tiles.front().index < first) {
+      for (btRigidBody* body : tile_bodies_.front()) world_.removeStatic(body);
+      tile_bodies_.pop_front();
+      scene_.tiles.pop_front();
     }
+    std::int64_t next = scene_.tiles.empty() ? first : scene_.tiles.back().index + 1;
+    for (; next <= last; ++next) addTile(field_->makeTile(next));
+  }
+
+  void addTile(field::FieldTile tile) {
+    scene_.tiles.push_back(std::move(tile));
+    const field::FieldTile& added = scene_.tiles.back();
+    std::vector<btRigidBody*> bodies{world_.addTerrain(added.terrain)};
     // One static mesh per row and metre keeps the broadphase small while
     // each mesh's own BVH stays shallow.
     std::map<std::pair<long, long>, geometry::TriangleMesh> chunks;
-    for (const field::Plant& plant : scene_.plants) {
+    for (const field::Plant& plant : added.plants) {
       const long cx = static_cast<long>(std::floor(plant.base_W.x() / kPlantChunk_m));
       const long cy = static_cast<long>(std::lround(plant.row_offset_m * 10.0));
       geometry::appendMesh(chunks[{cx, plant.weed ? 1000 + cy : cy}], plant.mesh_W);
     }
-    for (const auto& [key, mesh] : chunks) world_.addStaticMesh(mesh, world::kPlantGroup);
+    for (const auto& [key, mesh] : chunks) {
+      if (btRigidBody* body = world_.addStaticMesh(mesh, world::kPlantGroup))
+        bodies.push_back(body);
+    }
+    tile_bodies_.push_back(std::move(bodies));
   }
 
   const scenario::Scenario& s_;
   world::PhysicsWorld& world_;
   FieldScene scene_;
+  std::optional<field::TiledField> field_;
+  std::deque<std::vector<btRigidBody*>> tile_bodies_;  // each live tile's bodies, as scene_.tiles
   double sensor_offset_m_ = 0;
   double run_start_x_m_ = 0;
   double run_end_x_m_ = 0;

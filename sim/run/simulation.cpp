@@ -50,7 +50,10 @@ std::string controllerConfig(const scenario::Scenario& s) {
 }
 
 Simulation::Simulation(const scenario::Scenario& scenario)
-    : scenario_(scenario), dt_s_(1.0 / scenario.sim.physics_rate_hz), detected_world_y_m_(kNaN) {
+    : scenario_(scenario),
+      dt_s_(1.0 / scenario.sim.physics_rate_hz),
+      world_(scenario.sim.solver_iterations),
+      detected_world_y_m_(kNaN) {
   stage_ = scenario_.sim.type == scenario::SimType::kRig ? makeRigStage(scenario_, world_)
                                                          : makeFieldStage(scenario_, world_);
   const model::RobotDescription urdf =

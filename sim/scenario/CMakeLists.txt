@@ -5,6 +5,6 @@
 add_library(rowsim_scenario schema.cpp load.cpp)
 target_link_libraries(rowsim_scenario
   PUBLIC rowsim_core yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE rowsim_input rowsim_metrics rowsim_field)
+  PRIVATE rowsim_input rowsim_metrics)
 # Relative model and mesh paths resolve against the repository's root.
 target_compile_definitions(rowsim_scenario PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,7 +17,6 @@
 #include "sim/core/input_file.hpp"
 #include "sim/core/seed_text.hpp"
 #include "sim/core/units.hpp"
-#include "sim/field/spec_checks.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/schema.hpp"
 
@@ -520,22 +519,6 @@ void validateScenario(const Scenario& s) {
           "field.length_m must be at least tractor.run_up_m + tractor.run_length_m + 4 m "
           "(the tractor's length and the sensor's lead) = " +
               std::to_string(needed_m) + " m");
-  if (s.sim.type == SimType::kField) {
-    // The terrain generator's limit, checked here to name the scenario key.
-    const double spacing_m = mmToM(s.field.grid_mm);
-    const double samples =
-        field::samplesToCover(0.0, s.field.length_m, spacing_m) *
-        field::samplesToCover(-0.5 * s.field.width_m, 0.5 * s.field.width_m, spacing_m);
-    if (samples > field::kMaxTerrainSamples) {
-      std::ostringstream grid;
-      grid << "field.grid_mm " << s.field.grid_mm << " mm is too fine for a " << s.field.length_m
-           << " m x " << s.field.width_m << " m field: " << std::fixed << std::setprecision(0)
-           << samples << " terrain samples, at most " << field::kMaxTerrainSamples
-           << " (2^28, 1 GiB); use a coarser field.grid_mm or a smaller field.length_m or "
-              "field.width_m";
-      throw InputError(where, grid.str());
-    }
-  }
   require(s.driver.mode != "replay" || !s.driver.track_csv.empty(),
           "driver.mode 'replay' needs driver.track_csv");
   if (s.sim.type == SimType::kField && s.driver.mode == "replay") checkReplayTrack(s);

@@ -21,6 +21,8 @@ std::vector<KeySpec> makeKeys() {
       ROWSIM_KEY("sim.seed", sim.seed, "-", 0, 1.8e19, "master seed of every random stream"),
       ROWSIM_KEY("sim.physics_rate_hz", sim.physics_rate_hz, "Hz", 200, 10000,
                  "fixed Bullet step rate"),
+      ROWSIM_KEY("sim.solver_iterations", sim.solver_iterations, "-", 4, 200,
+                 "Bullet constraint-solver iterations per step (docs/performance.md)"),
       ROWSIM_KEY("sim.trace_rate_hz", sim.trace_rate_hz, "Hz", 1, 10000, "rate of trace.csv rows"),
       ROWSIM_KEY("sim.station_spacing_m", sim.station_spacing_m, "m", 0.01, 5,
                  "metric stations along the travel (thesis: 0.2 m)"),
@@ -30,7 +32,8 @@ std::vector<KeySpec> makeKeys() {
 
       ROWSIM_CHOICE("field.target", field.target, kFieldTargetNames,
                     "groove: line-marker V-groove; row: soybean rows"),
-      ROWSIM_KEY("field.length_m", field.length_m, "m", 5, 200, "terrain length along x"),
+      ROWSIM_KEY("field.length_m", field.length_m, "m", 5, 5000,
+                 "terrain length along x (generated in tiles as the tractor advances)"),
       ROWSIM_KEY("field.width_m", field.width_m, "m", 1.0, 10, "terrain width across y"),
       ROWSIM_KEY("field.grid_mm", field.grid_mm, "mm", 1, 20,
                  "terrain grid spacing (5 mm or finer resolves the groove)"),
@@ -69,7 +72,7 @@ std::vector<KeySpec> makeKeys() {
 
       ROWSIM_KEY("tractor.urdf", tractor.urdf, "path", 0, 0, "tractor model"),
       ROWSIM_KEY("tractor.speed_m_s", tractor.speed_m_s, "m/s", 0.1, 3.5, "travel speed"),
-      ROWSIM_KEY("tractor.run_length_m", tractor.run_length_m, "m", 1, 150, "measured run length"),
+      ROWSIM_KEY("tractor.run_length_m", tractor.run_length_m, "m", 1, 4990, "measured run length"),
       ROWSIM_KEY("tractor.run_up_m", tractor.run_up_m, "m", 0.5, 20,
                  "distance driven before the measured run starts"),
       ROWSIM_KEY("tractor.max_steer_deg", tractor.max_steer_deg, "deg", 5, 50,

@@ -2,12 +2,14 @@
 
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
+#include <algorithm>
+
 #include "sim/world/bullet_eigen.hpp"
 #include "sim/world/collision_groups.hpp"
 
 namespace rowsim::world {
 
-PhysicsWorld::PhysicsWorld()
+PhysicsWorld::PhysicsWorld(int solver_iterations)
     : config_(std::make_unique<btDefaultCollisionConfiguration>()),
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
@@ -15,33 +17,42 @@ PhysicsWorld::PhysicsWorld()
       dynamics_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                           solver_.get(), config_.get())) {
   dynamics_->setGravity(btVector3(0, 0, -9.81f));
-  // The machine is stepped with a fixed step; its joints need a stiff
-  // solve more than speed (a 200 kg implement cantilevered off a slider).
-  dynamics_->getSolverInfo().m_numIterations = 20;
+  // The machine's joints (a 200 kg implement cantilevered off a slider)
+  // converge with the iterations the scenario chose (docs/performance.md).
+  dynamics_->getSolverInfo().m_numIterations = solver_iterations;
 }
 
 PhysicsWorld::~PhysicsWorld() {
   for (auto& a : actions_) dynamics_->removeAction(a.get());
   for (auto& c : constraints_) dynamics_->removeConstraint(c.get());
-  for (auto& b : bodies_) dynamics_->removeRigidBody(b.get());
+  for (auto& b : bodies_) dynamics_->removeRigidBody(b.body.get());
 }
 
 btRigidBody* PhysicsWorld::addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
                                    const btVector3& inertia, const btTransform& X_W, int group,
-                                   int mask) {
-  auto motion = std::make_unique<btDefaultMotionState>(X_W);
-  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass_kg), motion.get(),
+                                   int mask, std::unique_ptr<btTriangleMesh> mesh) {
+  OwnedBody owned;
+  owned.mesh = std::move(mesh);
+  owned.motion = std::make_unique<btDefaultMotionState>(X_W);
+  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass_kg), owned.motion.get(),
                                                 shape.get(), inertia);
-  auto body = std::make_unique<btRigidBody>(info);
-  btRigidBody* raw = body.get();
+  owned.shape = std::move(shape);
+  owned.body = std::make_unique<btRigidBody>(info);
+  btRigidBody* raw = owned.body.get();
   dynamics_->addRigidBody(raw, group, mask);
-  shapes_.push_back(std::move(shape));
-  motion_states_.push_back(std::move(motion));
-  bodies_.push_back(std::move(body));
+  bodies_.push_back(std::move(owned));
   return raw;
 }
 
-void PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
+void PhysicsWorld::removeStatic(btRigidBody* body) {
+  const auto it = std::find_if(bodies_.begin(), bodies_.end(),
+                               [body](const OwnedBody& owned) { return owned.body.get() == body; });
+  if (it == bodies_.end()) return;
+  dynamics_->removeRigidBody(body);
+  bodies_.erase(it);
+}
+
+btRigidBody* PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
   const float z_min = grid.minZ();
   const float z_max = grid.maxZ();
   auto shape = std::make_unique<btHeightfieldTerrainShape>(grid.nx, grid.ny, grid.z_m.data(), z_min,
@@ -57,7 +68,7 @@ void PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
                          0.5f * (z_min + z_max));
   btTransform X_W = btTransform::getIdentity();
   X_W.setOrigin(centre);
-  addBody(std::move(shape), 0.0, btVector3(0, 0, 0), X_W, kGroundGroup, kStaticSeenBy);
+  return addBody(std::move(shape), 0.0, btVector3(0, 0, 0), X_W, kGroundGroup, kStaticSeenBy);
 }
 
 namespace {
@@ -71,22 +82,20 @@ std::unique_ptr<btTriangleMesh> toBulletMesh(const geometry::TriangleMesh& mesh)
 }
 }  // namespace
 
-void PhysicsWorld::addStaticMesh(const geometry::TriangleMesh& mesh_W, int group) {
-  if (mesh_W.triangles.empty()) return;
+btRigidBody* PhysicsWorld::addStaticMesh(const geometry::TriangleMesh& mesh_W, int group) {
+  if (mesh_W.triangles.empty()) return nullptr;
   auto mesh = toBulletMesh(mesh_W);
   auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
-  meshes_.push_back(std::move(mesh));
-  addBody(std::move(shape), 0.0, btVector3(0, 0, 0), btTransform::getIdentity(), group,
-          kStaticSeenBy);
+  return addBody(std::move(shape), 0.0, btVector3(0, 0, 0), btTransform::getIdentity(), group,
+                 kStaticSeenBy, std::move(mesh));
 }
 
 btRigidBody* PhysicsWorld::addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
                                             const Eigen::Isometry3d& X_WM) {
   auto mesh = toBulletMesh(mesh_M);
   auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
-  meshes_.push_back(std::move(mesh));
-  btRigidBody* body =
-      addBody(std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_WM), group, kStaticSeenBy);
+  btRigidBody* body = addBody(std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_WM), group,
+                              kStaticSeenBy, std::move(mesh));
   body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   body->setActivationState(DISABLE_DEACTIVATION);
   return body;

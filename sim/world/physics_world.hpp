@@ -17,17 +17,23 @@ namespace rowsim::world {
 
 class PhysicsWorld {
  public:
-  PhysicsWorld();
+  // solver_iterations: Bullet's sequential-impulse iterations per step [-, >= 1].
+  explicit PhysicsWorld(int solver_iterations);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
 
-  // The terrain as a static heightfield (the grid must outlive the world).
-  void addTerrain(const field::HeightGrid& grid);
-  // A static triangle mesh given in the world frame (plants, rig floor).
-  void addStaticMesh(const geometry::TriangleMesh& mesh_W, int group);
+  // The terrain, or a tile of it, as a static heightfield (the grid must
+  // outlive the body: until removeStatic or the world's end).
+  btRigidBody* addTerrain(const field::HeightGrid& grid);
+  // A static triangle mesh given in the world frame (plants, rig floor);
+  // null for a mesh without triangles.
+  btRigidBody* addStaticMesh(const geometry::TriangleMesh& mesh_W, int group);
+  // Takes a body that addTerrain or addStaticMesh made out of the world and
+  // frees it (scenery the machine has left behind).
+  void removeStatic(btRigidBody* body);
   // A kinematic triangle mesh (its frame M posed by setKinematicPose).
   btRigidBody* addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
                                 const Eigen::Isometry3d& X_WM);
@@ -53,17 +59,23 @@ class PhysicsWorld {
 
  private:
   btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
-                       const btVector3& inertia, const btTransform& X_W, int group, int mask);
+                       const btVector3& inertia, const btTransform& X_W, int group, int mask,
+                       std::unique_ptr<btTriangleMesh> mesh = nullptr);
+
+  // A body and what it is made of, destroyed body first (members in reverse).
+  struct OwnedBody {
+    std::unique_ptr<btTriangleMesh> mesh;  // null unless the shape is a triangle mesh
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btMotionState> motion;
+    std::unique_ptr<btRigidBody> body;
+  };
 
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<std::unique_ptr<btTriangleMesh>> meshes_;
-  std::vector<std::unique_ptr<btMotionState>> motion_states_;
-  std::vector<std::unique_ptr<btRigidBody>> bodies_;
+  std::vector<OwnedBody> bodies_;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
   std::vector<std::unique_ptr<btActionInterface>> actions_;
 };

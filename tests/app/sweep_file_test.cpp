@@ -161,7 +161,10 @@ TEST(ShippedFiles, EveryScenarioAndSweepLoads) {
       if (file == thesisReferencesFile()) {
         EXPECT_NO_THROW(loadReferences(file)) << file;  // validate's references, not a scenario
       } else if (YAML::LoadFile(file.string())["base"]) {
-        EXPECT_NO_THROW(loadSweep(file)) << file;
+        // The convergence study's sweeps are large on purpose (run_study.sh
+        // passes --max-cases); the others stay within the default limit.
+        const bool study = file.parent_path().parent_path().filename() == "studies";
+        EXPECT_NO_THROW(loadSweep(file, study ? 2000 : kDefaultMaxSweepCases)) << file;
       } else {
         EXPECT_NO_THROW(scenario::loadScenario(file)) << file;
       }

@@ -7,6 +7,7 @@ add_executable(field_test
   terrain_test.cpp
   plant_mesh_test.cpp
   plant_field_test.cpp
+  field_tiles_test.cpp
 )
 target_link_libraries(field_test PRIVATE rowsim_field GTest::gtest_main)
 target_compile_definitions(field_test PRIVATE ROWSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

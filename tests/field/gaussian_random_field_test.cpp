@@ -21,8 +21,12 @@ constexpr double kRms_m = 0.004;
 constexpr double kCorrelation_m = 0.03;
 constexpr int kCorrelationCells = 6;  // kCorrelation_m / kSpacing_m
 
-// The field is rescaled to its exact sample RMS; what remains is float rounding.
-constexpr double kRmsRelativeTolerance = 1e-5;
+// The field has the RMS in expectation: 4 m x 2 m at a 30 mm correlation
+// length hold about 2,800 correlation areas (pi l^2), so the sample mean
+// scatters by about 1.9 % of the RMS and the sample RMS by about 1 %; the
+// tolerances are 4-5 of those.
+constexpr double kRmsRelativeTolerance = 0.05;
+constexpr double kMeanRelativeTolerance = 0.08;
 // Sample autocorrelations on this grid scattered by a standard deviation of
 // 0.003 at half a correlation length, 0.008 at one and 0.012 at two (over
 // 20 seeds); the tolerances are 4-5 of those.
@@ -38,16 +42,17 @@ double gaussianAcf(double lag_m) {
   return std::exp(-(lag_m * lag_m) / (kCorrelation_m * kCorrelation_m));
 }
 
-TEST(GaussianRandomField, HasZeroMeanAndTheExactRms) {
-  const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 7);
+TEST(GaussianRandomField, HasZeroMeanAndTheRms) {
+  const std::vector<float> z =
+      gaussianRandomField(SampleWindow{0, 0, kNx, kNy}, kSpacing_m, kRms_m, kCorrelation_m, 7);
   ASSERT_EQ(z.size(), static_cast<std::size_t>(kNx) * kNy);
   EXPECT_NEAR(rms(z), kRms_m, kRmsRelativeTolerance * kRms_m);
-  EXPECT_NEAR(mean(z), 0.0, kRmsRelativeTolerance * kRms_m);
+  EXPECT_NEAR(mean(z), 0.0, kMeanRelativeTolerance * kRms_m);
 }
 
 TEST(GaussianRandomField, AutocorrelationFollowsTheGaussianModelAlongBothAxes) {
   const std::vector<float> z =
-      gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 11);
+      gaussianRandomField(SampleWindow{0, 0, kNx, kNy}, kSpacing_m, kRms_m, kCorrelation_m, 11);
   struct Lag {
     int cells;
     double tolerance;
@@ -64,21 +69,45 @@ TEST(GaussianRandomField, AutocorrelationFollowsTheGaussianModelAlongBothAxes) {
 }
 
 TEST(GaussianRandomField, HeightsAreNormallyDistributed) {
-  const std::vector<float> z = gaussianRandomField(kNx, kNy, kSpacing_m, kRms_m, kCorrelation_m, 3);
+  const std::vector<float> z =
+      gaussianRandomField(SampleWindow{0, 0, kNx, kNy}, kSpacing_m, kRms_m, kCorrelation_m, 3);
   std::size_t within = 0;
   for (const float v : z) within += std::abs(v) < kRms_m ? 1 : 0;
   EXPECT_NEAR(static_cast<double>(within) / z.size(), kWithinOneSigma, kWithinOneSigmaTolerance);
 }
 
 TEST(GaussianRandomField, SameSeedSameFieldOtherSeedOtherField) {
-  const auto a = gaussianRandomField(200, 100, kSpacing_m, kRms_m, kCorrelation_m, 42);
-  EXPECT_EQ(a, gaussianRandomField(200, 100, kSpacing_m, kRms_m, kCorrelation_m, 42));
-  EXPECT_NE(a, gaussianRandomField(200, 100, kSpacing_m, kRms_m, kCorrelation_m, 43));
+  const auto a =
+      gaussianRandomField(SampleWindow{0, 0, 200, 100}, kSpacing_m, kRms_m, kCorrelation_m, 42);
+  EXPECT_EQ(
+      a, gaussianRandomField(SampleWindow{0, 0, 200, 100}, kSpacing_m, kRms_m, kCorrelation_m, 42));
+  EXPECT_NE(
+      a, gaussianRandomField(SampleWindow{0, 0, 200, 100}, kSpacing_m, kRms_m, kCorrelation_m, 43));
 }
 
 TEST(GaussianRandomField, ZeroRmsIsFlat) {
-  for (const float v : gaussianRandomField(50, 20, kSpacing_m, 0.0, kCorrelation_m, 1))
+  for (const float v :
+       gaussianRandomField(SampleWindow{0, 0, 50, 20}, kSpacing_m, 0.0, kCorrelation_m, 1))
     EXPECT_EQ(v, 0.0f);
+}
+
+TEST(GaussianRandomField, AnyTwoWindowsAgreeBitForBitWhereTheyOverlap) {
+  const SampleWindow whole{-40, -10, 300, 120};
+  const auto all = gaussianRandomField(whole, kSpacing_m, kRms_m, kCorrelation_m, 5);
+  // Windows of odd sizes and offsets (a Box-Muller pair split between two),
+  // and one that starts below zero.
+  for (const SampleWindow part : {SampleWindow{-40, -10, 300, 120}, SampleWindow{-39, -3, 7, 50},
+                                  SampleWindow{101, 60, 150, 50}, SampleWindow{0, 0, 1, 1}}) {
+    const auto some = gaussianRandomField(part, kSpacing_m, kRms_m, kCorrelation_m, 5);
+    for (int iy = 0; iy < part.ny; ++iy) {
+      for (int ix = 0; ix < part.nx; ++ix) {
+        const auto in_whole = static_cast<std::size_t>((part.iy0 + iy - whole.iy0) * whole.nx +
+                                                       (part.ix0 + ix - whole.ix0));
+        ASSERT_EQ(some[static_cast<std::size_t>(iy) * part.nx + ix], all[in_whole])
+            << "window at " << part.ix0 << ", " << part.iy0 << ": sample " << ix << ", " << iy;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -69,8 +69,9 @@ TEST(GenerateTerrain, GridCoversTheSpecAsBulletExpectsIt) {
 TEST(GenerateTerrain, RoughnessHasTheSpecifiedRmsAndCorrelation) {
   const TerrainSpec spec = smallPlot();
   const HeightGrid grid = generateTerrain(spec, 5);
-  constexpr double kRmsRelativeTolerance =
-      1e-5;  // rescaled to the exact RMS, float rounding remains
+  // The RMS holds in expectation: 4 m x 1 m at 30 mm are about 1,400
+  // correlation areas (pi l^2), so the sample RMS scatters by about 1.9 %.
+  constexpr double kRmsRelativeTolerance = 0.08;
   EXPECT_NEAR(stats::rms(grid.z_m), spec.roughness_rms_m,
               kRmsRelativeTolerance * spec.roughness_rms_m);
   // Correlation 1/e at one correlation length (6 samples); over 30 seeds

@@ -415,14 +415,15 @@ TEST_F(ScenarioFile, AKeyWithoutAValueSaysNoValueGiven) {
                    .sensor.lateral_offset_mm.has_value());
 }
 
-TEST_F(ScenarioFile, AGridTooFineNamesTheScenarioKey) {
-  EXPECT_THAT(loadError("field: {grid_mm: 1, length_m: 200, width_m: 10}\n", "grid.yaml"),
-              AllOf(HasSubstr("grid.yaml"), HasSubstr("field.grid_mm 1 mm is too fine"),
-                    HasSubstr("2^28"), Not(HasSubstr("TerrainSpec"))));
-  // The default field at the finest grid is within the limit, and a rig has no terrain.
-  EXPECT_NO_THROW(loadScenario(write("fine.yaml", "field.grid_mm: 1\n")));
+TEST_F(ScenarioFile, AFieldOfAnyLengthUpToTheLimitLoads) {
+  // The field is generated in tiles, so its length and grid no longer
+  // bound its memory: 5 km at a 1 mm grid loads; 5.1 km is out of range.
   EXPECT_NO_THROW(loadScenario(
-      write("rig.yaml", "sim.type: rig\nfield: {grid_mm: 1, length_m: 200, width_m: 10}\n")));
+      write("long.yaml",
+            "field: {grid_mm: 1, length_m: 5000, width_m: 10}\ntractor.run_length_m: 4990\n")));
+  EXPECT_THAT(
+      loadError("field.length_m: 5100\n", "longer.yaml"),
+      AllOf(HasSubstr("longer.yaml"), HasSubstr("field.length_m"), HasSubstr("[5, 5000] m")));
 }
 
 TEST_F(ScenarioFile, AReplayedTrackMustStayOnTheFieldAndCoverTheRun) {

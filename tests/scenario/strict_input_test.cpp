@@ -123,9 +123,9 @@ INSTANTIATE_TEST_SUITE_P(
         StrictCase{"no_value",
                    run("no_value.yaml"),
                    {"no_value.yaml:3", "tractor.speed_m_s", "no value given", "expected a number"}},
-        StrictCase{"grid_too_fine",
-                   "run --set field.grid_mm=1 --set field.length_m=200 --set field.width_m=10",
-                   {"field.grid_mm", "too fine", "2^28"}},
+        StrictCase{"field_too_long",
+                   "run --set field.length_m=6000",
+                   {"field.length_m", "expected a number in [5, 5000] m"}},
         // 7. Too many sweep cases need --max-cases.
         StrictCase{"too_many_cases",
                    sweep("too_many_cases_sweep.yaml"),

@@ -16,6 +16,8 @@
 namespace rowsim::world {
 namespace {
 
+constexpr int kSolverIterations = 10;  // sim.solver_iterations's scenario default [-]
+
 constexpr double kDt_s = 0.001;     // the simulator's physics step
 constexpr double kStroke_m = 0.15;  // slide end stops at +-150 mm
 // 14 MPa relief pressure on the double-rod cylinder's annulus, 40 mm bore
@@ -46,7 +48,7 @@ model::RobotDescription implementUrdf() {
 // The rig: a fixed frame 0.6 m above the floor, rolled by roll_rad about the
 // travel axis (a slope loads the slide with the implement's weight).
 struct Rig {
-  PhysicsWorld world;
+  PhysicsWorld world{kSolverIterations};
   Implement implement;
 
   Eigen::Isometry3d X_WF;  // the slide frame, fixed

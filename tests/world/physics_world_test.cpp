@@ -16,6 +16,8 @@
 namespace rowsim::world {
 namespace {
 
+constexpr int kSolverIterations = 10;  // sim.solver_iterations's scenario default [-]
+
 // Bullet is built in single precision (btScalar = float) and the grid's
 // heights are floats: a hit 0.5 m down a 1 m ray carries about 1e-7 of the
 // ray's length and of the grid's coordinates, a few 1e-7 m; 10 um allows a
@@ -64,7 +66,7 @@ TEST(PhysicsWorld, VerticalRaysFindTheGroovesDepth) {
   // precision separates the hit from the hand calculation, between the
   // samples as well as on them.
   const field::HeightGrid grid = grooveField(0.0);
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   world.addTerrain(grid);
   for (const double x_m : {3.1, 4.0, 4.0025, 4.9}) {
     for (const double y_m :
@@ -86,7 +88,7 @@ TEST(PhysicsWorld, GrooveBetweenGridSamplesIsResolvedToTheGrid) {
   const double kGridResolution_m = slope * kSpacing_m / 2.0;
   const double line_y_m = 0.5 * kSpacing_m;
   const field::HeightGrid grid = grooveField(line_y_m);
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   world.addTerrain(grid);
   double worst_m = 0;
   for (double y_m = -0.05; y_m <= 0.05; y_m += 0.0005) {
@@ -105,7 +107,7 @@ TEST(PhysicsWorld, GrooveBetweenGridSamplesIsResolvedToTheGrid) {
 
 TEST(PhysicsWorld, RaysThatMissTheTerrainReportNoHit) {
   const field::HeightGrid grid = grooveField(0.0);
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   world.addTerrain(grid);
   EXPECT_FALSE(down(world, 5.5, 0.0).hit);  // beyond the field's end
   EXPECT_FALSE(down(world, 2.5, 0.0).hit);  // before its start
@@ -128,7 +130,7 @@ TEST(PhysicsWorld, RaysThatMissTheTerrainReportNoHit) {
 TEST(PhysicsWorld, SlantedRayHitsTheFlatSoilAtTheRightDistance) {
   // 20 deg from vertical over flat soil 0.5 m below: 0.5 / cos(20 deg).
   const field::HeightGrid grid = grooveField(0.0);
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   world.addTerrain(grid);
   const double a = 20.0 * 3.14159265358979323846 / 180.0;
   const RayAnswer hit =
@@ -142,7 +144,7 @@ TEST(PhysicsWorld, KinematicBoardIsHitWhereItWasMoved) {
   // The rig's crank moves the board sideways: a ray sees the V where the
   // board now is, once the world has stepped (Bullet refreshes its bounding
   // boxes in the step, as the simulation steps before it casts).
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   const Rect outline{-0.2, 0.2, -0.4, 0.4};
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
   btRigidBody* board = world.addKinematicMesh(

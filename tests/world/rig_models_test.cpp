@@ -16,6 +16,8 @@
 namespace rowsim::world {
 namespace {
 
+constexpr int kSolverIterations = 10;  // sim.solver_iterations's scenario default [-]
+
 // Bullet is built in single precision (btScalar = float): a hit 0.5 m down a
 // 1 m ray carries a few 1e-7 m; 10 um allows a couple of dozen such
 // roundings.
@@ -38,7 +40,7 @@ RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLa
 
 TEST(RigModels, VModelBoardIsHitAtTheVsDepth) {
   // The rig's cardboard board, V-models at y = 0 and 0.1 m, 60 x 70 mm.
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   const Rect outline{-0.2, 0.2, -0.4, 0.4};
   world.addStaticMesh(vModelBoard({0.0, 0.1}, kVWidth_m, kVDepth_m, outline), kRigTargetGroup);
   for (const double centre_m : {0.0, 0.1}) {
@@ -59,7 +61,7 @@ TEST(RigModels, VModelBoardIsHitAtTheVsDepth) {
 
 TEST(RigModels, PlateWindowsLetRaysThroughToTheBoard) {
   // A plate 3 mm above the board with one window over the V at y = 0.
-  PhysicsWorld world;
+  PhysicsWorld world(kSolverIterations);
   const Rect outline{-0.2, 0.2, -0.4, 0.4};
   world.addStaticMesh(vModelBoard({0.0}, kVWidth_m, kVDepth_m, outline), kRigTargetGroup);
   const Rect window{-0.02, 0.02, -0.04, 0.04};

@@ -65,25 +65,15 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
   if (const run::FieldScene* field = sim.stage().fieldScene()) {
     // The simulated strip sits in a wider field: flat soil around it, just
     // below the strip's lowest point so it never shows through.
-    const field::HeightGrid& grid = field->terrain;
-    const float length_m = static_cast<float>((grid.nx - 1) * grid.spacing_m);
+    const field::TerrainSpec& terrain = field->terrain;
+    const auto length_m = static_cast<float>(terrain.x_max_m - terrain.x_min_m);
     DrawItem surround{
         renderer_.uploadMesh(boxMesh(Eigen::Vector3f(length_m + 40.0f, 30.0f, 0.02f))),
         Eigen::Isometry3f::Identity(), kSurroundingSoil};
-    surround.X_WM.translation() = Eigen::Vector3f(static_cast<float>(grid.x0_m) + 0.5f * length_m,
-                                                  0.0f, grid.minZ() - 0.011f);
+    surround.X_WM.translation() =
+        Eigen::Vector3f(static_cast<float>(terrain.x_min_m) + 0.5f * length_m, 0.0f,
+                        static_cast<float>(field->lowestSurface_m()) - 0.011f);
     props_.emplace_back(surround, nullptr);
-    std::map<std::pair<long, bool>, geometry::TriangleMesh> chunks;
-    for (const field::Plant& plant : field->plants) {
-      const long cx = static_cast<long>(std::floor(plant.base_W.x() / kChunk_m));
-      geometry::appendMesh(chunks[{cx, plant.weed}], plant.mesh_W);
-    }
-    for (const auto& [key, mesh] : chunks) {
-      if (mesh.triangles.empty()) continue;
-      DrawItem item{renderer_.uploadMesh(toMeshData(mesh)), Eigen::Isometry3f::Identity(),
-                    key.second ? kWeed : kCrop};
-      plant_chunks_.emplace_back((static_cast<double>(key.first) + 0.5) * kChunk_m, item);
-    }
   }
   if (const run::RigScene* rig = sim.stage().rigScene()) {
     for (const run::RigScene::Prop& prop : rig->props) {
@@ -152,10 +142,46 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(
   return out;
 }
 
+void SceneRenderer::syncPlantChunks(const run::FieldScene& field) {
+  for (auto it = plant_chunks_.begin(); it != plant_chunks_.end();) {
+    const bool live = std::any_of(field.tiles.begin(), field.tiles.end(),
+                                  [&](const field::FieldTile& t) { return t.index == it->first; });
+    if (live) {
+      ++it;
+      continue;
+    }
+    for (const PlantChunk& chunk : it->second) free_meshes_.push_back(chunk.item.mesh);
+    it = plant_chunks_.erase(it);
+  }
+  for (const field::FieldTile& tile : field.tiles) {
+    if (plant_chunks_.count(tile.index) != 0) continue;
+    std::map<std::pair<long, bool>, geometry::TriangleMesh> meshes;
+    for (const field::Plant& plant : tile.plants) {
+      const long cx = static_cast<long>(std::floor(plant.base_W.x() / kChunk_m));
+      geometry::appendMesh(meshes[{cx, plant.weed}], plant.mesh_W);
+    }
+    std::vector<PlantChunk>& chunks = plant_chunks_[tile.index];
+    for (const auto& [key, mesh] : meshes) {
+      if (mesh.triangles.empty()) continue;
+      const MeshData data = toMeshData(mesh);
+      MeshId id;
+      if (free_meshes_.empty()) {
+        id = renderer_.uploadMesh(data);
+      } else {
+        id = free_meshes_.back();
+        free_meshes_.pop_back();
+        renderer_.replaceMesh(id, data);
+      }
+      chunks.push_back({(static_cast<double>(key.first) + 0.5) * kChunk_m,
+                        DrawItem{id, Eigen::Isometry3f::Identity(), key.second ? kWeed : kCrop}});
+    }
+  }
+}
+
 void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<DrawItem>& items) {
   const run::FieldScene* field = sim.stage().fieldScene();
-  if (field == nullptr) return;
-  const field::HeightGrid& grid = field->terrain;
+  if (field == nullptr || field->tiles.empty()) return;
+  const field::TerrainSpec& terrain = field->terrain;
   const bool close = params_.camera == "sensor";
   // Only the chase camera looks along the window, so that its far end is
   // small on screen: it alone gets a coarser far band.
@@ -165,14 +191,23 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
   const double behind = close ? kCloseBehind_m : kBehind_m;
   const double ahead = close ? kCloseAhead_m : kAhead_m;
   // The window starts on a whole metre and a multiple of the coarsest
-  // decimation, so its samples do not shimmer as it moves.
+  // decimation (in the whole field's columns), so its samples do not
+  // shimmer as it moves.
   const int alignment = far_band ? kFarDecimation : decimation;
   const double start_x = std::floor((x_s - behind) / kRebuild_m) * kRebuild_m;
-  int ix0 = static_cast<int>(std::floor((start_x - grid.x0_m) / grid.spacing_m));
-  ix0 = std::clamp(ix0 - ix0 % alignment, 0, grid.nx - 2);
+  auto ix0 = static_cast<std::int64_t>(std::floor((start_x - terrain.x_min_m) / terrain.spacing_m));
+  ix0 = std::max<std::int64_t>(ix0 - ix0 % alignment, 0);
   if (terrain_meshes_.empty() || ix0 != terrain_ix0_) {
-    const int span = static_cast<int>(std::ceil((behind + ahead + kRebuild_m) / grid.spacing_m));
-    const int nx = std::min(span, grid.nx - ix0);
+    const double window_x0_m = terrain.x_min_m + static_cast<double>(ix0) * terrain.spacing_m;
+    const field::HeightGrid grid =
+        field->terrainBetween(window_x0_m, window_x0_m + behind + ahead + kRebuild_m);
+    // The live tiles may start after the aligned column: keep the bands on
+    // the alignment by skipping to the next aligned column.
+    const auto grid_ix0 =
+        static_cast<std::int64_t>(std::llround((grid.x0_m - terrain.x_min_m) / terrain.spacing_m));
+    const int skip = static_cast<int>((alignment - grid_ix0 % alignment) % alignment);
+    const int nx = grid.nx - skip;
+    if (nx < 2 || grid.ny < 2) return;
     int iy0 = 0;
     int ny = grid.ny;
     if (close) {
@@ -184,12 +219,12 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
     // Columns [first, first + count) of the window, as a grid view.
     const auto columns = [&](int first, int count) {
       HeightGridView<float> view;
-      view.heights_m = grid.z_m.data() + static_cast<std::size_t>(iy0) * grid.nx + first;
+      view.heights_m = grid.z_m.data() + static_cast<std::size_t>(iy0) * grid.nx + skip + first;
       view.nx = count;
       view.ny = ny;
       view.row_stride = grid.nx;
-      view.origin_m =
-          Eigen::Vector2d(grid.x0_m + first * grid.spacing_m, grid.y0_m + iy0 * grid.spacing_m);
+      view.origin_m = Eigen::Vector2d(grid.x0_m + (skip + first) * grid.spacing_m,
+                                      grid.y0_m + iy0 * grid.spacing_m);
       view.spacing_x_m = grid.spacing_m;
       view.spacing_y_m = grid.spacing_m;
       return view;
@@ -205,10 +240,10 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
           kFarDecimation;
       if (split + kFarDecimation < nx) near_count = split + 1;
     }
-    bands.push_back(gridMesh(columns(ix0, near_count), decimation));
+    bands.push_back(gridMesh(columns(0, near_count), decimation));
     if (near_count < nx) {
       const int far_first = near_count - 1 - kFarDecimation;
-      bands.push_back(gridMesh(columns(ix0 + far_first, nx - far_first), kFarDecimation));
+      bands.push_back(gridMesh(columns(far_first, nx - far_first), kFarDecimation));
     }
     for (std::size_t i = 0; i < bands.size(); ++i) {
       if (i < terrain_meshes_.size()) {
@@ -223,8 +258,12 @@ void SceneRenderer::addTerrainWindow(const run::Simulation& sim, std::vector<Dra
   for (std::size_t i = 0; i < terrain_bands_; ++i) {
     items.push_back({terrain_meshes_[i], Eigen::Isometry3f::Identity(), kSoil});
   }
-  for (const auto& [x, item] : plant_chunks_) {
-    if (x > x_s - behind - kChunk_m && x < x_s + ahead + kChunk_m) items.push_back(item);
+  syncPlantChunks(*field);
+  for (const auto& [index, chunks] : plant_chunks_) {
+    for (const PlantChunk& chunk : chunks) {
+      if (chunk.x_centre_m > x_s - behind - kChunk_m && chunk.x_centre_m < x_s + ahead + kChunk_m)
+        items.push_back(chunk.item);
+    }
   }
 }
 
@@ -280,8 +319,8 @@ void SceneRenderer::addLaser(const run::Simulation& sim, std::vector<LineSegment
     // The target line on the soil, a few metres each way.
     const double x_s = sim.implement().X_WS().translation().x();
     for (double x = x_s - 2.0; x < x_s + 4.0; x += 0.25) {
-      const double z0 = field->terrain.heightAt(x, field->line.y_m(x)) + 0.004;
-      const double z1 = field->terrain.heightAt(x + 0.25, field->line.y_m(x + 0.25)) + 0.004;
+      const double z0 = field->heightAt(x, field->line.y_m(x)) + 0.004;
+      const double z1 = field->heightAt(x + 0.25, field->line.y_m(x + 0.25)) + 0.004;
       // The groove itself is the line.
       if (sim.scenario().field.target == scenario::FieldTarget::kGroove) break;
       lines.push_back(

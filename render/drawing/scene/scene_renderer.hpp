@@ -6,6 +6,8 @@
 // It reads the simulation and never changes it.
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,9 @@ class SceneRenderer {
 
   std::vector<LinkVisual> loadVisuals(const model::RobotDescription& urdf);
   void addTerrainWindow(const run::Simulation& sim, std::vector<DrawItem>& items);
+  // Uploads the plant chunks of tiles the stage has made since the last
+  // frame and frees those of tiles it has dropped (their meshes are reused).
+  void syncPlantChunks(const run::FieldScene& field);
   void addMachine(const run::Simulation& sim, std::vector<DrawItem>& items) const;
   void addLaser(const run::Simulation& sim, std::vector<LineSegment>& lines,
                 std::vector<Marker>& markers) const;
@@ -58,13 +63,18 @@ class SceneRenderer {
   std::vector<LinkVisual> tractor_;
   std::vector<LinkVisual> implement_;
   model::Joint slide_joint_;
-  std::vector<std::pair<double, DrawItem>> plant_chunks_;  // chunk's x centre [m] and its draw item
+  struct PlantChunk {
+    double x_centre_m;  // the chunk's x centre [m, world]
+    DrawItem item;
+  };
+  std::map<std::int64_t, std::vector<PlantChunk>> plant_chunks_;  // by field tile index
+  std::vector<MeshId> free_meshes_;  // meshes of dropped tiles' chunks, to be replaced
   // Rig props, posed by the rig stage's X_WM (the prop's frame M in the
   // world), and fixed scenery (null pose).
   std::vector<std::pair<DrawItem, const Eigen::Isometry3d*>> props_;
   std::vector<MeshId> terrain_meshes_;  // the terrain window's bands, near to far
   std::size_t terrain_bands_ = 0;       // how many of them the current window uses
-  int terrain_ix0_ = -1;                // first grid column of the current terrain window
+  std::int64_t terrain_ix0_ = -1;       // first grid column of the current terrain window
   double assembly_s_ = 0;
 };
 
