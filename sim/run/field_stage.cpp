@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <deque>
+#include <future>
 #include <limits>
 #include <map>
 #include <optional>
@@ -71,7 +72,7 @@ class FieldStage : public Stage {
       field_.emplace(terrain, streamSeed(s.sim.seed, Stream::kTerrain),
                      groove ? std::nullopt : std::optional<field::PlantFieldSpec>(plantSpec()),
                      streamSeed(s.sim.seed, Stream::kPlants), kTileLength_m);
-      keepScenery(kStartX_m, kStartX_m);
+      keepScenery(kStartX_m, kStartX_m, false);
     } catch (const std::invalid_argument& e) {
       throw InputError(s.source.empty() ? "scenario" : s.source.string(),
                        std::string("field: ") + e.what());
@@ -128,7 +129,7 @@ class FieldStage : public Stage {
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const Eigen::Isometry3d X_WS = implement_->X_WS();
     keepScenery(std::min(X_WC.translation().x(), X_WS.translation().x()),
-                std::max(X_WC.translation().x(), X_WS.translation().x()));
+                std::max(X_WC.translation().x(), X_WS.translation().x()), true);
     const double x = X_WC.translation().x();
     const double tractor_offset = X_WC.translation().y() - nominalY_m(x);
     const double implement_offset =
@@ -219,8 +220,12 @@ class FieldStage : public Stage {
 
   // Makes the tiles from kSceneryBehind_m behind x_rear_m to
   // kSceneryAhead_m ahead of x_front_m and drops those behind them, in
-  // the scene and in the physics world.
-  void keepScenery(double x_rear_m, double x_front_m) {
+  // the scene and in the physics world. With `prefetch`, the next tile is
+  // then made on a worker thread while the run goes on: a tile depends on
+  // its index alone, and it joins the world at the same step either way,
+  // so the run's results do not depend on when it was made. (Not while
+  // the run is being set up: the controller and mesh loading fork then.)
+  void keepScenery(double x_rear_m, double x_front_m, bool prefetch) {
     const std::int64_t first = field_->tileIndexAt(x_rear_m - kSceneryBehind_m);
     const std::int64_t last = field_->tileIndexAt(x_front_m + kSceneryAhead_m);
     while (!scene_.tiles.empty() && scene_.tiles.front().index < first) {
@@ -229,7 +234,18 @@ class FieldStage : public Stage {
       scene_.tiles.pop_front();
     }
     std::int64_t next = scene_.tiles.empty() ? first : scene_.tiles.back().index + 1;
-    for (; next <= last; ++next) addTile(field_->makeTile(next));
+    for (; next <= last; ++next) {
+      if (next_tile_.valid() && next_tile_index_ == next) {
+        addTile(next_tile_.get());
+      } else {
+        addTile(field_->makeTile(next));
+      }
+    }
+    if (next_tile_.valid() && next_tile_index_ < next) next_tile_.get();  // overtaken: unused
+    if (prefetch && !next_tile_.valid() && next < field_->tileCount()) {
+      next_tile_index_ = next;
+      next_tile_ = std::async(std::launch::async, [this, next] { return field_->makeTile(next); });
+    }
   }
 
   void addTile(field::FieldTile tile) {
@@ -256,6 +272,8 @@ class FieldStage : public Stage {
   FieldScene scene_;
   std::optional<field::TiledField> field_;
   std::deque<std::vector<btRigidBody*>> tile_bodies_;  // each live tile's bodies, as scene_.tiles
+  std::future<field::FieldTile> next_tile_;            // the tile after the kept ones, being made
+  std::int64_t next_tile_index_ = -1;                  // its index
   double sensor_offset_m_ = 0;
   double run_start_x_m_ = 0;
   double run_end_x_m_ = 0;

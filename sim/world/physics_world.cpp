@@ -20,6 +20,10 @@ PhysicsWorld::PhysicsWorld(int solver_iterations)
   // The machine's joints (a 200 kg implement cantilevered off a slider)
   // converge with the iterations the scenario chose (docs/performance.md).
   dynamics_->getSolverInfo().m_numIterations = solver_iterations;
+  // Static scenery never moves: Bullet need not recompute its bounding
+  // boxes every step (by default it does, for every object; with the
+  // plant meshes that was about a tenth of the step loop).
+  dynamics_->setForceUpdateAllAabbs(false);
 }
 
 PhysicsWorld::~PhysicsWorld() {

@@ -167,6 +167,18 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   EXPECT_TRUE(std::filesystem::exists(serial / "report.html"));
 }
 
+TEST(Cli, BenchLengthReportsPeakMemoryAndTimePerMetreAtBothEnds) {
+  const CommandResult r = runRowsim("bench --length-m 40 --set tractor.speed_m_s=3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* line : {"40 m run on a 50 m field", "time per metre, first ",
+                           "time per metre, last ", "peak resident memory"}) {
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << " in:\n" << r.output;
+  }
+  const CommandResult short_run = runRowsim("bench --length-m 5");
+  EXPECT_NE(short_run.exit_code, 0) << short_run.output;
+  EXPECT_NE(short_run.output.find("--length-m"), std::string::npos) << short_run.output;
+}
+
 TEST(Cli, AReplayedTrackIsDrivenAsRecorded) {
   const auto out = freshDir("replay");
   const CommandResult r = runRowsim(
