@@ -36,8 +36,9 @@ TiledField::TiledField(const TerrainSpec& terrain, std::uint64_t terrain_seed,
 std::int64_t TiledField::tileIndexAt(double x_m) const {
   const double cells = (x_m - terrain_.x_min_m) / terrain_.spacing_m;
   if (!(cells > 0.0)) return 0;
-  const double tile = std::floor(cells / static_cast<double>(tile_columns_));
-  return std::min(tile_count_ - 1, static_cast<std::int64_t>(std::min(tile, 9e15)));
+  const double tile = std::min(std::floor(cells / static_cast<double>(tile_columns_)),
+                               static_cast<double>(tile_count_ - 1));
+  return static_cast<std::int64_t>(tile);
 }
 
 FieldTile TiledField::makeTile(std::int64_t index) const {
