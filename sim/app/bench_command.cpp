@@ -80,18 +80,36 @@ Timing measure(const scenario::Scenario& s) {
   return t;
 }
 
+// A new folder of the bench's own in the temporary directory (mkdtemp never
+// returns one that existed), removed with everything in it when it goes out
+// of scope: so the bench removes nothing rowsim did not make.
+class ScratchFolder {
+ public:
+  ScratchFolder() {
+    std::string name = (std::filesystem::temp_directory_path() / "rowsim_bench.XXXXXX").string();
+    if (::mkdtemp(name.data()) == nullptr) {
+      throw std::runtime_error("rowsim bench: cannot make a scratch folder in " +
+                               std::filesystem::temp_directory_path().string());
+    }
+    path_ = name;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 // What a recorded frame costs after it is drawn: a PNG still, and H.264
 // encoding by ffmpeg (which runs beside the renderer, in its own process).
 void benchFrameOutputs(const render::SceneRenderer& scene, const scenario::RenderParams& params) {
-  // A new folder of our own (mkdtemp never returns one that existed), so
-  // removing it afterwards removes nothing rowsim did not make.
-  std::string name =
-      (std::filesystem::temp_directory_path() / "rowsim_bench_frame.XXXXXX").string();
-  if (::mkdtemp(name.data()) == nullptr) {
-    throw std::runtime_error("rowsim bench: cannot make a scratch folder in " +
-                             std::filesystem::temp_directory_path().string());
-  }
-  const std::filesystem::path folder = name;
+  const ScratchFolder scratch;
+  const std::filesystem::path& folder = scratch.path();
   const auto a = Clock::now();
   render::writePng(folder / "still.png", scene.width(), scene.height(), scene.rgb(),
                    render::kStillCompression);
@@ -103,7 +121,6 @@ void benchFrameOutputs(const render::SceneRenderer& scene, const scenario::Rende
     video.finish();
   }
   const auto c = Clock::now();
-  std::filesystem::remove_all(folder);
   std::printf("  PNG still             %6.1f ms (compression level %d)\n", 1e3 * seconds(a, b),
               render::kStillCompression);
   std::printf("  H.264 encoding        %6.1f ms a frame (%d frames through ffmpeg, libx264)\n",
@@ -145,7 +162,8 @@ void benchRendering(scenario::Scenario s) {
   std::printf("  readback              %6.1f ms\n", 1e3 * best.readback_s);
   benchFrameOutputs(scene, s.render);
   // The whole run, rendered and encoded, into a throwaway folder.
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "rowsim_bench_render";
+  const ScratchFolder scratch;
+  const std::filesystem::path out = scratch.path() / "run";
   RunOptions options;
   options.quiet = true;
   options.report = false;
@@ -156,7 +174,6 @@ void benchRendering(scenario::Scenario s) {
   std::printf(
       "render: whole run at %d fps   %.1f s for %.1f s simulated (video, stills, encoding)\n",
       s.render.fps, total_s, outcome.summary["metrics"]["sim_time_s"].get<double>());
-  std::filesystem::remove_all(out);
 }
 
 }  // namespace

@@ -23,8 +23,7 @@ TiledField::TiledField(const TerrainSpec& terrain, std::uint64_t terrain_seed,
                        double tile_length_m)
     : terrain_(terrain), terrain_seed_(terrain_seed) {
   requirePositive("TiledField tile_length_m", tile_length_m);
-  // Checks the spec once, up front, on its first column.
-  (void)generateTerrainColumns(terrain_, terrain_seed_, 0, 1);
+  checkTerrainSpec(terrain_);
   if (plants) plants_.emplace(*plants, plant_seed);
   columns_ = terrainColumns(terrain_);
   tile_columns_ = std::max<std::int64_t>(
@@ -83,17 +82,17 @@ FieldTile TiledField::makeTile(std::int64_t index) const {
       plants_->plantsIn(index == 0 ? -kUnbounded_m : tile.x_begin_m,
                         index == tile_count_ - 1 ? kUnbounded_m : tile.x_end_m, ground_z_m);
 
-  tile.terrain = wide;
   tile.terrain.x0_m = tile.x_begin_m;
+  tile.terrain.y0_m = wide.y0_m;
+  tile.terrain.spacing_m = wide.spacing_m;
   tile.terrain.nx = static_cast<int>(last_column - tile.first_column + 1);
+  tile.terrain.ny = wide.ny;
   const std::size_t skip = static_cast<std::size_t>(tile.first_column - wide_first);
-  std::vector<float> z_m;
-  z_m.reserve(static_cast<std::size_t>(tile.terrain.nx) * tile.terrain.ny);
+  tile.terrain.z_m.reserve(static_cast<std::size_t>(tile.terrain.nx) * tile.terrain.ny);
   for (int iy = 0; iy < tile.terrain.ny; ++iy) {
     const float* row = wide.z_m.data() + static_cast<std::size_t>(iy) * wide.nx + skip;
-    z_m.insert(z_m.end(), row, row + tile.terrain.nx);
+    tile.terrain.z_m.insert(tile.terrain.z_m.end(), row, row + tile.terrain.nx);
   }
-  tile.terrain.z_m = std::move(z_m);
   return tile;
 }
 

@@ -4,25 +4,23 @@
 #include <cmath>
 
 namespace rowsim::field {
-namespace {
-
-// Splits a coordinate into the index of the sample at or below it and the
-// fraction of the way to the next one, clamped to the grid's n samples.
-void locate(double coordinate_m, double origin_m, double spacing_m, int n, int& index,
-            double& fraction) {
+SamplePosition locateSample(double coordinate_m, double origin_m, double spacing_m,
+                            std::int64_t n) {
   const double cells =
       std::clamp((coordinate_m - origin_m) / spacing_m, 0.0, static_cast<double>(n - 1));
-  index = std::min(static_cast<int>(cells), std::max(n - 2, 0));
-  fraction = cells - index;
+  SamplePosition at;
+  at.index = std::min(static_cast<std::int64_t>(cells), std::max<std::int64_t>(n - 2, 0));
+  at.fraction = cells - static_cast<double>(at.index);
+  return at;
 }
 
-}  // namespace
-
 double HeightGrid::heightAt(double x_m, double y_m) const {
-  int ix = 0, iy = 0;
-  double fx = 0.0, fy = 0.0;
-  locate(x_m, x0_m, spacing_m, nx, ix, fx);
-  locate(y_m, y0_m, spacing_m, ny, iy, fy);
+  const SamplePosition x = locateSample(x_m, x0_m, spacing_m, nx);
+  const SamplePosition y = locateSample(y_m, y0_m, spacing_m, ny);
+  return interpolate(static_cast<int>(x.index), x.fraction, static_cast<int>(y.index), y.fraction);
+}
+
+double HeightGrid::interpolate(int ix, double fx, int iy, double fy) const {
   const int ix1 = std::min(ix + 1, nx - 1);
   const int iy1 = std::min(iy + 1, ny - 1);
   const auto at = [this](int i, int j) {

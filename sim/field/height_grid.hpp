@@ -4,6 +4,7 @@
 // length = ny along y, row-major with x fastest), so the simulation can hand
 // z_m.data() to Bullet without copying.
 
+#include <cstdint>
 #include <vector>
 
 namespace rowsim::field {
@@ -21,10 +22,22 @@ struct HeightGrid {
   // surrounding samples; outside the grid the point is first clamped onto its
   // edge. Requires nx, ny >= 1 and z_m.size() == nx * ny.
   double heightAt(double x_m, double y_m) const;
+  // The bilinear interpolation itself: fraction fx of the way from column ix
+  // to the next, fy from row iy to the next (the next clamped to the grid).
+  double interpolate(int ix, double fx, int iy, double fy) const;
 
   // Lowest and highest sample [m, world z]; 0 for an empty grid.
   float minZ() const;
   float maxZ() const;
 };
+
+// Where a coordinate falls on n samples spacing_m apart from origin_m, after
+// clamping onto them: the sample at or below it (at most n - 2) and the
+// fraction of the way to the next one.
+struct SamplePosition {
+  std::int64_t index = 0;
+  double fraction = 0.0;
+};
+SamplePosition locateSample(double coordinate_m, double origin_m, double spacing_m, std::int64_t n);
 
 }  // namespace rowsim::field

@@ -8,9 +8,8 @@
 #include "sim/field/spec_checks.hpp"
 
 namespace rowsim::field {
-namespace {
 
-void checkSpec(const TerrainSpec& spec) {
+void checkTerrainSpec(const TerrainSpec& spec) {
   requireFinite("TerrainSpec.x_min_m", spec.x_min_m);
   requireFinite("TerrainSpec.y_min_m", spec.y_min_m);
   requireThat(std::isfinite(spec.x_max_m) && spec.x_max_m > spec.x_min_m, "TerrainSpec.x_max_m",
@@ -30,6 +29,8 @@ void checkSpec(const TerrainSpec& spec) {
   requireFraction("TerrainSpec.groove_roughness_fraction", spec.groove_roughness_fraction);
   checkTargetLine(spec.line, "TerrainSpec");
 }
+
+namespace {
 
 // Cuts the V-groove into `grid` (columns from first_column on), column by
 // column; x comes from the global column index, as in every window. Within a column the line
@@ -60,16 +61,6 @@ void cutGroove(const TerrainSpec& spec, std::int64_t first_column, HeightGrid& g
   }
 }
 
-// Splits a coordinate into the global index of the sample at or below it
-// and the fraction of the way to the next one, clamped to n samples.
-void locate(double coordinate_m, double origin_m, double spacing_m, std::int64_t n,
-            std::int64_t& index, double& fraction) {
-  const double cells =
-      std::clamp((coordinate_m - origin_m) / spacing_m, 0.0, static_cast<double>(n - 1));
-  index = std::min(static_cast<std::int64_t>(cells), std::max<std::int64_t>(n - 2, 0));
-  fraction = cells - static_cast<double>(index);
-}
-
 }  // namespace
 
 std::int64_t terrainColumns(const TerrainSpec& spec) {
@@ -82,7 +73,7 @@ int terrainRows(const TerrainSpec& spec) {
 
 HeightGrid generateTerrainColumns(const TerrainSpec& spec, std::uint64_t seed,
                                   std::int64_t first_column, int column_count) {
-  checkSpec(spec);
+  checkTerrainSpec(spec);
   const std::int64_t columns = terrainColumns(spec);
   requireThat(first_column >= 0 && column_count >= 1 && first_column + column_count <= columns,
               "TerrainSpec columns", "within the grid's columns",
@@ -102,7 +93,7 @@ HeightGrid generateTerrainColumns(const TerrainSpec& spec, std::uint64_t seed,
 }
 
 HeightGrid generateTerrain(const TerrainSpec& spec, std::uint64_t seed) {
-  checkSpec(spec);
+  checkTerrainSpec(spec);
   const std::int64_t columns = terrainColumns(spec);
   requireThat(static_cast<double>(columns) * terrainRows(spec) <= kMaxTerrainSamples,
               "TerrainSpec.spacing_m", "coarse enough for at most 2^28 grid samples",
@@ -112,20 +103,10 @@ HeightGrid generateTerrain(const TerrainSpec& spec, std::uint64_t seed) {
 
 double terrainHeightAt(const TerrainSpec& spec, const HeightGrid& window, std::int64_t first_column,
                        double x_m, double y_m) {
-  std::int64_t ix = 0, iy = 0;
-  double fx = 0.0, fy = 0.0;
-  const std::int64_t columns = terrainColumns(spec);
-  locate(x_m, spec.x_min_m, spec.spacing_m, columns, ix, fx);
-  locate(y_m, spec.y_min_m, spec.spacing_m, window.ny, iy, fy);
-  const std::int64_t ix1 = std::min(ix + 1, columns - 1);
-  const std::int64_t iy1 = std::min<std::int64_t>(iy + 1, window.ny - 1);
-  const auto at = [&](std::int64_t i, std::int64_t j) {
-    return static_cast<double>(
-        window.z_m[static_cast<std::size_t>(j * window.nx + (i - first_column))]);
-  };
-  const double z_low_y = (1.0 - fx) * at(ix, iy) + fx * at(ix1, iy);
-  const double z_high_y = (1.0 - fx) * at(ix, iy1) + fx * at(ix1, iy1);
-  return (1.0 - fy) * z_low_y + fy * z_high_y;
+  const SamplePosition x = locateSample(x_m, spec.x_min_m, spec.spacing_m, terrainColumns(spec));
+  const SamplePosition y = locateSample(y_m, spec.y_min_m, spec.spacing_m, window.ny);
+  return window.interpolate(static_cast<int>(x.index - first_column), x.fraction,
+                            static_cast<int>(y.index), y.fraction);
 }
 
 }  // namespace rowsim::field

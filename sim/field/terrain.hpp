@@ -37,6 +37,10 @@ struct TerrainSpec {
   TargetLine line;  // the groove's centre line
 };
 
+// Throws std::invalid_argument naming the offending field
+// ("TerrainSpec.spacing_m") when the spec is out of range.
+void checkTerrainSpec(const TerrainSpec& spec);
+
 // The spec's grid: nx = the least number of samples from x_min_m that
 // reaches x_max_m (to 1e-9 of a spacing), likewise ny. Sample (ix, iy) lies
 // at (x_min_m + ix * spacing_m, y_min_m + iy * spacing_m) [m, world].
