@@ -36,8 +36,9 @@ struct ValveState {
 // then; it holds until the next command).
 void commandVoltage(ValveState& state, double t_s, double voltage_v);
 
-// Advances the valve to t_s + dt_s and returns the cylinder speed it asks for
-// over that step [m/s, +left].
+// Advances the valve to t_s + dt_s and returns the cylinder's mean speed over
+// that step [m/s, +left]: a command acts from its own time plus the dead
+// time, wherever that falls in the step.
 double stepValve(const ValveParams& params, ValveState& state, double t_s, double dt_s);
 
 // Steady-state cylinder speed for a spool voltage: zero inside +-v_min_v,

@@ -28,6 +28,11 @@ void validate(const StepTrace& trace, const StepCriteria& criteria) {
   detail::requireFinite(kWhere, "voltage_v", trace.voltage_v);
   detail::requireStrictlyAscending(kWhere, "t_s", trace.t_s);
   detail::requireFinite(kWhere, "step_time_s", trace.step_time_s);
+  if (!std::isnan(trace.first_voltage_s) &&
+      !(trace.step_time_s <= trace.first_voltage_s && trace.first_voltage_s <= trace.t_s.back())) {
+    throw std::invalid_argument(
+        kWhere + ": first_voltage_s must lie between step_time_s and the trace's end");
+  }
   detail::requirePositive(kWhere, "voltage_on_v", criteria.voltage_on_v);
   detail::requirePositive(kWhere, "moving_threshold_m", criteria.moving_threshold_m);
   detail::requirePositive(kWhere, "speed_window_s", criteria.speed_window_s);
@@ -89,8 +94,9 @@ struct MotionStart {
   double time_s;
 };
 
-MotionStart findMotionStart(const StepTrace& trace, std::size_t on, double target_after,
-                            const StepCriteria& criteria) {
+// `on` is the first sample at or after the first voltage, output at t_on_s.
+MotionStart findMotionStart(const StepTrace& trace, std::size_t on, double t_on_s,
+                            double target_after, const StepCriteria& criteria) {
   const std::vector<double>& t = trace.t_s;
   const std::vector<double>& y = trace.implement_y_m;
   const std::size_t rest_first = firstIndexAtOrAfter(t, t[on] - criteria.speed_window_s);
@@ -104,7 +110,8 @@ MotionStart findMotionStart(const StepTrace& trace, std::size_t on, double targe
   }
   const std::size_t cross = *crossing;
   const Line start_line = fitLine(t, y, t[cross], t[cross] + criteria.speed_window_s);
-  return MotionStart{cross, lineReachesLevel(start_line, y0, direction, t[on], t[cross], t[cross])};
+  return MotionStart{cross,
+                     lineReachesLevel(start_line, y0, direction, t_on_s, t[cross], t[cross])};
 }
 
 // The rest inside the band after the start of motion: its settling instant
@@ -158,18 +165,24 @@ StepMetrics analyseStep(const StepTrace& trace, const StepCriteria& criteria) {
   }
 
   std::size_t on = first_after_step;
-  while (on < t.size() && !(std::abs(trace.voltage_v[on]) > criteria.voltage_on_v)) ++on;
-  if (on == t.size()) {
-    throw std::invalid_argument(kWhere + ": no control voltage above " +
-                                std::to_string(criteria.voltage_on_v) +
-                                " V is output after the step");
+  double t_on_s = trace.first_voltage_s;
+  if (std::isnan(t_on_s)) {
+    while (on < t.size() && !(std::abs(trace.voltage_v[on]) > criteria.voltage_on_v)) ++on;
+    if (on == t.size()) {
+      throw std::invalid_argument(kWhere + ": no control voltage above " +
+                                  std::to_string(criteria.voltage_on_v) +
+                                  " V is output after the step");
+    }
+    t_on_s = t[on];
+  } else {
+    on = firstIndexAtOrAfter(t, t_on_s);
   }
-  const MotionStart start = findMotionStart(trace, on, target_after, criteria);
+  const MotionStart start = findMotionStart(trace, on, t_on_s, target_after, criteria);
 
   StepMetrics metrics{};
   metrics.step_distance_mm = mToMm(step_distance_m);
-  metrics.controller_delay_s = t[on] - trace.step_time_s;
-  metrics.dead_time_s = start.time_s - t[on];
+  metrics.controller_delay_s = t_on_s - trace.step_time_s;
+  metrics.dead_time_s = start.time_s - t_on_s;
   if (const std::optional<Rest> rest = findRestInBand(trace, start.crossing, criteria)) {
     metrics.settled = true;
     metrics.settling_time_s = rest->settled_s - start.time_s;

@@ -4,6 +4,7 @@
 // implement settles on the new target.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 namespace rowsim::metrics {
@@ -16,6 +17,12 @@ struct StepTrace {
   std::vector<double> implement_y_m;  // implement (sensor centre) lateral position [m], same frame
   std::vector<double> voltage_v;      // control voltage to the valve [V]; sign = direction
   double step_time_s = 0.0;           // instant the target jumped [s]
+  // The instant the first voltage after the step was output, where it is
+  // known more finely than the samples show it (a simulated controller's
+  // mirror-face end) [s]; NaN: the first sample with a voltage above
+  // voltage_on_v. A sample shows a voltage up to one sample interval after
+  // it was output, which would shorten the dead time by as much.
+  double first_voltage_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What counts as output, motion and rest. The defaults suit the thesis's
@@ -51,7 +58,7 @@ struct StepCriteria {
 // residual_error_mm is the error at the last sample.
 struct StepMetrics {
   double step_distance_mm;     // |target after - target before| [mm]
-  double controller_delay_s;   // step_time_s -> first sample with a voltage output [s]
+  double controller_delay_s;   // step_time_s -> first voltage output (first_voltage_s) [s]
   double dead_time_s;          // first voltage -> start of motion [s]
   double settling_time_s;      // start of motion -> settling instant [s]
   double residual_error_mm;    // |target - implement| averaged over the rest [mm]

@@ -70,6 +70,8 @@ void stepMetrics(const Simulation& sim, nlohmann::json& m) {
   trace.implement_y_m = r.implement_y_m;
   trace.voltage_v = r.voltage_v;
   trace.step_time_s = sim.scenario().rig.step_time_s;
+  // The rig's record shows a voltage at the end of the physics step in
+  // which its face ended; the face's own end is when it was output.
   // The rig's record is every physics step and noise-free, so motion is
   // resolved far finer than the analysis's defaults (made for 100 Hz logs
   // with millimetre noise) assume: a 0.5 mm threshold and a 20 ms window
@@ -79,6 +81,12 @@ void stepMetrics(const Simulation& sim, nlohmann::json& m) {
   criteria.deadband_m = sim.scenario().controller.deadband_mm * 1e-3;
   criteria.moving_threshold_m = 0.0005;
   criteria.speed_window_s = 0.02;
+  for (const FaceRow& face : sim.faces()) {
+    if (face.t_s >= trace.step_time_s && std::abs(face.voltage_v) > criteria.voltage_on_v) {
+      trace.first_voltage_s = face.t_s;
+      break;
+    }
+  }
   try {
     const metrics::StepMetrics s = metrics::analyseStep(trace, criteria);
     m[metric::kStepDistance.name] = number(s.step_distance_mm);

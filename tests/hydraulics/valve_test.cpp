@@ -75,6 +75,40 @@ TEST(Valve, EachCommandHoldsUntilTheNextAndIsDelayedByTheDeadTime) {
   EXPECT_NEAR(speed[399], -0.090, kExact_m_s);
 }
 
+TEST(Valve, ACommandArrivingInsideAStepActsForItsShareOfTheStep) {
+  // 5 V at t = 0.0004 s arrives at 0.0704 s: the step 0.070..0.071 s moves
+  // for 0.6 of its length, so its mean speed is 0.6 * 0.150 m/s.
+  const ValveParams p = thesisValve();
+  ValveState state;
+  commandVoltage(state, 0.0004, 5.0);
+  const std::vector<double> speed = run(p, state, 80);
+  EXPECT_EQ(speed[69], 0.0);
+  EXPECT_NEAR(speed[70], 0.6 * 0.150, 1e-12);  // 1e-12: the rounding of 0.0704 - 0.070 s
+  EXPECT_NEAR(speed[71], 0.150, kExact_m_s);
+}
+
+TEST(Valve, TheTravelDoesNotDependOnTheStepSize) {
+  // The same commands (a step, a reversal, a voltage inside v_min) stepped
+  // at 0.5, 1, 2 and 4 ms: the cylinder's travel at 0.4 s is the same to
+  // rounding, since every command acts from its own time wherever it falls
+  // in a step. 1e-12 m: rounding over 800 steps.
+  const ValveParams p = thesisValve();
+  std::vector<double> travel_m;
+  for (const double dt_s : {0.0005, 0.001, 0.002, 0.004}) {
+    ValveState state;
+    commandVoltage(state, 0.0013, 6.0);
+    commandVoltage(state, 0.1507, -4.0);
+    commandVoltage(state, 0.2291, 0.5);
+    double x_m = 0.0;
+    const int steps = static_cast<int>(std::lround(0.4 / dt_s));
+    for (int i = 0; i < steps; ++i) x_m += stepValve(p, state, i * dt_s, dt_s) * dt_s;
+    travel_m.push_back(x_m);
+  }
+  for (std::size_t i = 1; i < travel_m.size(); ++i) {
+    EXPECT_NEAR(travel_m[i], travel_m[0], 1e-12) << "step " << i;
+  }
+}
+
 TEST(Valve, NoFlowBelowVMinAndSaturationAboveVMax) {
   const ValveParams p = thesisValve();
   struct Case {

@@ -96,6 +96,25 @@ TEST(AnalyseStep, MeasuresAnIdealRampExactlyAt100Hz) {
   expectExact(analyseStep(makeTrace(ramp)), ramp);
 }
 
+TEST(AnalyseStep, TimesTheVoltageFromItsOwnInstantWhenTheTraceGivesIt) {
+  // At 100 Hz a voltage output at 1.2266 s first shows in the 1.23 s
+  // sample: read from the samples, the controller delay grows and the dead
+  // time shrinks by 3.4 ms. Given the instant, both are exact.
+  RampStep ramp;
+  ramp.rate_hz = 100.0;
+  ramp.controller_delay_s = 0.2266;
+  StepTrace trace = makeTrace(ramp);
+  const StepMetrics sampled = analyseStep(trace);
+  EXPECT_NEAR(sampled.controller_delay_s, 0.23, kExactTime_s);
+  EXPECT_NEAR(sampled.dead_time_s, 0.07 - 0.0034, kExactTime_s);
+  trace.first_voltage_s = ramp.step_time_s + ramp.controller_delay_s;
+  const StepMetrics timed = analyseStep(trace);
+  EXPECT_NEAR(timed.controller_delay_s, ramp.controller_delay_s, kExactTime_s);
+  EXPECT_NEAR(timed.dead_time_s, ramp.dead_time_s, kExactTime_s);
+  trace.first_voltage_s = ramp.step_time_s - 0.1;  // before the step: refused
+  EXPECT_THROW(analyseStep(trace), std::invalid_argument);
+}
+
 TEST(AnalyseStep, HandlesAStepToTheRight) {
   // 140 mm to the right (negative y) at 100 mm/s, stopping on the target:
   // 1.4 s and 100 mm/s, the 140 mm column of table 6.2.

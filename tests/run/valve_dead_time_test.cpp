@@ -4,10 +4,11 @@
 // controller output changes face by face as the moving average fills, is
 // traced every physics step and the cylinder speed of every step is
 // compared with the speed the faces' voltages give once their dead time
-// has passed.
+// has passed, each from its own arrival time inside the step.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -39,25 +40,31 @@ TEST(ValveDeadTime, AFacesVoltageReachesTheCylinderOneDeadTimeAfterTheFaceEnds) 
   const std::vector<TraceRow>& trace = sim.trace();
   ASSERT_GE(trace.size(), static_cast<std::size_t>(sim.steps()));
 
-  // Every step: the valve gives the speed of the last face whose dead time
-  // has passed by the step's end. This pins each command's arrival to
-  // within one physics step: the step in which the dead time ends is the
-  // first one driven by it.
+  // Every step: the valve gives the mean speed over the step of the faces'
+  // voltages, each from its face's end plus the dead time on (a face every
+  // 83 ms, so at most one arrives in a 1 ms step). This pins each
+  // command's arrival to its own time, whatever the step.
+  constexpr double kSpeedRounding_m_s = 1e-12;  // the step's split, rounded
   std::size_t arrived = 0;
   double arrived_v = 0;  // voltage of the last face through the dead time [V]
   for (const TraceRow& row : trace) {
+    const double t_begin_s = row.t_s - sim.dt_s();
+    double speed_m_s = hydraulics::cylinderSpeed(valve, arrived_v);
     while (arrived < faces.size() &&
            faces[arrived].t_s + valve.dead_time_s <= row.t_s + kTimeRounding_s) {
+      const double arrival_s = std::max(faces[arrived].t_s + valve.dead_time_s, t_begin_s);
+      const double before = (arrival_s - t_begin_s) / sim.dt_s();
       arrived_v = faces[arrived].voltage_v;
+      speed_m_s = before * speed_m_s + (1.0 - before) * hydraulics::cylinderSpeed(valve, arrived_v);
       ++arrived;
     }
-    ASSERT_DOUBLE_EQ(row.cylinder_speed_m_s, hydraulics::cylinderSpeed(valve, arrived_v))
+    ASSERT_NEAR(row.cylinder_speed_m_s, speed_m_s, kSpeedRounding_m_s)
         << "t = " << row.t_s << " s, " << arrived << " faces through the dead time";
   }
 
   // The first face that moves the cylinder, seen from the trace: the
-  // cylinder starts in the step that ends at or just after that face's end
-  // plus the dead time, never before and at most one step later.
+  // cylinder starts in the step that holds that face's end plus the dead
+  // time, never before.
   std::size_t first = 0;
   while (first < faces.size() && hydraulics::cylinderSpeed(valve, faces[first].voltage_v) == 0.0) {
     ++first;
@@ -68,7 +75,7 @@ TEST(ValveDeadTime, AFacesVoltageReachesTheCylinderOneDeadTimeAfterTheFaceEnds) 
   ASSERT_LT(start, trace.size());
   const double arrival_s = faces[first].t_s + valve.dead_time_s;
   EXPECT_GE(trace[start].t_s, arrival_s - kTimeRounding_s);
-  EXPECT_LT(trace[start].t_s, arrival_s + sim.dt_s());
+  EXPECT_LT(trace[start].t_s - sim.dt_s(), arrival_s);
 }
 
 }  // namespace
