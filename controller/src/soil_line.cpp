@@ -1,6 +1,7 @@
 #include "soil_line.h"
 
 #include <algorithm>
+#include <climits>
 
 namespace rowguide {
 namespace {
@@ -25,9 +26,14 @@ constexpr int kNonTargetSidePenalty = 2;
 // cap only guards against two sets alternating forever.
 constexpr int kMaxRefits = 20;
 
+// The line's score, or any value at most `to_beat` once the points left
+// cannot lift it above `to_beat` (each point adds at most one): the caller
+// keeps only a line that beats the best so far, so it picks the same line
+// as with every score in full, at a fraction of the work.
 int consensus_score(const std::vector<ProfilePoint>& points, const SoilLine& line, TargetSide side,
-                    double threshold_m) {
+                    double threshold_m, int to_beat) {
   int score = 0;
+  int left = static_cast<int>(points.size());
   for (const ProfilePoint& point : points) {
     const double excess = excess_m(point, line, side);
     if (excess < -0.5 * threshold_m) {
@@ -35,6 +41,8 @@ int consensus_score(const std::vector<ProfilePoint>& points, const SoilLine& lin
     } else if (excess <= 0.5 * threshold_m) {
       ++score;
     }
+    --left;
+    if (score + left <= to_beat) return score;
   }
   return score;
 }
@@ -56,8 +64,13 @@ std::optional<SoilLine> consensus_line(const std::vector<ProfilePoint>& points, 
       if (b.y_m - a.y_m < min_span_m || b.y_m - a.y_m <= 0.0) continue;
       const double slope = (b.height_m - a.height_m) / (b.y_m - a.y_m);
       const SoilLine line{a.height_m - slope * a.y_m, slope};
-      const int score = consensus_score(points, line, side, threshold_m);
-      if (!best || score > best_score) {
+      if (!best) {
+        best = line;
+        best_score = consensus_score(points, line, side, threshold_m, INT_MIN);
+        continue;
+      }
+      const int score = consensus_score(points, line, side, threshold_m, best_score);
+      if (score > best_score) {
         best = line;
         best_score = score;
       }

@@ -34,6 +34,7 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 
 struct Timing {
   double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0;
+  world::PhysicsWorld::WorkTime in_loop;  // Bullet's work timed inside the run's loop
   std::int64_t steps = 0, rays = 0;
   double sim_time_s = 0;
 };
@@ -43,9 +44,11 @@ Timing measure(const scenario::Scenario& s) {
   {
     const auto a = Clock::now();
     run::Simulation sim(s);
+    sim.physics().timeWork(true);
     const auto b = Clock::now();
     while (!sim.finished()) sim.step();
     const auto c = Clock::now();
+    t.in_loop = sim.physics().workTime();
     t.setup_s = seconds(a, b);
     t.loop_s = seconds(b, c);
     t.steps = sim.steps();
@@ -248,6 +251,13 @@ int benchCommand(const BenchRequest& request) {
   std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s,
               1e6 * best.rays_s / best.rays);
   std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
+  // The same Bullet calls timed where the run makes them: what the loop
+  // adds around Bullet (the controller, the scanner, the stage, records),
+  // with the caches as the run leaves them.
+  const double in_loop_s = best.in_loop.steps_s + best.in_loop.rays_s;
+  std::printf("Bullet inside the run    %.3f s (steps %.3f s, rays %.3f s)\n", in_loop_s,
+              best.in_loop.steps_s, best.in_loop.rays_s);
+  std::printf("run / Bullet in the run  %.2f\n", best.loop_s / in_loop_s);
   if (request.render) benchRendering(s);
   return 0;
 }

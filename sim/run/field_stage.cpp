@@ -45,6 +45,17 @@ constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per
 // needed; any length gives the same field.
 constexpr double kTileLength_m = 2.0;
 
+// The tyres stand on the live tiles' terrain (beyond them, on the nearest
+// tile's edge).
+class SceneGround : public world::GroundSurface {
+ public:
+  explicit SceneGround(const FieldScene& scene) : scene_(scene) {}
+  double height_m(double x_m, double y_m) const override { return scene_.heightAt(x_m, y_m); }
+
+ private:
+  const FieldScene& scene_;
+};
+
 class FieldStage : public Stage {
  public:
   FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world)
@@ -86,7 +97,7 @@ class FieldStage : public Stage {
     // On the driver's path at the start, on the mean soil level.
     Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();
     X_W_ground.translation() = Eigen::Vector3d(kStartX_m, pathY_m(kStartX_m), 0.0);
-    tractor_.emplace(world, urdf, X_W_ground);
+    tractor_.emplace(world, urdf, ground_, X_W_ground);
 
     driver_params_.lookahead_m = s.driver.lookahead_m;
     driver_params_.reaction_time_s = s.driver.reaction_time_s;
@@ -220,11 +231,12 @@ class FieldStage : public Stage {
 
   // Makes the tiles from kSceneryBehind_m behind x_rear_m to
   // kSceneryAhead_m ahead of x_front_m and drops those behind them, in
-  // the scene and in the physics world. With `prefetch`, the next tile is
-  // then made on a worker thread while the run goes on: a tile depends on
-  // its index alone, and it joins the world at the same step either way,
-  // so the run's results do not depend on when it was made. (Not while
-  // the run is being set up: the controller and mesh loading fork then.)
+  // the scene and in the physics world. With `prefetch`, the next tile and
+  // its Bullet shapes are then made on a worker thread while the run goes
+  // on: a tile depends on its index alone, and it joins the world at the
+  // same step either way, so the run's results do not depend on when it
+  // was made. (Not while the run is being set up: the controller and mesh
+  // loading fork then.)
   void keepScenery(double x_rear_m, double x_front_m, bool prefetch) {
     const std::int64_t first = field_->tileIndexAt(x_rear_m - kSceneryBehind_m);
     const std::int64_t last = field_->tileIndexAt(x_front_m + kSceneryAhead_m);
@@ -238,41 +250,59 @@ class FieldStage : public Stage {
       if (next_tile_.valid() && next_tile_index_ == next) {
         addTile(next_tile_.get());
       } else {
-        addTile(field_->makeTile(next));
+        addTile(makeReadyTile(next));
       }
     }
     if (next_tile_.valid() && next_tile_index_ < next) next_tile_.get();  // overtaken: unused
     if (prefetch && !next_tile_.valid() && next < field_->tileCount()) {
       next_tile_index_ = next;
-      next_tile_ = std::async(std::launch::async, [this, next] { return field_->makeTile(next); });
+      next_tile_ = std::async(std::launch::async, [this, next] { return makeReadyTile(next); });
     }
   }
 
-  void addTile(field::FieldTile tile) {
-    scene_.tiles.push_back(std::move(tile));
-    const field::FieldTile& added = scene_.tiles.back();
-    std::vector<btRigidBody*> bodies{world_.addTerrain(added.terrain)};
+  // A tile and the Bullet shapes of its terrain and plants, ready to join
+  // the world.
+  struct ReadyTile {
+    field::FieldTile tile;
+    std::vector<world::StaticShape> shapes;  // the heightfield refers to tile.terrain's heights
+  };
+
+  ReadyTile makeReadyTile(std::int64_t index) const {
+    ReadyTile ready{field_->makeTile(index), {}};
+    ready.shapes.push_back(world::terrainShape(ready.tile.terrain));
     // One static mesh per row and metre keeps the broadphase small while
     // each mesh's own BVH stays shallow.
     std::map<std::pair<long, long>, geometry::TriangleMesh> chunks;
-    for (const field::Plant& plant : added.plants) {
+    for (const field::Plant& plant : ready.tile.plants) {
       const long cx = static_cast<long>(std::floor(plant.base_W.x() / kPlantChunk_m));
       const long cy = static_cast<long>(std::lround(plant.row_offset_m * 10.0));
       geometry::appendMesh(chunks[{cx, plant.weed ? 1000 + cy : cy}], plant.mesh_W);
     }
     for (const auto& [key, mesh] : chunks) {
-      if (btRigidBody* body = world_.addStaticMesh(mesh, world::kPlantGroup))
-        bodies.push_back(body);
+      if (auto shape = world::staticMeshShape(mesh, world::kPlantGroup)) {
+        ready.shapes.push_back(std::move(*shape));
+      }
     }
+    return ready;
+  }
+
+  // The tile's heights move with it (a moved vector keeps its buffer), so
+  // its heightfield shape still refers to them.
+  void addTile(ReadyTile ready) {
+    scene_.tiles.push_back(std::move(ready.tile));
+    std::vector<btRigidBody*> bodies;
+    for (world::StaticShape& shape : ready.shapes)
+      bodies.push_back(world_.addStatic(std::move(shape)));
     tile_bodies_.push_back(std::move(bodies));
   }
 
   const scenario::Scenario& s_;
   world::PhysicsWorld& world_;
   FieldScene scene_;
+  SceneGround ground_{scene_};  // what the tyres stand on: the live tiles' terrain
   std::optional<field::TiledField> field_;
   std::deque<std::vector<btRigidBody*>> tile_bodies_;  // each live tile's bodies, as scene_.tiles
-  std::future<field::FieldTile> next_tile_;            // the tile after the kept ones, being made
+  std::future<ReadyTile> next_tile_;                   // the tile after the kept ones, being made
   std::int64_t next_tile_index_ = -1;                  // its index
   double sensor_offset_m_ = 0;
   double run_start_x_m_ = 0;

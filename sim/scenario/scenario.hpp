@@ -21,8 +21,9 @@ namespace rowsim::scenario {
 struct SimParams {
   SimType type = SimType::kField;  // field: tractor drives a row; rig: indoor test rig
   std::uint64_t seed = 1;          // master seed; every random stream derives from it
-  double physics_rate_hz = 1000;   // fixed Bullet step rate [Hz]
-  int solver_iterations = 10;      // Bullet's constraint-solver iterations per step [-]
+  double physics_rate_hz = 500;    // fixed Bullet step rate [Hz] (docs/performance.md)
+  int solver_iterations =
+      5;  // Bullet's constraint-solver iterations per step [-] (docs/performance.md)
   double trace_rate_hz = 100;      // rate of trace.csv rows [Hz]
   double station_spacing_m = 0.2;  // metric stations along the travel [m] (the thesis's 0.2 m)
   bool realtime = false;           // pace simulated time to the wall clock (hardware in the loop)

@@ -3,6 +3,7 @@
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "sim/world/bullet_eigen.hpp"
 #include "sim/world/collision_groups.hpp"
@@ -56,7 +57,7 @@ void PhysicsWorld::removeStatic(btRigidBody* body) {
   bodies_.erase(it);
 }
 
-btRigidBody* PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
+StaticShape terrainShape(const field::HeightGrid& grid) {
   const float z_min = grid.minZ();
   const float z_max = grid.maxZ();
   auto shape = std::make_unique<btHeightfieldTerrainShape>(grid.nx, grid.ny, grid.z_m.data(), z_min,
@@ -70,9 +71,12 @@ btRigidBody* PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
   const btVector3 centre(static_cast<btScalar>(grid.x0_m + 0.5 * (grid.nx - 1) * grid.spacing_m),
                          static_cast<btScalar>(grid.y0_m + 0.5 * (grid.ny - 1) * grid.spacing_m),
                          0.5f * (z_min + z_max));
-  btTransform X_W = btTransform::getIdentity();
-  X_W.setOrigin(centre);
-  return addBody(std::move(shape), 0.0, btVector3(0, 0, 0), X_W, kGroundGroup, kStaticSeenBy);
+  StaticShape out;
+  out.shape = std::move(shape);
+  out.X_W = btTransform::getIdentity();
+  out.X_W.setOrigin(centre);
+  out.group = kGroundGroup;
+  return out;
 }
 
 namespace {
@@ -86,12 +90,28 @@ std::unique_ptr<btTriangleMesh> toBulletMesh(const geometry::TriangleMesh& mesh)
 }
 }  // namespace
 
+std::optional<StaticShape> staticMeshShape(const geometry::TriangleMesh& mesh_W, int group) {
+  if (mesh_W.triangles.empty()) return std::nullopt;
+  StaticShape out;
+  out.mesh = toBulletMesh(mesh_W);
+  out.shape = std::make_unique<btBvhTriangleMeshShape>(out.mesh.get(), true);
+  out.X_W = btTransform::getIdentity();
+  out.group = group;
+  return out;
+}
+
+btRigidBody* PhysicsWorld::addStatic(StaticShape shape) {
+  return addBody(std::move(shape.shape), 0.0, btVector3(0, 0, 0), shape.X_W, shape.group,
+                 kStaticSeenBy, std::move(shape.mesh));
+}
+
+btRigidBody* PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
+  return addStatic(terrainShape(grid));
+}
+
 btRigidBody* PhysicsWorld::addStaticMesh(const geometry::TriangleMesh& mesh_W, int group) {
-  if (mesh_W.triangles.empty()) return nullptr;
-  auto mesh = toBulletMesh(mesh_W);
-  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
-  return addBody(std::move(shape), 0.0, btVector3(0, 0, 0), btTransform::getIdentity(), group,
-                 kStaticSeenBy, std::move(mesh));
+  std::optional<StaticShape> shape = staticMeshShape(mesh_W, group);
+  return shape ? addStatic(std::move(*shape)) : nullptr;
 }
 
 btRigidBody* PhysicsWorld::addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
@@ -136,8 +156,30 @@ void PhysicsWorld::addVehicle(std::unique_ptr<btActionInterface> vehicle) {
   actions_.push_back(std::move(vehicle));
 }
 
+namespace {
+// Adds the wall time of its scope to `total_s` when `on` [s].
+class ScopeTimer {
+ public:
+  ScopeTimer(bool on, double& total_s) : on_(on), total_s_(total_s) {
+    if (on_) start_ = std::chrono::steady_clock::now();
+  }
+  ~ScopeTimer() {
+    if (on_)
+      total_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+ private:
+  bool on_;
+  double& total_s_;
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
+
 RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
                                 double max_m, int mask) const {
+  const ScopeTimer timer(timing_, work_time_.rays_s);
   const btVector3 from = toBt(origin_W);
   const btVector3 to = toBt(Eigen::Vector3d(origin_W + direction_W * max_m));
   btCollisionWorld::ClosestRayResultCallback hit(from, to);
@@ -153,6 +195,7 @@ RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Ve
 }
 
 void PhysicsWorld::step(double dt_s) {
+  const ScopeTimer timer(timing_, work_time_.steps_s);
   dynamics_->stepSimulation(static_cast<btScalar>(dt_s), 1, static_cast<btScalar>(dt_s));
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // The Bullet world: owns Bullet's objects and the static scenery (terrain,
 // plants, rig floor), steps with an explicit fixed step, and answers ray
-// queries for the laser and the wheels.
+// queries for the laser.
 
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/core/ray_answer.hpp"
@@ -14,6 +15,25 @@
 #include "sim/geometry/triangle_mesh.hpp"
 
 namespace rowsim::world {
+
+// A static body's shape made apart from any world, with Bullet's search
+// structures built (a heightfield's min/max chunks, a mesh's bounding volume
+// hierarchy): the costly part of adding scenery, which a worker thread may
+// do while the world steps. PhysicsWorld::addStatic puts it in a world.
+struct StaticShape {
+  std::unique_ptr<btTriangleMesh> mesh;     // null unless the shape is a triangle mesh
+  std::unique_ptr<btCollisionShape> shape;  // refers to mesh, or to a heightfield's grid
+  btTransform X_W;                          // the shape's pose [m, world]
+  int group = 0;                            // its collision group (collision_groups.hpp)
+};
+
+// The terrain, or a tile of it, as a static heightfield (the grid must
+// outlive the shape and any body made of it, and keep its heights where
+// they are: a moved std::vector keeps its buffer).
+StaticShape terrainShape(const field::HeightGrid& grid);
+// A static triangle mesh given in the world frame (plants, rig floor);
+// nothing for a mesh without triangles.
+std::optional<StaticShape> staticMeshShape(const geometry::TriangleMesh& mesh_W, int group);
 
 class PhysicsWorld {
  public:
@@ -25,14 +45,15 @@ class PhysicsWorld {
 
   btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
 
-  // The terrain, or a tile of it, as a static heightfield (the grid must
-  // outlive the body: until removeStatic or the world's end).
+  // A static body of the shape, seen by the laser's rays.
+  btRigidBody* addStatic(StaticShape shape);
+  // addStatic of terrainShape(grid) (the grid must outlive the body: until
+  // removeStatic or the world's end).
   btRigidBody* addTerrain(const field::HeightGrid& grid);
-  // A static triangle mesh given in the world frame (plants, rig floor);
-  // null for a mesh without triangles.
+  // addStatic of staticMeshShape; null for a mesh without triangles.
   btRigidBody* addStaticMesh(const geometry::TriangleMesh& mesh_W, int group);
-  // Takes a body that addTerrain or addStaticMesh made out of the world and
-  // frees it (scenery the machine has left behind).
+  // Takes a body that addStatic made out of the world and frees it
+  // (scenery the machine has left behind).
   void removeStatic(btRigidBody* body);
   // A kinematic triangle mesh (its frame M posed by setKinematicPose).
   btRigidBody* addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
@@ -57,6 +78,16 @@ class PhysicsWorld {
   // One fixed step of dt_s, passed to Bullet explicitly (one substep).
   void step(double dt_s);
 
+  // Bullet's own work in this world, the wall time of step() and castRay()
+  // summed while timing is on (rowsim bench: Bullet's share of a run as it
+  // runs, cache effects included) [s].
+  struct WorkTime {
+    double steps_s = 0;
+    double rays_s = 0;
+  };
+  void timeWork(bool on) { timing_ = on; }
+  const WorkTime& workTime() const { return work_time_; }
+
  private:
   btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
                        const btVector3& inertia, const btTransform& X_W, int group, int mask,
@@ -78,6 +109,8 @@ class PhysicsWorld {
   std::vector<OwnedBody> bodies_;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
   std::vector<std::unique_ptr<btActionInterface>> actions_;
+  bool timing_ = false;
+  mutable WorkTime work_time_;  // castRay is const; its timing is not the world's state
 };
 
 }  // namespace rowsim::world

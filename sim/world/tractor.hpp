@@ -1,7 +1,9 @@
 #pragma once
 // The tractor as a Bullet ray-cast vehicle built from its URDF: the chassis
 // link's inertial becomes the body (frame at the centre of mass), each
-// wheel link's collision cylinder a ray-cast wheel at its joint's position.
+// wheel link's collision cylinder a ray-cast wheel at its joint's position,
+// standing on the plane of its contact patch on the ground surface
+// (tyre_footprint.hpp).
 // The chassis frame C of the URDF (rear axle centre, x forward, y left,
 // z up) is kept as a fixed offset from the body's centre of mass.
 
@@ -13,6 +15,7 @@
 
 #include "sim/model/model_names.hpp"
 #include "sim/model/robot_description.hpp"
+#include "sim/world/ground_surface.hpp"
 #include "sim/world/physics_world.hpp"
 
 namespace rowsim::world {
@@ -33,8 +36,9 @@ class Tractor {
   // Builds the tractor standing at X_W_ground: the point of the ground under
   // its rear axle centre, x along its heading. The chassis frame starts a
   // rear wheel's radius above it, and the tractor settles onto its tyres in
-  // the first tenths of a second.
-  Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
+  // the first tenths of a second. Its tyres stand on `ground`, which must
+  // outlive it.
+  Tractor(PhysicsWorld& world, const model::RobotDescription& urdf, const GroundSurface& ground,
           const Eigen::Isometry3d& X_W_ground);
 
   const TractorGeometry& geometry() const { return geometry_; }

@@ -164,7 +164,7 @@ TEST(ShippedFiles, EveryScenarioAndSweepLoads) {
         // The convergence study's sweeps are large on purpose (run_study.sh
         // passes --max-cases); the others stay within the default limit.
         const bool study = file.parent_path().parent_path().filename() == "studies";
-        EXPECT_NO_THROW(loadSweep(file, study ? 2000 : kDefaultMaxSweepCases)) << file;
+        EXPECT_NO_THROW(loadSweep(file, study ? 3000 : kDefaultMaxSweepCases)) << file;
       } else {
         EXPECT_NO_THROW(scenario::loadScenario(file)) << file;
       }

@@ -24,12 +24,10 @@ std::set<std::string> knownDeviations() {
 }
 
 // Rows that two seeds cannot decide, though docs/validation.md's ten do.
-// detection.groove_speed_independent: about one groove run in three at
-// 0.5 m/s has a single face (of 557) detected 160 mm off the groove, which
-// alone lifts that run's detection RMS from about 4.5 to 8-11 mm; seeds 1
-// and 2 both have one on the tiled field's soil, so the 2-seed ratio is
-// 0.39, while the 10-seed ratio is 0.70 (band 0.67-1.5).
-const std::set<std::string> kUndecidedByTwoSeeds = {"detection.groove_speed_independent"};
+// groove_1.5.implement_to_tractor: 0.178 with seeds 1 and 2, 0.221 with
+// ten (band 0.2-0.4); the 1.5 m/s runs scatter most (implement RMS 14.4 ±
+// 7 mm over ten seeds).
+const std::set<std::string> kUndecidedByTwoSeeds = {"groove_1.5.implement_to_tractor"};
 
 TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   const std::string out = std::string(VALIDATION_OUT);

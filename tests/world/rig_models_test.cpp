@@ -33,9 +33,9 @@ double vSurface_m(double d_m) {
   return -kVDepth_m * std::max(0.0, 1.0 - std::abs(d_m) / (0.5 * kVWidth_m));
 }
 
-RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
+RayAnswer down(const PhysicsWorld& world, double x_m, double y_m) {
   return world.castRay(Eigen::Vector3d(x_m, y_m, kRayHeight_m), Eigen::Vector3d(0, 0, -1),
-                       kRayLength_m, mask);
+                       kRayLength_m, kLaserSees);
 }
 
 TEST(RigModels, VModelBoardIsHitAtTheVsDepth) {
@@ -54,9 +54,8 @@ TEST(RigModels, VModelBoardIsHitAtTheVsDepth) {
   }
   EXPECT_NEAR(down(world, 0.0, 0.3).distance_m, kRayHeight_m, kSinglePrecision_m);  // flat board
   EXPECT_NEAR(down(world, 0.0, -0.3).distance_m, kRayHeight_m, kSinglePrecision_m);
-  EXPECT_FALSE(down(world, 0.0, 0.5).hit);              // beside the board
-  EXPECT_FALSE(down(world, 0.3, 0.0).hit);              // beyond its end
-  EXPECT_FALSE(down(world, 0.0, 0.0, kWheelsSee).hit);  // the wheels' rays see ground only
+  EXPECT_FALSE(down(world, 0.0, 0.5).hit);  // beside the board
+  EXPECT_FALSE(down(world, 0.3, 0.0).hit);  // beyond its end
 }
 
 TEST(RigModels, PlateWindowsLetRaysThroughToTheBoard) {

@@ -19,13 +19,20 @@ metric and point (the same values of the other swept keys):
           seed-to-seed scatter cancels and only the setting's effect is left;
   spread  the sample standard deviation over the seeds at the finest setting,
           the scatter a result has anyway;
-  within  |change| <= spread.
+  within  |change| <= max(spread, resolution), where the resolution is the
+          precision the metric is compared at (RESOLUTION below; 0 for the
+          field metrics). The rig's metrics barely depend on the seed (their
+          spread is tens of microseconds), so without it no setting but the
+          finest itself could pass.
 
 A table row is a metric at one step size (step) or one dead band
 (frequency_response: the row shows the largest |change| over the frequencies,
 and is within only if every frequency is within its own spread). The cost is
-the mean wall_time_s and real_time_factor per setting; the cheapest setting is
-the one with the lowest mean wall time summed over the studies.
+the mean wall_time_s and real_time_factor per setting, shown as a guide; the
+cheapest setting is the one with the lowest physics rate, then the fewest
+solver iterations: a run costs its steps times the cost of a step, and an
+iteration only adds to a step, whereas wall times measured while a study
+shares its machine are noisier than the differences between settings.
 
 Empty or NaN values (e.g. settling_time_s of a step that never settles) drop
 out of the pairs. Cases that failed to run (exit code 2 or more: no metrics)
@@ -46,6 +53,14 @@ METRICS = {"step": ["settling_time_s", "cylinder_speed_mm_s", "controller_delay_
                     "dead_time_s", "residual_error_mm"],
            "frequency_response": ["gain_db", "phase_lag_deg"]}
 RATE, ITER, SEED = "sim.physics_rate_hz", "sim.solver_iterations", "sim.seed"
+# A tenth of the last digit the thesis gives each rig figure in: dead time
+# (0.07 s) and settling times to 0.01 s or coarser, so 1 ms; cylinder speeds
+# to 1 mm/s, so 0.1 mm/s; gain and phase read off figure 6.30 to about 0.1 dB
+# and 1 degree, so 0.01 dB and 0.1 degree; residual errors against a 10 mm
+# dead band, 0.1 mm.
+RESOLUTION = {"settling_time_s": 0.001, "dead_time_s": 0.001, "controller_delay_s": 0.001,
+              "cylinder_speed_mm_s": 0.1, "residual_error_mm": 0.1,
+              "gain_db": 0.01, "phase_lag_deg": 0.1}
 COLLAPSED = {"rig.frequency_hz"}  # keys summarised within a row (largest |change|)
 REFERENCE = (1000.0, 20.0)        # the wall-time reference setting
 
@@ -164,7 +179,8 @@ def analyse(study, rows):
                     cells[s] = (None, False)
                     continue
                 worst = max(changes, key=lambda p: abs(changes[p]))
-                within = all(spread[p] is not None and abs(c) <= spread[p]
+                floor = RESOLUTION.get(m, 0.0)
+                within = all(spread[p] is not None and abs(c) <= max(spread[p], floor)
                              for p, c in changes.items())
                 cells[s] = (changes[worst], within)
             entries.append((name, first, cells))
@@ -200,7 +216,9 @@ def main(argv):
     print("## Step-loop convergence\n")
     print(f"Columns: physics rate (Hz) / solver iterations. Each cell: the mean paired change of the metric against the finest setting "
           f"({label(finest)}) over the seeds; "
-          f"✓ when |change| ≤ the seed spread (sample standard deviation at the finest), "
+          f"✓ when |change| ≤ the seed spread (sample standard deviation at the finest) "
+          f"or, for the rig's metrics, the resolution they are compared at (1 ms, 0.1 mm/s, "
+          f"0.1 mm, 0.01 dB, 0.1°), "
           f"which the finest column gives as mean ± spread. Frequency-response rows show "
           f"the largest change over the frequencies and are ✓ only if every frequency is "
           f"within its own spread.\n")
@@ -236,8 +254,9 @@ def main(argv):
     print(table(["setting", "within spread", f"wall time vs {label(ref)}"],
                 [[label(s), f"{within[s][0]}/{within[s][1]}",
                   f"{fmt(total[s] / total[ref]) if total[ref] else '—'}×"] for s in settings]))
-    passing = [s for s in sorted(settings, key=total.get) if within[s][0] == within[s][1]]
-    print(f"\nCheapest setting with every entry within the seed spread of the finest: "
+    passing = [s for s in sorted(settings) if within[s][0] == within[s][1]]
+    print(f"\nCheapest setting (lowest rate, then fewest iterations) with every entry within "
+          f"the seed spread (or resolution) of the finest: "
           f"**{label(passing[0])}**"
           + (" — on partial results." if missing else "."))
 

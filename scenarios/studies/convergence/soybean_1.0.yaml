@@ -1,8 +1,8 @@
 # Convergence study (docs/performance.md): soybean_1.0 at four physics rates and
-# two solver iterations, 10 seeds each (80 cases).
+# three solver iterations, 10 seeds each (120 cases).
 name: convergence_soybean_1.0
 base: ../../field/soybean_1.0.yaml
 grid:
   sim.physics_rate_hz: [250, 500, 1000, 2000]
-  sim.solver_iterations: [10, 20]
+  sim.solver_iterations: [5, 10, 20]
   sim.seed: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
