@@ -21,6 +21,25 @@ bool parseNumber(const std::string& text, double& value) {
   return *end == '\0' && std::isfinite(value);
 }
 
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    const auto first = field.find_first_not_of(" \t\r");
+    const auto last = field.find_last_not_of(" \t\r");
+    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+  }
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
+}
+
 }  // namespace
 
 double InterpolationTable::at(double x_value) const {
@@ -68,6 +87,60 @@ InterpolationTable readInterpolationTable(const std::filesystem::path& file,
     table.y.push_back(b);
   }
   if (table.x.size() < 2) throw InputError(file, "needs at least two rows of " + columns);
+  return table;
+}
+
+NamedColumns readNamedColumns(const std::filesystem::path& file, const std::string& what,
+                              const std::vector<std::string>& required,
+                              const std::vector<std::string>& optional) {
+  const std::string expected = "columns " + joinNames(required) +
+                               (optional.empty() ? "" : ", optionally " + joinNames(optional));
+  std::istringstream in(readInputFile(file, "a CSV file of " + what + " (" + expected + ")"));
+  NamedColumns table;
+  std::vector<std::string> header;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = file.string() + ":" + std::to_string(line_number);
+    const std::vector<std::string> fields = splitFields(line);
+    if (header.empty()) {
+      header = fields;
+      for (const std::string& name : header) {
+        const bool known = std::find(required.begin(), required.end(), name) != required.end() ||
+                           std::find(optional.begin(), optional.end(), name) != optional.end();
+        if (!known) {
+          throw InputError(where,
+                           "unknown column '" + name + "' in the header; expected " + expected);
+        }
+        if (table.has(name)) throw InputError(where, "column '" + name + "' is named twice");
+        table.columns[name];
+      }
+      for (const std::string& name : required) {
+        if (!table.has(name)) {
+          throw InputError(where, "the header has no column '" + name + "'; expected " + expected);
+        }
+      }
+      continue;
+    }
+    if (fields.size() != header.size()) {
+      throw InputError(where, std::to_string(fields.size()) + " fields where the header names " +
+                                  std::to_string(header.size()));
+    }
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      double value = 0;
+      if (!parseNumber(fields[i], value)) {
+        throw InputError(where,
+                         "'" + fields[i] + "' in column " + header[i] + " is not a finite number");
+      }
+      table.columns[header[i]].push_back(value);
+    }
+    table.lines.push_back(line_number);
+  }
+  if (table.rows() == 0) throw InputError(file, "has no rows of " + what + " (" + expected + ")");
   return table;
 }
 

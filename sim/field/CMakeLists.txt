@@ -2,6 +2,7 @@
 # heights (harrowed soil, line-marker groove) and soybean plants with weeds.
 add_library(rowsim_field
   target_line.cpp
+  cubic_spline.cpp
   height_grid.cpp
   gaussian_random_field.cpp
   terrain.cpp

@@ -60,6 +60,17 @@ void checkSpec(const PlantFieldSpec& spec) {
   requirePositive("PlantFieldSpec.weed_height_m", spec.weed_height_m);
   requirePositive("PlantFieldSpec.weed_width_m", spec.weed_width_m);
   requireNonNegative("PlantFieldSpec.weed_row_clearance_m", spec.weed_row_clearance_m);
+  requireThat(static_cast<double>(spec.surveyed.size()) <= kMaxPlants, "PlantFieldSpec.surveyed",
+              "at most 1e6 plants", static_cast<double>(spec.surveyed.size()));
+  for (std::size_t i = 0; i < spec.surveyed.size(); ++i) {
+    const SurveyedPlant& plant = spec.surveyed[i];
+    const std::string name = "PlantFieldSpec.surveyed[" + std::to_string(i) + "]";
+    requireFinite(name + ".y_m", plant.y_m);
+    requireThat(std::isfinite(plant.x_m) && (i == 0 || plant.x_m >= spec.surveyed[i - 1].x_m),
+                name + ".x_m", "finite and ordered along x", plant.x_m);
+    requireNonNegative(name + ".height_m", plant.height_m);
+    requireNonNegative(name + ".leaf_width_m", plant.leaf_width_m);
+  }
 }
 
 Plant placePlant(const PlantShape& shape, const geometry::TriangleMesh& leaflet_L,
@@ -108,11 +119,14 @@ std::vector<Plant> PlantGenerator::plantsIn(
   std::vector<Plant> plants;
   const PlantFieldSpec& spec = spec_;
 
-  // Crops: each slot's draws come from a stream of its own (row, slot).
   const std::uint64_t crop_seed = substreamSeed(seed_, kCropStream);
+  if (!spec.surveyed.empty()) {
+    surveyedPlantsIn(x_begin_m, x_end_m, ground_z_m, crop_seed, plants);
+  }
+  // Crops: each slot's draws come from a stream of its own (row, slot).
   const long first_slot = firstSlotFrom(spec, x_begin_m);
   const long end_slot = firstSlotFrom(spec, x_end_m);
-  for (std::size_t row = 0; row < spec.row_offsets_m.size(); ++row) {
+  for (std::size_t row = 0; row < spec.row_offsets_m.size() && spec.surveyed.empty(); ++row) {
     const double row_offset_m = spec.row_offsets_m[row];
     const std::uint64_t row_seed = substreamSeed(crop_seed, row);
     for (long slot = first_slot; slot < end_slot; ++slot) {
@@ -168,6 +182,38 @@ std::vector<Plant> PlantGenerator::plantsIn(
     }
   }
   return plants;
+}
+
+void PlantGenerator::surveyedPlantsIn(double x_begin_m, double x_end_m,
+                                      const std::function<double(double, double)>& ground_z_m,
+                                      std::uint64_t crop_seed, std::vector<Plant>& plants) const {
+  const std::vector<SurveyedPlant>& surveyed = spec_.surveyed;
+  const auto first =
+      std::lower_bound(surveyed.begin(), surveyed.end(), x_begin_m,
+                       [](const SurveyedPlant& plant, double x_m) { return plant.x_m < x_m; });
+  for (auto it = first; it != surveyed.end() && it->x_m < x_end_m; ++it) {
+    const auto index = static_cast<std::uint64_t>(it - surveyed.begin());
+    std::mt19937_64 rng(substreamSeed(crop_seed, index));
+    StandardNormal normal;
+    const bool measured = it->height_m > 0.0 || it->leaf_width_m > 0.0;
+    const PlantShape shape =
+        sampleSoybeanShape(it->height_m > 0.0 ? it->height_m : spec_.height_m,
+                           it->leaf_width_m > 0.0 ? it->leaf_width_m : spec_.leaf_width_m,
+                           measured ? 0.0 : spec_.size_variation, rng, normal);
+    plants.push_back(placePlant(shape, leaflet_L_, leaflet_length_m_,
+                                Eigen::Vector2d(it->x_m, it->y_m), ground_z_m));
+    // The row it stands in: the nearest of the spec's rows to its offset.
+    const double offset_m = it->y_m - spec_.line.y_m(it->x_m);
+    double row_m = offset_m;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const double row_offset_m : spec_.row_offsets_m) {
+      if (std::abs(offset_m - row_offset_m) < nearest) {
+        nearest = std::abs(offset_m - row_offset_m);
+        row_m = row_offset_m;
+      }
+    }
+    plants.back().row_offset_m = row_m;
+  }
 }
 
 std::vector<Plant> generatePlants(const PlantFieldSpec& spec,

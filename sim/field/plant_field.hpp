@@ -12,6 +12,14 @@
 
 namespace rowsim::field {
 
+// A crop plant surveyed in a real field (field.plants_csv).
+struct SurveyedPlant {
+  double x_m = 0.0;           // foot of the stem [m, world x]
+  double y_m = 0.0;           // foot of the stem [m, world y]
+  double height_m = 0.0;      // measured height [m]; 0: drawn as a generated plant's
+  double leaf_width_m = 0.0;  // measured canopy width [m]; 0: drawn as a generated plant's
+};
+
 struct PlantFieldSpec {
   // Rows, sown parallel to the target line as a seeder leaves them.
   TargetLine line;
@@ -40,6 +48,12 @@ struct PlantFieldSpec {
   double weed_height_m = 0.04;         // mean weed height [m, > 0]
   double weed_width_m = 0.03;          // mean weed span [m, > 0]
   double weed_row_clearance_m = 0.10;  // half width of the weed-free band on each row [m, >= 0]
+
+  // Crop plants surveyed in the field, along x; when any, they replace the
+  // slots above (the weeds stay as specified). Each plant's shape is drawn
+  // from a stream of its index; a measured height or width is taken as it
+  // is (no size variation), a missing one drawn as a generated plant's.
+  std::vector<SurveyedPlant> surveyed;
 
   // Template leaflet (models/plants/soybean_leaflet.obj), read with loadTriangleMesh.
   std::filesystem::path leaflet_mesh;
@@ -76,8 +90,9 @@ class PlantGenerator {
   PlantGenerator(const PlantFieldSpec& spec, std::uint64_t seed);
 
   // The crop plants whose slot lies in [x_begin_m, x_end_m) (line abscissa,
-  // world x), row by row in the order of row_offsets_m, each along x; then
-  // the weeds whose abscissa lies there, along x. Throws
+  // world x), row by row in the order of row_offsets_m, each along x (or the
+  // surveyed plants whose foot lies there, in their order); then the weeds
+  // whose abscissa lies there, along x. Throws
   // std::invalid_argument for an empty ground_z_m.
   std::vector<Plant> plantsIn(
       double x_begin_m, double x_end_m,
@@ -86,6 +101,11 @@ class PlantGenerator {
   const PlantFieldSpec& spec() const { return spec_; }
 
  private:
+  // Appends the surveyed plants whose foot lies in [x_begin_m, x_end_m).
+  void surveyedPlantsIn(double x_begin_m, double x_end_m,
+                        const std::function<double(double, double)>& ground_z_m,
+                        std::uint64_t crop_seed, std::vector<Plant>& plants) const;
+
   PlantFieldSpec spec_;
   std::uint64_t seed_;
   geometry::TriangleMesh leaflet_L_;  // the template leaflet [m, frame L]

@@ -1,10 +1,14 @@
 #pragma once
 // The target line: the line the implement must follow (the line-marker
 // groove, or the crop row the seeder left). A seeder never drives perfectly
-// straight, so the line may meander sinusoidally about a constant offset.
+// straight, so the line may meander sinusoidally about a constant offset, or
+// follow points surveyed in a real field (field.line_csv).
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
+
+#include "sim/field/cubic_spline.hpp"
 
 namespace rowsim::field {
 
@@ -13,8 +17,11 @@ struct TargetLine {
   double meander_amplitude_m = 0.0;    // amplitude of the sinusoidal meander [m, >= 0]
   double meander_wavelength_m = 10.0;  // meander wavelength along the field [m, world x, > 0]
   double meander_phase_rad = 0.0;      // meander phase at x = 0 [rad]
+  // Surveyed points (x_m, y_m) [m, world] and the spline through them;
+  // when set, the line is this curve and the offset and meander are unused.
+  std::shared_ptr<const CubicSpline> surveyed;
 
-  // Lateral position of the line at x [m, world]:
+  // Lateral position of the line at x [m, world]: the surveyed spline, or
   // offset + amplitude * sin(2 pi x / wavelength + phase).
   double y_m(double x_m) const;
   // Direction of the line at x, measured from world +x towards +y [rad].

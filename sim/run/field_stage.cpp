@@ -3,6 +3,7 @@
 // soybean row. Stations every station_spacing_m of travel give the thesis's
 // RMS and largest offsets.
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <future>
@@ -65,6 +66,11 @@ class FieldStage : public Stage {
     const bool groove = s.field.target == scenario::FieldTarget::kGroove;
     scene_.line.meander_amplitude_m = mmToM(s.field.meander_amplitude_mm);
     scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
+    if (!s.field.line_csv.empty()) {
+      const InterpolationTable survey =
+          readInterpolationTable(s.resolve(s.field.line_csv), "x_m, y_m");
+      scene_.line.surveyed = std::make_shared<field::CubicSpline>(survey.x, survey.y);
+    }
     sensor_offset_m_ = s.sensorLateralOffset_m();
 
     field::TerrainSpec& terrain = scene_.terrain;
@@ -226,7 +232,32 @@ class FieldStage : public Stage {
     spec.size_variation = s_.field.plant_size_variation;
     spec.weeds_per_m2 = s_.field.weeds_per_m2;
     spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
+    if (!s_.field.plants_csv.empty()) spec.surveyed = surveyedPlants();
     return spec;
+  }
+
+  // field.plants_csv's plants on the field (checked when the scenario was
+  // loaded), along x.
+  std::vector<field::SurveyedPlant> surveyedPlants() const {
+    const NamedColumns table =
+        readNamedColumns(s_.resolve(s_.field.plants_csv), "surveyed plants",
+                         scenario::kSurveyedPlantColumns, scenario::kSurveyedPlantOptionalColumns);
+    std::vector<field::SurveyedPlant> plants;
+    for (std::size_t i = 0; i < table.rows(); ++i) {
+      field::SurveyedPlant plant;
+      plant.x_m = table.columns.at("x_m")[i];
+      plant.y_m = table.columns.at("y_m")[i];
+      if (plant.x_m < 0.0 || plant.x_m > s_.field.length_m) continue;
+      if (table.has("height_mm")) plant.height_m = mmToM(table.columns.at("height_mm")[i]);
+      if (table.has("leaf_width_mm")) {
+        plant.leaf_width_m = mmToM(table.columns.at("leaf_width_mm")[i]);
+      }
+      plants.push_back(plant);
+    }
+    std::stable_sort(
+        plants.begin(), plants.end(),
+        [](const field::SurveyedPlant& a, const field::SurveyedPlant& b) { return a.x_m < b.x_m; });
+    return plants;
   }
 
   // Makes the tiles from kSceneryBehind_m behind x_rear_m to

@@ -295,6 +295,22 @@ std::string hexByte(char c) {
   return text;
 }
 
+// The tractor's centre runs `lateral_m` to the left of `from` less the
+// sensor's lateral offset; its wheels must stay on the terrain, which is
+// centred on y = 0. `row` names the file's row for the message.
+void requireWheelsOnField(const Scenario& s, const std::filesystem::path& file,
+                          const std::string& row, double lateral_m, const std::string& from) {
+  const double limit_m = 0.5 * s.field.width_m - kWheelHalfTrack_m;
+  const double centre_m = lateral_m - s.sensorLateralOffset_m();
+  if (std::abs(centre_m) <= limit_m) return;
+  std::ostringstream problem;
+  problem << row << " puts the tractor's wheels off the field: its centre would be " << centre_m
+          << " m from " << from
+          << " (sensor.lateral_offset_mm included), at most field.width_m / 2 - "
+          << kWheelHalfTrack_m << " m = " << limit_m << " m";
+  throw InputError(file, problem.str());
+}
+
 // The replayed track must keep the wheels on the generated terrain and cover
 // the measured run: beyond its ends the table holds its end values.
 void checkReplayTrack(const Scenario& s) {
@@ -307,16 +323,74 @@ void checkReplayTrack(const Scenario& s) {
             << " m (tractor.run_length_m); the track must cover it";
     throw InputError(file, problem.str());
   }
-  const double limit_m = 0.5 * s.field.width_m - kWheelHalfTrack_m;
   for (std::size_t i = 0; i < track.x.size(); ++i) {
-    const double centre_m = track.y[i] - s.sensorLateralOffset_m();
-    if (std::abs(centre_m) > limit_m) {
-      problem << "driver.track_csv: lateral_offset_m " << track.y[i] << " at distance_m "
-              << track.x[i] << " puts the tractor's wheels off the field: its centre would be "
-              << centre_m << " m from the target line (sensor.lateral_offset_mm included), "
-              << "at most field.width_m / 2 - " << kWheelHalfTrack_m << " m = " << limit_m << " m";
-      throw InputError(file, problem.str());
+    std::ostringstream row;
+    row << "driver.track_csv: lateral_offset_m " << track.y[i] << " at distance_m " << track.x[i];
+    requireWheelsOnField(s, file, row.str(), track.y[i], "the target line");
+  }
+}
+
+// Surveyed plants must stand on the field, with a physical height and width.
+void checkSurveyedPlants(const Scenario& s) {
+  const std::filesystem::path file = s.resolve(s.field.plants_csv);
+  if (s.field.target != FieldTarget::kRow) {
+    throw InputError(file, "field.plants_csv: surveyed plants need field.target 'row'");
+  }
+  const NamedColumns plants = readNamedColumns(file, "surveyed plants", kSurveyedPlantColumns,
+                                               kSurveyedPlantOptionalColumns);
+  std::size_t on_field = 0;
+  for (std::size_t i = 0; i < plants.rows(); ++i) {
+    const std::string where = file.string() + ":" + std::to_string(plants.lines[i]);
+    const double x_m = plants.columns.at("x_m")[i];
+    const double y_m = plants.columns.at("y_m")[i];
+    // A survey may cover more of the row than the field simulates: plants
+    // beyond its ends are left out. Across, the terrain is the field.
+    if (std::abs(y_m) > 0.5 * s.field.width_m) {
+      std::ostringstream problem;
+      problem << "field.plants_csv: the plant at x_m " << x_m << ", y_m " << y_m
+              << " is off the field's width (|y| up to " << 0.5 * s.field.width_m
+              << " m, field.width_m / 2; the field is centred on y = 0)";
+      throw InputError(where, problem.str());
     }
+    on_field += x_m >= 0.0 && x_m <= s.field.length_m ? 1 : 0;
+    for (const char* column : {"height_mm", "leaf_width_mm"}) {
+      if (!plants.has(column)) continue;
+      const double value_mm = plants.columns.at(column)[i];
+      if (!(value_mm > 0.0 && value_mm <= 1000.0)) {
+        throw InputError(where, std::string("field.plants_csv: ") + column + " " +
+                                    std::to_string(value_mm) +
+                                    " is outside (0, 1000] mm (a young soybean plant is 30-200)");
+      }
+    }
+  }
+  if (on_field == 0) {
+    throw InputError(file, "field.plants_csv: no plant lies on the field (x 0 to " +
+                               std::to_string(s.field.length_m) + " m, field.length_m)");
+  }
+}
+
+// The surveyed line must span the field and keep the tractor's wheels on
+// the terrain, which is centred on y = 0 (checked at the surveyed points;
+// the spline between them follows them closely).
+void checkSurveyedLine(const Scenario& s) {
+  const std::filesystem::path file = s.resolve(s.field.line_csv);
+  const InterpolationTable line = readInterpolationTable(file, "x_m, y_m");
+  std::ostringstream problem;
+  if (s.field.meander_amplitude_mm != 0.0) {
+    throw InputError(file,
+                     "field.line_csv replaces the generated meander: "
+                     "field.meander_amplitude_mm must be 0 with it");
+  }
+  if (line.x.front() > 0.0 || line.x.back() < s.field.length_m) {
+    problem << "field.line_csv: x_m runs from " << line.x.front() << " to " << line.x.back()
+            << " m, but the field is 0 to " << s.field.length_m
+            << " m (field.length_m); the survey must cover it";
+    throw InputError(file, problem.str());
+  }
+  for (std::size_t i = 0; i < line.x.size(); ++i) {
+    std::ostringstream row;
+    row << "field.line_csv: y_m " << line.y[i] << " at x_m " << line.x[i];
+    requireWheelsOnField(s, file, row.str(), line.y[i], "the field's centre line (y = 0)");
   }
 }
 
@@ -522,6 +596,8 @@ void validateScenario(const Scenario& s) {
   require(s.driver.mode != "replay" || !s.driver.track_csv.empty(),
           "driver.mode 'replay' needs driver.track_csv");
   if (s.sim.type == SimType::kField && s.driver.mode == "replay") checkReplayTrack(s);
+  if (s.sim.type == SimType::kField && !s.field.line_csv.empty()) checkSurveyedLine(s);
+  if (s.sim.type == SimType::kField && !s.field.plants_csv.empty()) checkSurveyedPlants(s);
   require(s.rig.motion != RigMotion::kTrajectory || !s.rig.trajectory_csv.empty(),
           "rig.motion 'trajectory' needs rig.trajectory_csv");
   require(s.render.width_px % 2 == 0 && s.render.height_px % 2 == 0,

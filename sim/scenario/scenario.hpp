@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/scenario/run_kinds.hpp"
 
@@ -29,6 +30,11 @@ struct SimParams {
   bool realtime = false;           // pace simulated time to the wall clock (hardware in the loop)
 };
 
+// The columns of field.plants_csv: required, and optional.
+inline const std::vector<std::string> kSurveyedPlantColumns = {"x_m", "y_m"};
+inline const std::vector<std::string> kSurveyedPlantOptionalColumns = {"height_mm",
+                                                                       "leaf_width_mm"};
+
 // The field: soil, the line-marker groove or the soybean rows.
 struct FieldParams {
   FieldTarget target = FieldTarget::kRow;  // groove (line-marker trace) or row (soybean)
@@ -41,16 +47,19 @@ struct FieldParams {
   double groove_depth_mm = 70;             // V-groove depth [mm]
   double meander_amplitude_mm = 0;         // target line meander amplitude [mm]
   double meander_wavelength_m = 12;        // target line meander wavelength [m]
-  double row_spacing_mm = 600;             // soybean row spacing [mm]
-  int row_count = 3;                       // rows: the target row and its neighbours
-  double plant_spacing_mm = 100;           // along-row plant spacing [mm]
-  double plant_scatter_along_mm = 20;      // std-dev of plant position along the row [mm]
-  double plant_scatter_across_mm = 10;     // std-dev of plant position across the row [mm]
-  double gap_probability = 0.05;           // fraction of missing plants [-]
-  double plant_height_mm = 60;             // mean plant height [mm]
-  double leaf_width_mm = 100;              // mean canopy (leaf span) width [mm]
-  double plant_size_variation = 0.15;      // relative std-dev of plant size [-]
-  double weeds_per_m2 = 0;                 // weeds between the rows [1/m^2]
+  std::string line_csv;  // surveyed target line: CSV (x_m, y_m) [m, world]; replaces the meander
+  double row_spacing_mm = 600;          // soybean row spacing [mm]
+  int row_count = 3;                    // rows: the target row and its neighbours
+  double plant_spacing_mm = 100;        // along-row plant spacing [mm]
+  double plant_scatter_along_mm = 20;   // std-dev of plant position along the row [mm]
+  double plant_scatter_across_mm = 10;  // std-dev of plant position across the row [mm]
+  double gap_probability = 0.05;        // fraction of missing plants [-]
+  double plant_height_mm = 60;          // mean plant height [mm]
+  double leaf_width_mm = 100;           // mean canopy (leaf span) width [mm]
+  double plant_size_variation = 0.15;   // relative std-dev of plant size [-]
+  double weeds_per_m2 = 0;              // weeds between the rows [1/m^2]
+  std::string plants_csv;  // surveyed crop plants: CSV x_m, y_m [m, world], optionally height_mm,
+                           // leaf_width_mm; replace the generated rows
   std::string leaflet_mesh = "models/plants/soybean_leaflet.obj";  // plant template mesh
 };
 

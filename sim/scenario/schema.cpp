@@ -47,6 +47,9 @@ std::vector<KeySpec> makeKeys() {
                  "target line meander amplitude"),
       ROWSIM_KEY("field.meander_wavelength_m", field.meander_wavelength_m, "m", 1, 1000,
                  "target line meander wavelength"),
+      ROWSIM_KEY("field.line_csv", field.line_csv, "path", 0, 0,
+                 "surveyed target line: CSV x_m, y_m (world), spline through the points; "
+                 "replaces the meander"),
       ROWSIM_KEY("field.row_spacing_mm", field.row_spacing_mm, "mm", 200, 2000,
                  "soybean row spacing"),
       ROWSIM_KEY("field.row_count", field.row_count, "-", 1, 7,
@@ -67,6 +70,9 @@ std::vector<KeySpec> makeKeys() {
                  "relative std-dev of plant size"),
       ROWSIM_KEY("field.weeds_per_m2", field.weeds_per_m2, "1/m^2", 0, 100,
                  "weeds between the rows"),
+      ROWSIM_KEY("field.plants_csv", field.plants_csv, "path", 0, 0,
+                 "surveyed crop plants: CSV x_m, y_m (world), optionally height_mm, "
+                 "leaf_width_mm; replace the generated rows"),
       ROWSIM_KEY("field.leaflet_mesh", field.leaflet_mesh, "path", 0, 0,
                  "template leaflet mesh (loaded with assimp)"),
 

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 add_executable(field_test
-  target_line_test.cpp
+  target_line_test.cpp cubic_spline_test.cpp
   height_grid_test.cpp
   gaussian_random_field_test.cpp
   terrain_test.cpp

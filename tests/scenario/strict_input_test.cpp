@@ -148,7 +148,38 @@ INSTANTIATE_TEST_SUITE_P(
         StrictCase{
             "track_too_short",
             "run --set driver.mode=replay --set driver.track_csv=" + kBad + "/short_track.csv",
-            {"short_track.csv", "driver.track_csv", "tractor.run_length_m", "cover"}}),
+            {"short_track.csv", "driver.track_csv", "tractor.run_length_m", "cover"}},
+        // 10. A surveyed target line must cover the field and keep the wheels on it.
+        StrictCase{"line_too_short",
+                   "run --set field.line_csv=" + kBad + "/short_line.csv",
+                   {"short_line.csv", "field.line_csv", "field.length_m", "cover"}},
+        StrictCase{"line_off_field",
+                   "run --set field.line_csv=" + kBad + "/off_field_line.csv",
+                   {"off_field_line.csv", "field.line_csv", "off the field", "field.width_m"}},
+        StrictCase{"line_missing",
+                   "run --set field.line_csv=" + kBad + "/no_such_line.csv",
+                   {"no_such_line.csv"}},
+        StrictCase{"line_with_meander",
+                   "run --set field.meander_amplitude_mm=50 --set field.line_csv=" +
+                       std::string(ROWSIM_SOURCE_DIR) + "/tests/data/surveyed_line.csv",
+                   {"surveyed_line.csv", "field.line_csv", "field.meander_amplitude_mm"}},
+        // 11. Surveyed plants: known columns, on the field, of a plant's size.
+        StrictCase{"plants_unknown_column",
+                   "run --set field.plants_csv=" + kBad + "/stage_plants.csv",
+                   {"stage_plants.csv:1", "unknown column 'stage'", "x_m, y_m"}},
+        StrictCase{"plants_off_width",
+                   "run --set field.plants_csv=" + kBad + "/wide_plants.csv",
+                   {"wide_plants.csv:3", "field.plants_csv", "field.width_m"}},
+        StrictCase{"plants_too_tall",
+                   "run --set field.plants_csv=" + kBad + "/tall_plants.csv",
+                   {"tall_plants.csv:3", "height_mm", "(0, 1000] mm"}},
+        StrictCase{"plants_none_on_field",
+                   "run --set field.plants_csv=" + kBad + "/far_plants.csv",
+                   {"far_plants.csv", "no plant lies on the field", "field.length_m"}},
+        StrictCase{
+            "plants_on_groove",
+            "run --set field.target=groove --set field.plants_csv=" + kBad + "/far_plants.csv",
+            {"far_plants.csv", "field.target 'row'"}}),
     [](const ::testing::TestParamInfo<StrictCase>& info) { return std::string(info.param.name); });
 
 // Cases that need a file made at run time.
