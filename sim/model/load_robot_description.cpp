@@ -50,7 +50,8 @@ std::string joinLines(const std::vector<std::string>& lines) {
 
 }  // namespace
 
-RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file) {
+RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
+                                      const PackagePath& package_path) {
   if (urdf_file.empty()) {
     throw InputError(std::string("<empty file name>"), "expected the path of a URDF robot model");
   }
@@ -72,7 +73,7 @@ RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file) {
         source, "not a valid URDF robot model: " +
                     (errors.empty() ? std::string("urdfdom gave no reason") : joinLines(errors)));
   }
-  return toRobotDescription(*model, source);
+  return toRobotDescription(*model, source, package_path);
 }
 
 }  // namespace rowsim::model

@@ -4,15 +4,18 @@
 #include <filesystem>
 #include <string>
 
+#include "sim/model/robot_description.hpp"
+
 namespace rowsim::model {
 
 // The absolute, existing file that `filename` names: a path relative to the
-// URDF's folder, an absolute path, or a file:// URI of either. ROS
-// package:// URIs and other schemes are refused, since rowsim has no package
-// path to resolve them against. The file must load as a triangle mesh.
-// Throws InputError naming `urdf_file`, `link_name` and the mesh.
+// URDF's folder, an absolute path, a file:// URI of either, or a ROS
+// package://NAME/REST URI, REST in NAME under the first folder of `packages`
+// holding a folder NAME. Other schemes are refused. The file must load as a
+// triangle mesh. Throws InputError naming `urdf_file`, `link_name` and the
+// mesh (and, for a package not found, the folders looked in).
 std::filesystem::path resolveMeshFile(const std::string& filename,
                                       const std::filesystem::path& urdf_file,
-                                      const std::string& link_name);
+                                      const PackagePath& packages, const std::string& link_name);
 
 }  // namespace rowsim::model

@@ -88,13 +88,20 @@ struct RobotDescription {
   Eigen::Isometry3d X_RootLink(const std::string& link_name) const;
 };
 
+// The folders package://NAME/REST mesh URIs are looked up in, in order, as
+// ROS looks them up on its package path: REST in NAME under the first folder
+// that holds a folder NAME. Absolute paths.
+using PackagePath = std::vector<std::filesystem::path>;
+
 // Reads a URDF file. Mesh file names are resolved against the URDF's folder
-// (or taken as absolute, also as file:// URIs) and must exist. Throws
+// (or taken as absolute, also as file:// URIs, or as package:// URIs on
+// `package_path`) and must exist. Throws
 // InputError naming the file and what is wrong: a missing or unreadable file,
 // malformed XML (with line and column), anything urdfdom rejects or reports
 // as an error (its messages included), a missing or unloadable mesh file
 // (with the link), a mass that is not positive, an inertia that no rigid body
 // can have.
-RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file);
+RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
+                                      const PackagePath& package_path = {});
 
 }  // namespace rowsim::model

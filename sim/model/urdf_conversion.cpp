@@ -39,7 +39,8 @@ void requirePositive(double value, const std::string& what, const std::filesyste
 }
 
 Shape toShape(const urdf::Geometry& geometry, const urdf::Pose& origin,
-              const std::filesystem::path& source, const std::string& link_name) {
+              const std::filesystem::path& source, const PackagePath& packages,
+              const std::string& link_name) {
   Shape shape;
   shape.X_LS = toIsometry(origin);
   switch (geometry.type) {
@@ -71,7 +72,7 @@ Shape toShape(const urdf::Geometry& geometry, const urdf::Pose& origin,
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
       shape.kind = Shape::Kind::Mesh;
-      shape.mesh_file = resolveMeshFile(mesh.filename, source, link_name);
+      shape.mesh_file = resolveMeshFile(mesh.filename, source, packages, link_name);
       shape.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
       return shape;
     }
@@ -127,18 +128,19 @@ const urdf::Geometry& requireGeometry(const urdf::GeometrySharedPtr& geometry,
   return *geometry;
 }
 
-Link toLink(const urdf::Link& link, const std::filesystem::path& source) {
+Link toLink(const urdf::Link& link, const std::filesystem::path& source,
+            const PackagePath& packages) {
   Link result;
   result.name = link.name;
   if (link.inertial) result.inertial = toInertial(*link.inertial, source, link.name);
   for (const auto& visual : link.visual_array) {
     result.visuals.push_back(toShape(requireGeometry(visual->geometry, source, link.name),
-                                     visual->origin, source, link.name));
+                                     visual->origin, source, packages, link.name));
     result.visuals.back().colour = toColour(*visual);
   }
   for (const auto& collision : link.collision_array) {
     result.collisions.push_back(toShape(requireGeometry(collision->geometry, source, link.name),
-                                        collision->origin, source, link.name));
+                                        collision->origin, source, packages, link.name));
   }
   return result;
 }
@@ -189,23 +191,26 @@ Joint toJoint(const urdf::Joint& joint, const std::filesystem::path& source) {
 
 // Lists the link and the subtree below it, parent before child.
 void appendSubtree(const urdf::ModelInterface& model, const urdf::Link& link,
-                   const std::filesystem::path& source, RobotDescription& description) {
-  description.links.push_back(toLink(link, source));
+                   const std::filesystem::path& source, const PackagePath& packages,
+                   RobotDescription& description) {
+  description.links.push_back(toLink(link, source, packages));
   for (const auto& child_joint : link.child_joints) {
     description.joints.push_back(toJoint(*child_joint, source));
-    appendSubtree(model, *model.getLink(child_joint->child_link_name), source, description);
+    appendSubtree(model, *model.getLink(child_joint->child_link_name), source, packages,
+                  description);
   }
 }
 
 }  // namespace
 
 RobotDescription toRobotDescription(const urdf::ModelInterface& model,
-                                    const std::filesystem::path& source) {
+                                    const std::filesystem::path& source,
+                                    const PackagePath& packages) {
   RobotDescription description;
   description.name = model.getName();
   description.source = source;
   description.root_link = model.getRoot()->name;
-  appendSubtree(model, *model.getRoot(), source, description);
+  appendSubtree(model, *model.getRoot(), source, packages, description);
   return description;
 }
 

@@ -11,8 +11,10 @@
 
 namespace rowsim::model {
 
-// `source` is the URDF file the model came from; errors name it.
+// `source` is the URDF file the model came from; errors name it. package://
+// mesh URIs are looked up in `packages`.
 RobotDescription toRobotDescription(const urdf::ModelInterface& model,
-                                    const std::filesystem::path& source);
+                                    const std::filesystem::path& source,
+                                    const PackagePath& packages);
 
 }  // namespace rowsim::model

@@ -99,7 +99,8 @@ class FieldStage : public Stage {
     run_end_x_m_ = run_start_x_m_ + s.tractor.run_length_m;
     makeDriverPath();
 
-    const model::RobotDescription urdf = model::loadRobotDescription(s.resolve(s.tractor.urdf));
+    const model::RobotDescription urdf =
+        model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders());
     // On the driver's path at the start, on the mean soil level.
     Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();
     X_W_ground.translation() = Eigen::Vector3d(kStartX_m, pathY_m(kStartX_m), 0.0);

@@ -56,8 +56,8 @@ Simulation::Simulation(const scenario::Scenario& scenario)
       detected_world_y_m_(kNaN) {
   stage_ = scenario_.sim.type == scenario::SimType::kRig ? makeRigStage(scenario_, world_)
                                                          : makeFieldStage(scenario_, world_);
-  const model::RobotDescription urdf =
-      model::loadRobotDescription(scenario_.resolve(scenario_.implement.urdf));
+  const model::RobotDescription urdf = model::loadRobotDescription(
+      scenario_.resolve(scenario_.implement.urdf), scenario_.packageFolders());
   implement_ = std::make_unique<world::Implement>(world_, urdf, stage_->mount());
   stage_->attach(*implement_);
   valve_params_ = valveParams(scenario_.hydraulics);

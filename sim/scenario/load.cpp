@@ -403,6 +403,16 @@ std::filesystem::path Scenario::resolve(const std::string& path) const {
   return std::filesystem::path(ROWSIM_DATA_DIR) / p;
 }
 
+std::vector<std::filesystem::path> Scenario::packageFolders() const {
+  std::vector<std::filesystem::path> folders;
+  std::istringstream in(models.package_path);
+  std::string folder;
+  while (std::getline(in, folder, ':')) {
+    if (!folder.empty()) folders.push_back(std::filesystem::absolute(resolve(folder)));
+  }
+  return folders;
+}
+
 double Scenario::sensorLateralOffset_m() const {
   // Thesis: at the frame centre for the groove (and over the rig's V-model);
   // 300 mm left of it for a crop row, so that with rows 600 mm apart it

@@ -167,6 +167,14 @@ struct RenderParams {
   std::optional<double> fov_deg;
 };
 
+// Where the models' files are found.
+struct ModelsParams {
+  // ROS-style package path: folders separated by ':', each resolved as a
+  // scenario path; a URDF's package://NAME/REST mesh is REST in NAME under
+  // the first folder holding a folder NAME.
+  std::string package_path;
+};
+
 // A bound on a metric that the run must meet.
 struct Expectation {
   std::optional<double> min;
@@ -186,6 +194,7 @@ struct Scenario {
   ControllerParams controller;
   RigParams rig;
   RenderParams render;
+  ModelsParams models;
   std::map<std::string, Expectation> expect;  // metric name -> bound
   std::filesystem::path source;               // file it came from (empty: built-in)
   std::filesystem::path base_dir;             // relative paths in the scenario resolve here
@@ -193,6 +202,8 @@ struct Scenario {
   // A path named in the scenario, resolved: absolute stays, relative is
   // tried against the scenario's folder, then the repository's root.
   std::filesystem::path resolve(const std::string& path) const;
+  // models.package_path's folders, resolved as paths, absolute, in order.
+  std::vector<std::filesystem::path> packageFolders() const;
   // Sensor offset left of the implement frame centre [m], with the
   // target-dependent default filled in.
   double sensorLateralOffset_m() const;

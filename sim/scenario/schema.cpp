@@ -210,6 +210,9 @@ std::vector<KeySpec> makeKeys() {
                  "camera look-at point above the sensor (null: the preset's)"),
       ROWSIM_KEY("render.fov_deg", render.fov_deg, "deg", 5, 150,
                  "vertical field of view (null: the preset's)"),
+
+      ROWSIM_KEY("models.package_path", models.package_path, "path", 0, 0,
+                 "ROS-style package path for package:// meshes: folders separated by ':'"),
   };
 }
 

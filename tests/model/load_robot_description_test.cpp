@@ -239,7 +239,23 @@ TEST_F(LoadRobotDescription, MeshNameTooLongToLookUpIsAMissingMesh) {
   EXPECT_THAT(message, HasSubstr("no such file"));
 }
 
-TEST_F(LoadRobotDescription, PackageUriMeshIsRefusedWithAHint) {
+TEST_F(LoadRobotDescription, PackageUriMeshResolvesOnThePackagePathFirstFolderFirst) {
+  // As ROS: package://NAME/REST is REST in NAME under the first folder of
+  // the package path that holds a folder NAME.
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const fs::path in_second = write("second/tractor_description/meshes/bonnet.obj", triangle);
+  write("third/tractor_description/meshes/bonnet.obj", triangle);
+  fs::create_directories(dir_ / "first" / "other_description");
+  const fs::path file = writeRobot(R"(
+    <link name="body"><visual>
+      <geometry><mesh filename="package://tractor_description/meshes/bonnet.obj"/></geometry>
+    </visual></link>)");
+  const RobotDescription robot =
+      loadRobotDescription(file, {dir_ / "first", dir_ / "second", dir_ / "third"});
+  EXPECT_EQ(robot.link("body").visuals.at(0).mesh_file, in_second);
+}
+
+TEST_F(LoadRobotDescription, PackageUriWithoutAPackagePathNamesTheKey) {
   const fs::path file = writeRobot(R"(
     <link name="body"><visual>
       <geometry><mesh filename="package://tractor/meshes/bonnet.obj"/></geometry>
@@ -247,7 +263,24 @@ TEST_F(LoadRobotDescription, PackageUriMeshIsRefusedWithAHint) {
   const std::string message = loadError(file);
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("package://tractor/meshes/bonnet.obj"));
-  EXPECT_THAT(message, HasSubstr("relative to the URDF"));
+  EXPECT_THAT(message, HasSubstr("models.package_path"));
+}
+
+TEST_F(LoadRobotDescription, PackageNotOnThePackagePathListsTheFolders) {
+  fs::create_directories(dir_ / "src");
+  const fs::path file = writeRobot(R"(
+    <link name="body"><visual>
+      <geometry><mesh filename="package://tractor/meshes/bonnet.obj"/></geometry>
+    </visual></link>)");
+  std::string message;
+  try {
+    loadRobotDescription(file, {dir_ / "src"});
+  } catch (const InputError& error) {
+    message = error.what();
+  }
+  EXPECT_THAT(message, HasSubstr("link 'body'"));
+  EXPECT_THAT(message, HasSubstr("no folder 'tractor'"));
+  EXPECT_THAT(message, HasSubstr((dir_ / "src").string()));
 }
 
 TEST_F(LoadRobotDescription, FileUriMeshIsResolved) {

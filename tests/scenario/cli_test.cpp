@@ -47,6 +47,31 @@ TEST(Cli, SameScenarioAndSeedGiveTheSameBytes) {
   EXPECT_FALSE(readFile(a / "trace.csv").empty());
 }
 
+TEST(Cli, ARosPackageTractorRunsOnItsPackagePathAndNotWithout) {
+  // tests/data/ros_packages/zl1_description: the shipped tractor laid out as
+  // a ROS package, its bonnet mesh a package:// URI. On the package path it
+  // is the shipped tractor, so the run is the shipped run, byte for byte.
+  const std::string urdf =
+      std::string(ROWSIM_SOURCE_DIR) + "/tests/data/ros_packages/zl1_description/urdf/zl1.urdf";
+  const std::string packages = std::string(ROWSIM_SOURCE_DIR) + "/tests/data/ros_packages";
+  const auto shipped = freshDir("package_shipped");
+  const auto ros = freshDir("package_ros");
+  ASSERT_EQ(runRowsim(kShortRun + " --no-report --out " + shipped.string()).exit_code, 0);
+  ASSERT_EQ(
+      runRowsim(kShortRun + " --no-report --set tractor.urdf=" + urdf +
+                " --set models.package_path=/nonexistent:" + packages + " --out " + ros.string())
+          .exit_code,
+      0);
+  expectSameRun(shipped, ros);
+  const auto refused = freshDir("package_refused");
+  const CommandResult r =
+      runRowsim(kShortRun + " --set tractor.urdf=" + urdf + " --out " + refused.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("zl1.urdf"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("models.package_path"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(refused));
+}
+
 TEST(Cli, ADifferentSeedGivesADifferentRun) {
   const auto a = freshDir("seed_a");
   const auto b = freshDir("seed_b");

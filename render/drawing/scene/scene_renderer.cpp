@@ -55,11 +55,12 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
     : params_(params), renderer_(params.width_px, params.height_px, kSceneAntiAliasing) {
   const scenario::Scenario& s = sim.scenario();
   const model::RobotDescription implement_urdf =
-      model::loadRobotDescription(s.resolve(s.implement.urdf));
+      model::loadRobotDescription(s.resolve(s.implement.urdf), s.packageFolders());
   implement_ = loadVisuals(implement_urdf);
   slide_joint_ = implement_urdf.joint(model::names::kSideShift);
   if (sim.stage().tractor() != nullptr) {
-    tractor_ = loadVisuals(model::loadRobotDescription(s.resolve(s.tractor.urdf)));
+    tractor_ =
+        loadVisuals(model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders()));
   }
 
   if (const run::FieldScene* field = sim.stage().fieldScene()) {
