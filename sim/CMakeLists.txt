@@ -14,11 +14,13 @@ add_library(rowsim_os
 )
 target_link_libraries(rowsim_os PUBLIC rowsim_core Threads::Threads)
 
-# Reading what a user hands rowsim: input files, CSV tables, seed text.
+# Reading what a user hands rowsim: input files, CSV tables, seed text,
+# lists in one value.
 add_library(rowsim_input
   core/input_file.cpp
   core/csv_table.cpp
   core/seed_text.cpp
+  core/name_list.cpp
 )
 target_link_libraries(rowsim_input PUBLIC rowsim_core)
 

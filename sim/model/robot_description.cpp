@@ -31,10 +31,13 @@ const Link& RobotDescription::link(const std::string& link_name) const {
   const auto found =
       std::find_if(links.begin(), links.end(), [&](const Link& l) { return l.name == link_name; });
   if (found == links.end()) {
-    throw InputError(source, "no link '" + link_name + "' (the simulator needs links: tractor: " +
-                                 joinNames(names::kTractorLinks) +
-                                 "; implement: " + joinNames(names::kImplementLinks) +
-                                 "; this file has: " + joinItemNames(links) + ")");
+    throw InputError(
+        source,
+        "no link '" + link_name +
+            "' (rowsim's link names by default: tractor: " + joinNames(names::kTractorLinks) +
+            ", or the scenario's tractor.chassis_link, wheel_links and "
+            "hitch_link; implement: " +
+            joinNames(names::kImplementLinks) + "; this file has: " + joinItemNames(links) + ")");
   }
   return *found;
 }

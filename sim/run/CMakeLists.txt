@@ -5,7 +5,8 @@
 # without linking the loop.
 add_library(rowsim_part_params part_params.cpp)
 target_link_libraries(rowsim_part_params
-  PUBLIC rowsim_core rowsim_scenario rowsim_hydraulics rowsim_sensor)
+  PUBLIC rowsim_core rowsim_scenario rowsim_hydraulics rowsim_sensor rowsim_world
+  PRIVATE rowsim_input)
 
 # rowsim_run: the loop, the field and rig stages, records, stations, metrics
 # and output files: the one room that puts the others together.

@@ -23,6 +23,7 @@
 #include "sim/field/terrain.hpp"
 #include "sim/model/robot_description.hpp"
 #include "sim/run/field_scene.hpp"
+#include "sim/run/part_params.hpp"
 #include "sim/run/stage.hpp"
 #include "sim/run/station_sampler.hpp"
 #include "sim/world/collision_groups.hpp"
@@ -104,7 +105,7 @@ class FieldStage : public Stage {
     // On the driver's path at the start, on the mean soil level.
     Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();
     X_W_ground.translation() = Eigen::Vector3d(kStartX_m, pathY_m(kStartX_m), 0.0);
-    tractor_.emplace(world, urdf, ground_, X_W_ground);
+    tractor_.emplace(world, urdf, tractorRoles(s.tractor), ground_, X_W_ground);
 
     driver_params_.lookahead_m = s.driver.lookahead_m;
     driver_params_.reaction_time_s = s.driver.reaction_time_s;

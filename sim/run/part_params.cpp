@@ -1,7 +1,11 @@
 #include "sim/run/part_params.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "sim/core/name_list.hpp"
 #include "sim/core/units.hpp"
 
 namespace rowsim::run {
@@ -33,6 +37,32 @@ sensor::LaserParams laserParams(const scenario::SensorParams& s) {
   l.range_max_m = mmToM(s.range_max_mm);
   l.range_noise_m = mmToM(s.range_noise_mm);
   return l;
+}
+
+world::TractorRoles tractorRoles(const scenario::TractorParams& tractor) {
+  world::TractorRoles roles;
+  roles.chassis = tractor.chassis_link;
+  const std::vector<std::string> wheels = splitList(tractor.wheel_links);
+  for (std::size_t i = 0; i < roles.wheels.size() && i < wheels.size(); ++i) {
+    roles.wheels[i] = wheels[i];
+  }
+  const std::vector<std::string> steered = splitList(tractor.steered_wheels);
+  for (std::size_t i = 0; i < roles.wheels.size(); ++i) {
+    roles.steered[i] = steered.empty() ? i < 2
+                                       : std::find(steered.begin(), steered.end(),
+                                                   roles.wheels[i]) != steered.end();
+  }
+  double xyz[3];
+  if (!tractor.hitch_xyz_m.empty() && parseTriple(tractor.hitch_xyz_m, xyz)) {
+    roles.p_L_hitch_m = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  } else {
+    roles.hitch_link = tractor.hitch_link;
+  }
+  return roles;
+}
+
+world::ImplementRoles implementRoles(const scenario::ImplementParams& implement) {
+  return {implement.slide_joint, implement.sensor_link};
 }
 
 }  // namespace rowsim::run

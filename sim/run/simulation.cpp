@@ -58,7 +58,8 @@ Simulation::Simulation(const scenario::Scenario& scenario)
                                                          : makeFieldStage(scenario_, world_);
   const model::RobotDescription urdf = model::loadRobotDescription(
       scenario_.resolve(scenario_.implement.urdf), scenario_.packageFolders());
-  implement_ = std::make_unique<world::Implement>(world_, urdf, stage_->mount());
+  implement_ = std::make_unique<world::Implement>(world_, urdf, implementRoles(scenario_.implement),
+                                                  stage_->mount());
   stage_->attach(*implement_);
   valve_params_ = valveParams(scenario_.hydraulics);
 

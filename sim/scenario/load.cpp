@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <type_traits>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/input_file.hpp"
+#include "sim/core/name_list.hpp"
 #include "sim/core/seed_text.hpp"
 #include "sim/core/units.hpp"
 #include "sim/metrics/metric_table.hpp"
@@ -293,6 +295,37 @@ std::string hexByte(char c) {
   char text[8];
   std::snprintf(text, sizeof text, "0x%02x", static_cast<unsigned char>(c));
   return text;
+}
+
+// The role keys name links plainly: four distinct wheels, steered ones
+// among them, a hitch link or a hitch point of three numbers.
+void checkTractorRoles(const Scenario& s, const std::string& where) {
+  const TractorParams& t = s.tractor;
+  if (t.chassis_link.empty()) throw InputError(where, "tractor.chassis_link must name a link");
+  const std::vector<std::string> wheels = splitList(t.wheel_links);
+  std::set<std::string> distinct(wheels.begin(), wheels.end());
+  if (wheels.size() != 4 || distinct.size() != 4 || distinct.count("") > 0) {
+    throw InputError(where, "tractor.wheel_links is '" + t.wheel_links +
+                                "'; expected four distinct link names, front-left, front-right, "
+                                "rear-left, rear-right, ',' between");
+  }
+  for (const std::string& steered : splitList(t.steered_wheels)) {
+    if (distinct.count(steered) == 0) {
+      throw InputError(where, "tractor.steered_wheels names '" + steered +
+                                  "', which is not one of tractor.wheel_links (" + t.wheel_links +
+                                  ")");
+    }
+  }
+  double xyz[3];
+  if (!t.hitch_xyz_m.empty() && !parseTriple(t.hitch_xyz_m, xyz)) {
+    throw InputError(where, "tractor.hitch_xyz_m is '" + t.hitch_xyz_m +
+                                "'; expected three numbers 'x, y, z' in metres");
+  }
+  if (t.hitch_xyz_m.empty() && t.hitch_link.empty()) {
+    throw InputError(where,
+                     "tractor.hitch_link must name a link, or tractor.hitch_xyz_m give "
+                     "the hitch point");
+  }
 }
 
 // The tractor's centre runs `lateral_m` to the left of `from` less the
@@ -588,6 +621,7 @@ void validateScenario(const Scenario& s) {
   };
   require(s.sensor.range_min_mm < s.sensor.range_max_mm,
           "sensor.range_min_mm must be below sensor.range_max_mm");
+  checkTractorRoles(s, where);
   require(s.sensor.mount_height_mm > s.sensor.range_min_mm,
           "sensor.mount_height_mm must lie inside the measuring range (above sensor.range_min_mm)");
   require(s.hydraulics.v_min_v < s.hydraulics.v_max_v, "hydraulics.v_min_v must be below v_max_v");

@@ -71,6 +71,13 @@ struct TractorParams {
   double run_up_m = 3;           // distance driven before the measured run starts [m]
   double max_steer_deg = 35;     // front wheel steering limit [deg]
   double steer_rate_deg_s = 40;  // steering wheel speed limit as a front wheel rate [deg/s]
+  // The URDF's links in rowsim's roles (docs/models.md); lists are ','-separated.
+  std::string chassis_link = "chassis";  // the body: its inertial; frame x forward, y left, z up
+  std::string wheel_links =              // front-left, front-right, rear-left, rear-right
+      "wheel_front_left, wheel_front_right, wheel_rear_left, wheel_rear_right";
+  std::string steered_wheels;        // of wheel_links; empty: the front pair
+  std::string hitch_link = "hitch";  // the lower-link hitch point
+  std::string hitch_xyz_m;  // "x, y, z" in the chassis link's frame [m]: instead of hitch_link
 };
 
 // The driver: a person steering along the row, weaving as people do.
@@ -89,6 +96,9 @@ struct ImplementParams {
   std::string urdf = "models/implement/side_shift_implement.urdf";
   double stroke_mm = 150;             // slide end stops at +-stroke [mm]
   double soil_drag_n_s_per_m = 2000;  // lateral drag of the tines in soil [N s/m]
+  // The URDF's joint and link in rowsim's roles (docs/models.md).
+  std::string slide_joint = "side_shift";    // prismatic, from the root (hitch frame)
+  std::string sensor_link = "laser_sensor";  // the crop-row sensor on the moving frame
 };
 
 // The hydraulic valve and cylinder.

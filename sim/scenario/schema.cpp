@@ -85,6 +85,18 @@ std::vector<KeySpec> makeKeys() {
                  "front wheel steering limit"),
       ROWSIM_KEY("tractor.steer_rate_deg_s", tractor.steer_rate_deg_s, "deg/s", 1, 200,
                  "front wheel steering rate limit"),
+      ROWSIM_KEY("tractor.chassis_link", tractor.chassis_link, "-", 0, 0,
+                 "URDF link that is the tractor's body (its inertial; x forward, z up)"),
+      ROWSIM_KEY("tractor.wheel_links", tractor.wheel_links, "-", 0, 0,
+                 "the four wheel links, front-left, front-right, rear-left, rear-right "
+                 "(',' between)"),
+      ROWSIM_KEY("tractor.steered_wheels", tractor.steered_wheels, "-", 0, 0,
+                 "the steered wheel links, of wheel_links (empty: the front pair)"),
+      ROWSIM_KEY("tractor.hitch_link", tractor.hitch_link, "-", 0, 0,
+                 "URDF link at the lower-link hitch point"),
+      ROWSIM_KEY("tractor.hitch_xyz_m", tractor.hitch_xyz_m, "m", 0, 0,
+                 "hitch point 'x, y, z' in the chassis link's frame, for a model without a "
+                 "hitch link (replaces hitch_link)"),
 
       ROWSIM_CHOICE("driver.mode", driver.mode, (std::vector<std::string>{"weave", "replay"}),
                     "weave: seeded human weave; replay: follow driver.track_csv"),
@@ -106,6 +118,10 @@ std::vector<KeySpec> makeKeys() {
                  "slide end stops at +-stroke"),
       ROWSIM_KEY("implement.soil_drag_n_s_per_m", implement.soil_drag_n_s_per_m, "N s/m", 0, 1e6,
                  "lateral drag of the tines in the soil"),
+      ROWSIM_KEY("implement.slide_joint", implement.slide_joint, "-", 0, 0,
+                 "URDF prismatic joint of the side-shift slide, from the root (hitch frame)"),
+      ROWSIM_KEY("implement.sensor_link", implement.sensor_link, "-", 0, 0,
+                 "URDF link of the crop-row sensor (its optical centre)"),
 
       ROWSIM_KEY("hydraulics.dead_time_s", hydraulics.dead_time_s, "s", 0, 1,
                  "voltage-to-flow dead time (hose compliance, spool travel)"),

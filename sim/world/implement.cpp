@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "sim/core/input_error.hpp"
-#include "sim/model/model_names.hpp"
 #include "sim/world/bullet_eigen.hpp"
 
 namespace rowsim::world {
@@ -20,18 +19,24 @@ Eigen::Isometry3d alongAxis(const Eigen::Vector3d& axis) {
 }  // namespace
 
 Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
-                     const ImplementMount& mount) {
-  const model::Joint& slide = urdf.joint(model::names::kSideShift);
-  if (slide.type != model::Joint::Type::Prismatic || slide.child != model::names::kImplementFrame) {
-    throw InputError(urdf.source,
-                     "joint 'side_shift' must be prismatic with child 'implement_frame'");
+                     const ImplementRoles& roles, const ImplementMount& mount) {
+  const model::Joint& slide = urdf.joint(roles.slide_joint);
+  if (slide.type != model::Joint::Type::Prismatic || slide.parent != urdf.root_link) {
+    throw InputError(urdf.source, "joint '" + roles.slide_joint +
+                                      "' (implement.slide_joint) must be prismatic, from the "
+                                      "root link (the hitch frame, '" +
+                                      urdf.root_link + "') to the frame it slides");
   }
-  const model::Link& frame = urdf.link(model::names::kImplementFrame);
-  if (!frame.inertial) throw InputError(urdf.source, "link 'implement_frame' needs an <inertial>");
+  const model::Link& frame = urdf.link(slide.child);
+  if (!frame.inertial) {
+    throw InputError(urdf.source, "link '" + slide.child +
+                                      "' (moved by implement.slide_joint) needs an <inertial>: "
+                                      "its mass is what the slide moves");
+  }
   mass_kg_ = frame.inertial->mass_kg;
 
-  const Eigen::Isometry3d X_FI = urdf.X_RootLink(model::names::kImplementFrame);
-  X_I_S_ = X_FI.inverse() * urdf.X_RootLink(model::names::kLaserSensor);
+  const Eigen::Isometry3d X_FI = urdf.X_RootLink(slide.child);
+  X_I_S_ = X_FI.inverse() * urdf.X_RootLink(roles.sensor_link);
   X_I_S_.translation().y() += mount.sensor_lateral_offset_m;
   X_Com_I_ = Eigen::Isometry3d::Identity();
   X_Com_I_.translation() = -frame.inertial->com_L_m;

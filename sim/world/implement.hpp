@@ -1,18 +1,20 @@
 #pragma once
 // The implement on the hydraulic side-shift slide, built from its URDF: the
-// `implement_frame` link becomes a Bullet body hung from a carrier (the
-// tractor's chassis, or the rig's fixed frame) by a slider constraint along
-// the `side_shift` joint's axis, with the joint's limits as end stops. The
+// link the slide joint moves (`implement_frame`) becomes a Bullet body hung
+// from a carrier (the tractor's chassis, or the rig's fixed frame) by a
+// slider constraint along the slide joint's (`side_shift`) axis, with the
+// joint's limits as end stops. The
 // cylinder drives the slider's motor at the valve's speed, up to the force
 // the relief valve allows; inertia, the end stops and the soil's drag all
 // act through Bullet.
 //
-// Frames: F slide frame (= the URDF root `hitch_frame`, at the tractor's
+// Frames: F slide frame (= the URDF root, `hitch_frame`, at the tractor's
 // hitch point), I implement frame, S laser sensor (optical centre).
 
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Geometry>
+#include <string>
 
 #include "sim/model/robot_description.hpp"
 #include "sim/world/physics_world.hpp"
@@ -27,9 +29,19 @@ struct ImplementMount {
   double sensor_lateral_offset_m = 0;  // sensor left of the frame centre [m]
 };
 
+// Which of the implement URDF's joints and links play which part (scenario
+// keys implement.slide_joint, implement.sensor_link; docs/models.md). The
+// URDF's root link is the hitch frame; the slide joint's child is the frame
+// the slide moves.
+struct ImplementRoles {
+  std::string slide_joint;  // prismatic, from the hitch frame to the moving frame
+  std::string sensor_link;  // the crop-row sensor, fixed to the moving frame
+};
+
 class Implement {
  public:
-  Implement(PhysicsWorld& world, const model::RobotDescription& urdf, const ImplementMount& mount);
+  Implement(PhysicsWorld& world, const model::RobotDescription& urdf, const ImplementRoles& roles,
+            const ImplementMount& mount);
 
   // Cylinder speed the valve asks for [m/s, +left] and the force available
   // in that direction [N].

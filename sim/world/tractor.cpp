@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "sim/core/input_error.hpp"
+#include "sim/geometry/triangle_mesh.hpp"
 #include "sim/world/bullet_eigen.hpp"
 #include "sim/world/tyre_footprint.hpp"
 
@@ -84,38 +87,137 @@ constexpr double kSuspensionRest_m = 0.10;    // ray start above the wheel centr
 constexpr double kTyreFriction = 0.9;         // tyre-soil friction coefficient
 constexpr double kGravity_m_s2 = 9.81;
 
-// The wheel's collision cylinder: its radius and its length (the tyre's width).
-const model::Shape& wheelCylinder(const model::RobotDescription& urdf, const model::Link& link) {
-  for (const auto& shape : link.collisions) {
-    if (shape.kind == model::Shape::Kind::Cylinder) return shape;
+struct WheelSize {
+  double radius_m;
+  double width_m;
+};
+
+void warn(const model::RobotDescription& urdf, const std::string& what) {
+  std::cerr << "rowsim: warning: " << urdf.source.string() << ": " << what << "\n";
+}
+
+// The wheel's radius and width from its collision cylinder; failing that,
+// from its visual cylinder or visual mesh, with a warning that says so
+// (such a model was drawn, not built for physics). `axle_L` is the wheel
+// joint's axis in the wheel link's frame.
+WheelSize wheelSize(const model::RobotDescription& urdf, const model::Link& link,
+                    const Eigen::Vector3d& axle_L) {
+  for (const model::Shape& shape : link.collisions) {
+    if (shape.kind == model::Shape::Kind::Cylinder) return {shape.radius_m, shape.length_m};
   }
-  throw InputError(urdf.source, "link '" + link.name +
-                                    "' needs a cylinder collision geometry giving the wheel "
-                                    "radius and width");
+  for (const model::Shape& shape : link.visuals) {
+    if (shape.kind != model::Shape::Kind::Cylinder) continue;
+    warn(urdf, "wheel link '" + link.name +
+                   "' has no collision cylinder; its visual cylinder gives the wheel's radius "
+                   "and width");
+    return {shape.radius_m, shape.length_m};
+  }
+  for (const model::Shape& shape : link.visuals) {
+    if (shape.kind != model::Shape::Kind::Mesh) continue;
+    // The mesh's extent about the axle: the farthest vertex from the axle
+    // line is the radius, the spread along it the width.
+    const geometry::TriangleMesh mesh = geometry::loadTriangleMesh(shape.mesh_file);
+    const Eigen::Vector3d axle = axle_L.normalized();
+    double radius_m = 0, lo_m = 0, hi_m = 0;
+    bool first = true;
+    for (const Eigen::Vector3d& v : mesh.vertices_m) {
+      const Eigen::Vector3d p_L = shape.X_LS * Eigen::Vector3d(v.cwiseProduct(shape.mesh_scale));
+      const double along = p_L.dot(axle);
+      radius_m = std::max(radius_m, (p_L - along * axle).norm());
+      lo_m = first ? along : std::min(lo_m, along);
+      hi_m = first ? along : std::max(hi_m, along);
+      first = false;
+    }
+    if (radius_m > 0 && hi_m > lo_m) {
+      warn(urdf, "wheel link '" + link.name +
+                     "' has no collision cylinder; its visual mesh gives the wheel's radius (" +
+                     std::to_string(radius_m) + " m) and width (" + std::to_string(hi_m - lo_m) +
+                     " m)");
+      return {radius_m, hi_m - lo_m};
+    }
+  }
+  throw InputError(urdf.source, "wheel link '" + link.name +
+                                    "' needs a cylinder collision geometry (or a visual "
+                                    "cylinder or mesh) giving the wheel's radius and width");
+}
+
+// The joint that moves a wheel link.
+const model::Joint& wheelJoint(const model::RobotDescription& urdf, const std::string& wheel) {
+  for (const model::Joint& joint : urdf.joints) {
+    if (joint.child == wheel) return joint;
+  }
+  throw InputError(urdf.source,
+                   "wheel link '" + wheel + "' is the model's root: no joint turns it");
+}
+
+// A wheel turns on a continuous or revolute joint about the chassis's y axis.
+void checkWheelJoint(const model::RobotDescription& urdf, const std::string& wheel,
+                     const Eigen::Isometry3d& X_C_wheel) {
+  const model::Joint& joint = wheelJoint(urdf, wheel);
+  if (joint.type != model::Joint::Type::Continuous && joint.type != model::Joint::Type::Revolute) {
+    throw InputError(urdf.source, "joint '" + joint.name + "' of wheel link '" + wheel +
+                                      "' must be continuous or revolute, to let the wheel turn");
+  }
+  const Eigen::Vector3d axis_C = X_C_wheel.linear() * joint.axis_J;
+  constexpr double kAlignedCos = 0.99;  // within 8 deg of the chassis's y axis
+  if (!(std::abs(axis_C.normalized().y()) >= kAlignedCos)) {
+    std::ostringstream axis;
+    axis << axis_C.x() << " " << axis_C.y() << " " << axis_C.z();
+    throw InputError(urdf.source, "joint '" + joint.name + "' of wheel link '" + wheel +
+                                      "' turns about (" + axis.str() +
+                                      ") in the chassis frame; a wheel turns about the "
+                                      "chassis's y axis (0 1 0)");
+  }
 }
 
 }  // namespace
 
 Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
-                 const GroundSurface& ground, const Eigen::Isometry3d& X_W_ground) {
-  const model::Link& chassis = urdf.link(model::names::kChassis);
-  if (!chassis.inertial) throw InputError(urdf.source, "link 'chassis' needs an <inertial>");
+                 const TractorRoles& roles, const GroundSurface& ground,
+                 const Eigen::Isometry3d& X_W_ground)
+    : wheel_links_(roles.wheels), steered_(roles.steered) {
+  const model::Link& chassis = urdf.link(roles.chassis);
+  if (!chassis.inertial) {
+    throw InputError(urdf.source, "link '" + roles.chassis +
+                                      "' (tractor.chassis_link) needs an <inertial>: its mass "
+                                      "and inertia are the tractor body's");
+  }
+  for (const std::string& name : roles.wheels) urdf.link(name);  // the first missing one fails
+  // Frame C: the chassis link's axes, at the centre of the rear wheels.
+  const Eigen::Isometry3d X_Root_L = urdf.X_RootLink(roles.chassis);
+  const auto X_L = [&](const std::string& link) {
+    return Eigen::Isometry3d(X_Root_L.inverse() * urdf.X_RootLink(link));
+  };
+  const Eigen::Vector3d p_L_rear_axle =
+      0.5 * (X_L(roles.wheels[2]).translation() + X_L(roles.wheels[3]).translation());
+  X_C_Root_ = Eigen::Translation3d(-p_L_rear_axle) * X_Root_L.inverse();
+  const auto X_C = [&](const std::string& link) {
+    return Eigen::Isometry3d(X_C_Root_ * urdf.X_RootLink(link));
+  };
+  std::array<WheelSize, 4> sizes{};
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::string& name = roles.wheels[i];
+    checkWheelJoint(urdf, name, X_C(name));
+    sizes[i] = wheelSize(urdf, urdf.link(name), wheelJoint(urdf, name).axis_J);
+  }
+
   // Bullet's ray-cast wheels have no mass: the wheels' masses join the
   // chassis body (point masses at their centres, about the combined COM).
   const model::Inertial& inertial = *chassis.inertial;
+  const Eigen::Vector3d chassis_com_C = inertial.com_L_m - p_L_rear_axle;
   double mass_kg = inertial.mass_kg;
-  Eigen::Vector3d moment_m_kg = inertial.mass_kg * inertial.com_L_m;
+  Eigen::Vector3d moment_m_kg = inertial.mass_kg * chassis_com_C;
   std::vector<std::pair<double, Eigen::Vector3d>> wheel_masses;
-  for (const char* name : kWheelLinks) {
+  for (const std::string& name : roles.wheels) {
     const model::Link& wheel = urdf.link(name);
     if (!wheel.inertial) continue;
-    const Eigen::Vector3d p_C = urdf.X_RootLink(name).translation() + wheel.inertial->com_L_m;
+    const Eigen::Vector3d p_C = X_C(name) * wheel.inertial->com_L_m;
     wheel_masses.emplace_back(wheel.inertial->mass_kg, p_C);
     mass_kg += wheel.inertial->mass_kg;
     moment_m_kg += wheel.inertial->mass_kg * p_C;
   }
   const Eigen::Vector3d com_C = moment_m_kg / mass_kg;
-  const Eigen::Vector3d offset = inertial.com_L_m - com_C;
+  const Eigen::Vector3d offset = chassis_com_C - com_C;
   Eigen::Vector3d inertia_diag =
       inertial.inertia_kg_m2.diagonal() +
       inertial.mass_kg * Eigen::Vector3d(offset.y() * offset.y() + offset.z() * offset.z(),
@@ -128,16 +230,15 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
                             d.x() * d.x() + d.y() * d.y());
   }
   geometry_.mass_kg = mass_kg;
-  geometry_.p_C_hitch_m = urdf.X_RootLink(model::names::kHitch).translation();
+  geometry_.p_C_hitch_m = roles.hitch_link ? X_C(*roles.hitch_link).translation()
+                                           : Eigen::Vector3d(*roles.p_L_hitch_m - p_L_rear_axle);
 
   X_Com_C_ = Eigen::Isometry3d::Identity();
   X_Com_C_.translation() = -com_C;
   // A centimetre of drop onto the tyres, so no wheel starts in the ground.
   constexpr double kDrop_m = 0.01;
   Eigen::Isometry3d X_WC = X_W_ground;
-  X_WC.translation() +=
-      (wheelCylinder(urdf, urdf.link(model::names::kWheelRearLeft)).radius_m + kDrop_m) *
-      X_W_ground.linear().col(2);
+  X_WC.translation() += (sizes[2].radius_m + kDrop_m) * X_W_ground.linear().col(2);
   const Eigen::Isometry3d X_W_com = X_WC * X_Com_C_.inverse();
   body_ = world.addMachineBody(mass_kg, inertia_diag, Eigen::Vector3d(1.0, 0.6, 0.5), X_W_com);
 
@@ -161,12 +262,12 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
   double rear_x = 0;
   std::vector<TyreFootprint> patches;  // in the vehicle's wheel order
   for (int i = 0; i < 4; ++i) {
-    const model::Link& link = urdf.link(kWheelLinks[i]);
-    const model::Shape& cylinder = wheelCylinder(urdf, link);
-    const double radius_m = cylinder.radius_m;
+    const model::Link& link = urdf.link(roles.wheels[static_cast<std::size_t>(i)]);
+    const WheelSize& size = sizes[static_cast<std::size_t>(i)];
+    const double radius_m = size.radius_m;
     // The patch under the static load: the deflection the suspension is tuned to.
-    patches.push_back(footprintOf(radius_m, cylinder.length_m, kStaticDeflection_m));
-    const Eigen::Vector3d p_C = urdf.X_RootLink(kWheelLinks[i]).translation();
+    patches.push_back(footprintOf(radius_m, size.width_m, kStaticDeflection_m));
+    const Eigen::Vector3d p_C = X_C(link.name).translation();
     const Eigen::Vector3d p_com = X_Com_C_ * p_C + Eigen::Vector3d(0, 0, kSuspensionRest_m);
     const bool front = i < 2;
     // Axle -y makes Bullet's forward (ground normal x axle) point along +x.
@@ -186,7 +287,11 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
 }
 
 void Tractor::drive(double steer_rad, double engine_force_n) {
-  for (int i = 0; i < 2; ++i) vehicle_->setSteeringValue(static_cast<btScalar>(steer_rad), i);
+  for (int i = 0; i < 4; ++i) {
+    if (steered_[static_cast<std::size_t>(i)]) {
+      vehicle_->setSteeringValue(static_cast<btScalar>(steer_rad), i);
+    }
+  }
   for (int i = 2; i < 4; ++i) {
     vehicle_->applyEngineForce(static_cast<btScalar>(0.5 * engine_force_n), i);
   }

@@ -179,7 +179,27 @@ INSTANTIATE_TEST_SUITE_P(
         StrictCase{
             "plants_on_groove",
             "run --set field.target=groove --set field.plants_csv=" + kBad + "/far_plants.csv",
-            {"far_plants.csv", "field.target 'row'"}}),
+            {"far_plants.csv", "field.target 'row'"}},
+        // 12. Link roles name links the URDF has, of the right kind.
+        StrictCase{"roles_unknown_wheel",
+                   "run --set \"tractor.wheel_links=a, b, c, d\"",
+                   {"kubota_zl1_33.urdf", "no link 'a'", "tractor.chassis_link, wheel_links"}},
+        StrictCase{"roles_three_wheels",
+                   "run --set \"tractor.wheel_links=a, b, c\"",
+                   {"tractor.wheel_links", "four distinct link names"}},
+        StrictCase{"roles_massless_chassis",
+                   "run --set tractor.chassis_link=hitch",
+                   {"kubota_zl1_33.urdf", "link 'hitch'", "tractor.chassis_link", "<inertial>"}},
+        StrictCase{"roles_fixed_wheel",
+                   "run --set \"tractor.wheel_links=wheel_front_left, wheel_front_right, "
+                   "wheel_rear_left, hitch\"",
+                   {"kubota_zl1_33.urdf", "joint 'hitch_joint'", "continuous or revolute"}},
+        StrictCase{"roles_bad_hitch_point",
+                   "run --set tractor.hitch_xyz_m=1,2",
+                   {"tractor.hitch_xyz_m", "three numbers"}},
+        StrictCase{"roles_unknown_steered_wheel",
+                   "run --set tractor.steered_wheels=front_wheel",
+                   {"tractor.steered_wheels", "'front_wheel'", "tractor.wheel_links"}}),
     [](const ::testing::TestParamInfo<StrictCase>& info) { return std::string(info.param.name); });
 
 // Cases that need a file made at run time.

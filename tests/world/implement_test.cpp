@@ -54,7 +54,9 @@ struct Rig {
   Eigen::Isometry3d X_WF;  // the slide frame, fixed
 
   explicit Rig(double roll_rad = 0.0)
-      : implement(world, implementUrdf(), mount(world, frame(roll_rad))), X_WF(frame(roll_rad)) {}
+      : implement(world, implementUrdf(), ImplementRoles{"side_shift", "laser_sensor"},
+                  mount(world, frame(roll_rad))),
+        X_WF(frame(roll_rad)) {}
 
   static Eigen::Isometry3d frame(double roll_rad) {
     Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();

@@ -9,7 +9,6 @@
 #include "render/drawing/gl/primitive_meshes.hpp"
 #include "render/drawing/scene/camera_presets.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
-#include "sim/model/model_names.hpp"
 
 namespace rowsim::render {
 namespace {
@@ -56,11 +55,12 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
   const scenario::Scenario& s = sim.scenario();
   const model::RobotDescription implement_urdf =
       model::loadRobotDescription(s.resolve(s.implement.urdf), s.packageFolders());
-  implement_ = loadVisuals(implement_urdf);
-  slide_joint_ = implement_urdf.joint(model::names::kSideShift);
+  slide_joint_ = implement_urdf.joint(s.implement.slide_joint);
+  sensor_link_ = s.implement.sensor_link;
+  implement_ = loadVisuals(implement_urdf, slide_joint_.child);
   if (sim.stage().tractor() != nullptr) {
     tractor_ =
-        loadVisuals(model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders()));
+        loadVisuals(model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders()), "");
   }
 
   if (const run::FieldScene* field = sim.stage().fieldScene()) {
@@ -92,16 +92,17 @@ SceneRenderer::SceneRenderer(const run::Simulation& sim, const scenario::RenderP
 }
 
 std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(
-    const model::RobotDescription& urdf) {
+    const model::RobotDescription& urdf, const std::string& moving_frame) {
   // Links below the side-shift joint ride on the implement frame.
-  std::vector<std::string> riding{model::names::kImplementFrame};
+  std::vector<std::string> riding{moving_frame};
   for (const model::Joint& joint : urdf.joints) {
     if (std::find(riding.begin(), riding.end(), joint.parent) != riding.end())
       riding.push_back(joint.child);
   }
   const bool has_implement =
-      std::find_if(urdf.links.begin(), urdf.links.end(), [](const model::Link& l) {
-        return l.name == model::names::kImplementFrame;
+      !moving_frame.empty() &&
+      std::find_if(urdf.links.begin(), urdf.links.end(), [&](const model::Link& l) {
+        return l.name == moving_frame;
       }) != urdf.links.end();
   std::vector<LinkVisual> out;
   for (const model::Link& link : urdf.links) {
@@ -111,8 +112,7 @@ std::vector<SceneRenderer::LinkVisual> SceneRenderer::loadVisuals(
     visual.on_implement =
         has_implement && std::find(riding.begin(), riding.end(), link.name) != riding.end();
     visual.X_IL = visual.on_implement
-                      ? Eigen::Isometry3d(urdf.X_RootLink(model::names::kImplementFrame).inverse() *
-                                          visual.X_Root_L)
+                      ? Eigen::Isometry3d(urdf.X_RootLink(moving_frame).inverse() * visual.X_Root_L)
                       : Eigen::Isometry3d::Identity();
     for (const model::Shape& shape : link.visuals) {
       MeshData mesh;
@@ -274,11 +274,11 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
       items.push_back({part.mesh, toFloat(X_WL * part.X_LV), part.colour});
   };
   if (const world::Tractor* tractor = sim.stage().tractor()) {
-    const Eigen::Isometry3d X_WC = tractor->X_WC();
+    const Eigen::Isometry3d X_W_Root = tractor->X_WC() * tractor->X_C_Root();
     for (const LinkVisual& link : tractor_) {
-      Eigen::Isometry3d X_WL = X_WC * link.X_Root_L;
+      Eigen::Isometry3d X_WL = X_W_Root * link.X_Root_L;
       for (int i = 0; i < 4; ++i) {
-        if (link.link == world::Tractor::kWheelLinks[i]) X_WL = tractor->X_W_wheel(i);
+        if (link.link == tractor->wheelLink(i)) X_WL = tractor->X_W_wheel(i);
       }
       add(link, X_WL);
     }
@@ -293,7 +293,7 @@ void SceneRenderer::addMachine(const run::Simulation& sim, std::vector<DrawItem>
       slide_joint_.X_PJ.inverse();
   const Eigen::Isometry3d X_WF = X_WI * X_IF;
   for (const LinkVisual& link : implement_) {
-    if (link.link == model::names::kLaserSensor) {
+    if (link.link == sensor_link_) {
       add(link, implement.X_WS());
     } else if (link.on_implement) {
       add(link, X_WI * link.X_IL);

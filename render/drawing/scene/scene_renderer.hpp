@@ -49,7 +49,10 @@ class SceneRenderer {
     std::vector<Part> parts;
   };
 
-  std::vector<LinkVisual> loadVisuals(const model::RobotDescription& urdf);
+  // `moving_frame`: the link the implement's slide moves (its visuals and
+  // those below it ride on it); empty for the tractor.
+  std::vector<LinkVisual> loadVisuals(const model::RobotDescription& urdf,
+                                      const std::string& moving_frame);
   void addTerrainWindow(const run::Simulation& sim, std::vector<DrawItem>& items);
   // Uploads the plant chunks of tiles the stage has made since the last
   // frame and frees those of tiles it has dropped (their meshes are reused).
@@ -63,6 +66,7 @@ class SceneRenderer {
   std::vector<LinkVisual> tractor_;
   std::vector<LinkVisual> implement_;
   model::Joint slide_joint_;
+  std::string sensor_link_;  // the implement's sensor link, drawn where the simulation mounts it
   struct PlantChunk {
     double x_centre_m;  // the chunk's x centre [m, world]
     DrawItem item;
