@@ -67,6 +67,7 @@ add_library(rowsim_app
   app/bench_command.cpp
   app/transport_bench.cpp
   app/length_bench.cpp
+  app/model_check_command.cpp
   app/validate_command.cpp
   app/validation_references.cpp
 )

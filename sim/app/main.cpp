@@ -1,10 +1,12 @@
 // rowsim: co-simulation testbed for automatic row guidance of
-// tractor-mounted implements. Subcommands: run, sweep, validate, bench, keys, metrics.
+// tractor-mounted implements. Subcommands: run, sweep, validate, bench, model-check, keys,
+// metrics.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "sim/app/bench_command.hpp"
+#include "sim/app/model_check_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/sweep_command.hpp"
 #include "sim/app/validate_command.hpp"
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
   rowsim::app::addBenchCommand(app, bench);
   rowsim::app::ValidateRequest validate;
   rowsim::app::addValidateCommand(app, validate);
+  rowsim::app::ModelCheckRequest model_check;
+  rowsim::app::addModelCheckCommand(app, model_check);
   CLI::App* keys = app.add_subcommand("keys", "Print every scenario key as a Markdown table");
   CLI::App* metrics =
       app.add_subcommand("metrics", "Print every metric a run reports as a Markdown table");
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
     if (app.got_subcommand("bench")) return rowsim::app::benchCommand(bench);
     if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
+    if (app.got_subcommand("model-check")) return rowsim::app::modelCheckCommand(model_check);
     if (keys->parsed()) {
       std::cout << rowsim::scenario::keysMarkdown();
       return 0;

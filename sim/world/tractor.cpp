@@ -268,6 +268,8 @@ Tractor::Tractor(PhysicsWorld& world, const model::RobotDescription& urdf,
     // The patch under the static load: the deflection the suspension is tuned to.
     patches.push_back(footprintOf(radius_m, size.width_m, kStaticDeflection_m));
     const Eigen::Vector3d p_C = X_C(link.name).translation();
+    geometry_.wheels[static_cast<std::size_t>(i)] = {p_C, size.radius_m, size.width_m,
+                                                     roles.steered[static_cast<std::size_t>(i)]};
     const Eigen::Vector3d p_com = X_Com_C_ * p_C + Eigen::Vector3d(0, 0, kSuspensionRest_m);
     const bool front = i < 2;
     // Axle -y makes Bullet's forward (ground normal x axle) point along +x.

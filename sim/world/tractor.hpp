@@ -32,10 +32,18 @@ struct TractorRoles {
   std::optional<Eigen::Vector3d> p_L_hitch_m;  // ... the point in the chassis link's frame [m]
 };
 
+struct WheelGeometry {
+  Eigen::Vector3d p_C_m = Eigen::Vector3d::Zero();  // wheel centre in the chassis frame [m]
+  double radius_m = 0;                              // tyre radius [m]
+  double width_m = 0;                               // tyre width [m]
+  bool steered = false;
+};
+
 struct TractorGeometry {
-  double wheelbase_m = 0;       // rear axle to front axle [m]
-  double mass_kg = 0;           // chassis with wheels [kg]
-  Eigen::Vector3d p_C_hitch_m;  // hitch point in the chassis frame [m]
+  double wheelbase_m = 0;               // rear axle to front axle [m]
+  double mass_kg = 0;                   // chassis with wheels [kg]
+  Eigen::Vector3d p_C_hitch_m;          // hitch point in the chassis frame [m]
+  std::array<WheelGeometry, 4> wheels;  // front-left, front-right, rear-left, rear-right
 };
 
 class Tractor {

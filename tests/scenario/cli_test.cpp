@@ -72,6 +72,34 @@ TEST(Cli, ARosPackageTractorRunsOnItsPackagePathAndNotWithout) {
   EXPECT_FALSE(std::filesystem::exists(refused));
 }
 
+TEST(Cli, ModelCheckPrintsTheRolesItFindsAndRefusesWhatARunWould) {
+  // The shipped tractor: its wheels and hitch as docs/models.md gives them.
+  const CommandResult tractor = runRowsim("model-check " + std::string(ROWSIM_SOURCE_DIR) +
+                                          "/models/tractor/kubota_zl1_33.urdf");
+  EXPECT_EQ(tractor.exit_code, 0) << tractor.output;
+  for (const char* part :
+       {"mass 1410.0 kg", "wheelbase 1.750 m", "'wheel_rear_left' at (0.000, 0.600, 0.000) m",
+        "radius 0.565 m, width 0.315 m", "hitch link 'hitch' at (-0.700, 0.000, -0.115) m",
+        "ok: rowsim can run this model"}) {
+    EXPECT_NE(tractor.output.find(part), std::string::npos) << part << " in " << tractor.output;
+  }
+  const CommandResult implement = runRowsim("model-check " + std::string(ROWSIM_SOURCE_DIR) +
+                                            "/models/implement/side_shift_implement.urdf");
+  EXPECT_EQ(implement.exit_code, 0) << implement.output;
+  EXPECT_NE(implement.output.find("slide joint 'side_shift'"), std::string::npos)
+      << implement.output;
+  EXPECT_NE(implement.output.find("(200.0 kg)"), std::string::npos) << implement.output;
+  // A ROS-style tractor without its roles named: what a run would refuse.
+  const std::string packages = std::string(ROWSIM_SOURCE_DIR) + "/tests/data/ros_packages";
+  const CommandResult unnamed = runRowsim(
+      "model-check " + packages +
+      "/compact_tractor_description/urdf/compact_tractor.urdf --set models.package_path=" +
+      packages);
+  EXPECT_EQ(unnamed.exit_code, 2) << unnamed.output;
+  EXPECT_NE(unnamed.output.find("no link 'chassis'"), std::string::npos) << unnamed.output;
+  EXPECT_NE(unnamed.output.find("tractor.chassis_link"), std::string::npos) << unnamed.output;
+}
+
 TEST(Cli, ADifferentSeedGivesADifferentRun) {
   const auto a = freshDir("seed_a");
   const auto b = freshDir("seed_b");
