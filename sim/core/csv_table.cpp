@@ -8,6 +8,7 @@
 
 #include "sim/core/input_error.hpp"
 #include "sim/core/input_file.hpp"
+#include "sim/core/name_list.hpp"
 
 namespace rowsim {
 namespace {
@@ -19,19 +20,6 @@ bool parseNumber(const std::string& text, double& value) {
   if (end == begin) return false;
   while (*end != '\0' && std::isspace(static_cast<unsigned char>(*end))) ++end;
   return *end == '\0' && std::isfinite(value);
-}
-
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) {
-    const auto first = field.find_first_not_of(" \t\r");
-    const auto last = field.find_last_not_of(" \t\r");
-    fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-  }
-  if (!line.empty() && line.back() == ',') fields.push_back("");
-  return fields;
 }
 
 std::string joinNames(const std::vector<std::string>& names) {
@@ -106,7 +94,7 @@ NamedColumns readNamedColumns(const std::filesystem::path& file, const std::stri
     if (hash != std::string::npos) line.erase(hash);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = file.string() + ":" + std::to_string(line_number);
-    const std::vector<std::string> fields = splitFields(line);
+    const std::vector<std::string> fields = splitList(line);
     if (header.empty()) {
       header = fields;
       for (const std::string& name : header) {

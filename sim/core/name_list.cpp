@@ -7,14 +7,14 @@ namespace rowsim {
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> items;
-  if (text.find_first_not_of(" \t") == std::string::npos) return items;
+  if (text.find_first_not_of(" \t\r") == std::string::npos) return items;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
     const std::string item =
         text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-    const auto first = item.find_first_not_of(" \t");
-    const auto last = item.find_last_not_of(" \t");
+    const auto first = item.find_first_not_of(" \t\r");
+    const auto last = item.find_last_not_of(" \t\r");
     items.push_back(first == std::string::npos ? "" : item.substr(first, last - first + 1));
     if (comma == std::string::npos) break;
     begin = comma + 1;

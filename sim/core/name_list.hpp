@@ -1,6 +1,7 @@
 #pragma once
-// Lists written as one text value, as scenario keys hold them: items
-// separated by ',', blanks around each ignored ("a, b,c" is a, b, c).
+// Lists written as one text value, as scenario keys and CSV lines hold
+// them: items separated by ',', blanks (and a line's '\r') around each
+// ignored ("a, b,c" is a, b, c).
 
 #include <string>
 #include <vector>
