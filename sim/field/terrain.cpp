@@ -63,6 +63,10 @@ void cutGroove(const TerrainSpec& spec, std::int64_t first_column, HeightGrid& g
 
 }  // namespace
 
+double baseHeight_m(const TerrainSpec& spec, double x_m, double y_m) {
+  return spec.measured ? spec.measured->height_m(x_m, y_m) : 0.0;
+}
+
 std::int64_t terrainColumns(const TerrainSpec& spec) {
   return static_cast<std::int64_t>(samplesToCover(spec.x_min_m, spec.x_max_m, spec.spacing_m));
 }
@@ -89,6 +93,16 @@ HeightGrid generateTerrainColumns(const TerrainSpec& spec, std::uint64_t seed,
   grid.z_m = gaussianRandomField(SampleWindow{first_column, 0, grid.nx, grid.ny}, spec.spacing_m,
                                  spec.roughness_rms_m, spec.roughness_correlation_m, seed);
   if (spec.groove) cutGroove(spec, first_column, grid);
+  if (spec.measured) {
+    for (int iy = 0; iy < grid.ny; ++iy) {
+      const double y_m = grid.y0_m + iy * grid.spacing_m;
+      for (int ix = 0; ix < grid.nx; ++ix) {
+        const double x_m = spec.x_min_m + static_cast<double>(first_column + ix) * grid.spacing_m;
+        float& z_m = grid.z_m[static_cast<std::size_t>(iy) * grid.nx + ix];
+        z_m = static_cast<float>(z_m + spec.measured->height_m(x_m, y_m));
+      }
+    }
+  }
   return grid;
 }
 

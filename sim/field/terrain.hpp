@@ -1,10 +1,12 @@
 #pragma once
 // The field's soil surface: a harrowed, randomly rough surface around the
-// mean soil level z = 0, optionally with the V-groove a line marker presses
-// into it along the target line.
+// mean soil level z = 0, or around a measured surface, optionally with the
+// V-groove a line marker presses into it along the target line.
 
 #include <cstdint>
+#include <memory>
 
+#include "sim/field/elevation_model.hpp"
 #include "sim/field/height_grid.hpp"
 #include "sim/field/target_line.hpp"
 
@@ -35,7 +37,15 @@ struct TerrainSpec {
   double groove_roughness_fraction = 0.25;
 
   TargetLine line;  // the groove's centre line
+
+  // A measured surface (field.terrain) the roughness and the groove lie on;
+  // none: the flat mean soil level z = 0.
+  std::shared_ptr<const ElevationModel> measured;
 };
+
+// The surface the roughness and the groove lie on, at (x, y) [m, world;
+// m, world z]: the measured one, or 0.
+double baseHeight_m(const TerrainSpec& spec, double x_m, double y_m);
 
 // Throws std::invalid_argument naming the offending field
 // ("TerrainSpec.spacing_m") when the spec is out of range.

@@ -50,7 +50,8 @@ field::HeightGrid FieldScene::terrainBetween(double x_begin_m, double x_end_m) c
 }
 
 double FieldScene::lowestSurface_m() const {
-  return -(terrain.groove ? terrain.groove_depth_m : 0.0) - 6.0 * terrain.roughness_rms_m;
+  const double base_m = terrain.measured ? std::min(0.0, terrain.measured->lowest_m()) : 0.0;
+  return base_m - (terrain.groove ? terrain.groove_depth_m : 0.0) - 6.0 * terrain.roughness_rms_m;
 }
 
 }  // namespace rowsim::run

@@ -39,7 +39,8 @@ struct FieldScene {
   field::HeightGrid terrainBetween(double x_begin_m, double x_end_m) const;
 
   // A bound below every height the surface can take [m, world z]: the
-  // groove's bottom (if any) less six roughness RMS.
+  // groove's bottom (if any) below the lowest measured height (or 0)
+  // less six roughness RMS.
   double lowestSurface_m() const;
 };
 

@@ -18,6 +18,7 @@
 #include "sim/driver/driver.hpp"
 #include "sim/driver/throttle.hpp"
 #include "sim/driver/weave.hpp"
+#include "sim/field/elevation_raster.hpp"
 #include "sim/field/field_tiles.hpp"
 #include "sim/field/plant_field.hpp"
 #include "sim/field/terrain.hpp"
@@ -46,6 +47,10 @@ constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per
 // kept (kSceneryBehind_m + kSceneryAhead_m), so little more is held than
 // needed; any length gives the same field.
 constexpr double kTileLength_m = 2.0;
+// Around the start point, the ground the tractor is set down above [m]:
+// from its front axle (ahead) to its rear axle (behind), its track across.
+constexpr double kFootprintHalfLength_m = 2.0;
+constexpr double kFootprintHalfWidth_m = 0.8;
 
 // The tyres stand on the live tiles' terrain (beyond them, on the nearest
 // tile's edge).
@@ -86,6 +91,12 @@ class FieldStage : public Stage {
     terrain.groove_width_m = mmToM(s.field.groove_width_mm);
     terrain.groove_depth_m = mmToM(s.field.groove_depth_mm);
     terrain.line = scene_.line;
+    if (!s.field.terrain.empty()) {
+      terrain.measured = std::make_shared<field::ElevationModel>(field::readElevationRaster(
+          s.resolve(s.field.terrain), "field.terrain",
+          {s.field.terrain_origin_x_m, s.field.terrain_origin_y_m, s.field.terrain_heading_deg},
+          {terrain.x_min_m, terrain.x_max_m, terrain.y_min_m, terrain.y_max_m}));
+    }
     try {
       field_.emplace(terrain, streamSeed(s.sim.seed, Stream::kTerrain),
                      groove ? std::nullopt : std::optional<field::PlantFieldSpec>(plantSpec()),
@@ -102,9 +113,18 @@ class FieldStage : public Stage {
 
     const model::RobotDescription urdf =
         model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders());
-    // On the driver's path at the start, on the mean soil level.
+    // On the driver's path at the start, level, as high as the ground
+    // beneath the tractor's wheels stands (a measured terrain slopes).
     Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();
-    X_W_ground.translation() = Eigen::Vector3d(kStartX_m, pathY_m(kStartX_m), 0.0);
+    const double start_y_m = pathY_m(kStartX_m);
+    double ground_z_m = -std::numeric_limits<double>::infinity();
+    for (const double dx_m : {-kFootprintHalfLength_m, 0.0, kFootprintHalfLength_m}) {
+      for (const double dy_m : {-kFootprintHalfWidth_m, 0.0, kFootprintHalfWidth_m}) {
+        ground_z_m = std::max(
+            ground_z_m, field::baseHeight_m(scene_.terrain, kStartX_m + dx_m, start_y_m + dy_m));
+      }
+    }
+    X_W_ground.translation() = Eigen::Vector3d(kStartX_m, start_y_m, ground_z_m);
     tractor_.emplace(world, urdf, tractorRoles(s.tractor), ground_, X_W_ground);
 
     driver_params_.lookahead_m = s.driver.lookahead_m;
@@ -130,7 +150,10 @@ class FieldStage : public Stage {
 
   void attach(world::Implement& implement) override { implement_ = &implement; }
 
-  double soilHeight_m(double, double) const override { return 0.0; }  // mean soil level
+  // The mean soil level: flat, or the measured surface.
+  double soilHeight_m(double x_m, double y_m) const override {
+    return field::baseHeight_m(scene_.terrain, x_m, y_m);
+  }
 
   void beforeStep(double t_s, double dt_s) override {
     const Eigen::Isometry3d X_WC = tractor_->X_WC();

@@ -19,6 +19,7 @@
 #include "sim/core/name_list.hpp"
 #include "sim/core/seed_text.hpp"
 #include "sim/core/units.hpp"
+#include "sim/field/elevation_raster.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/schema.hpp"
 
@@ -427,6 +428,16 @@ void checkSurveyedLine(const Scenario& s) {
   }
 }
 
+// A measured terrain must be a raster in metres covering the whole field:
+// reading it for the field's extent checks that.
+void checkMeasuredTerrain(const Scenario& s) {
+  const field::RowPlacement placement{s.field.terrain_origin_x_m, s.field.terrain_origin_y_m,
+                                      s.field.terrain_heading_deg};
+  const field::WorldRectangle extent{0.0, s.field.length_m, -0.5 * s.field.width_m,
+                                     0.5 * s.field.width_m};
+  field::readElevationRaster(s.resolve(s.field.terrain), "field.terrain", placement, extent);
+}
+
 }  // namespace
 
 std::filesystem::path Scenario::resolve(const std::string& path) const {
@@ -642,6 +653,7 @@ void validateScenario(const Scenario& s) {
   if (s.sim.type == SimType::kField && s.driver.mode == "replay") checkReplayTrack(s);
   if (s.sim.type == SimType::kField && !s.field.line_csv.empty()) checkSurveyedLine(s);
   if (s.sim.type == SimType::kField && !s.field.plants_csv.empty()) checkSurveyedPlants(s);
+  if (s.sim.type == SimType::kField && !s.field.terrain.empty()) checkMeasuredTerrain(s);
   require(s.rig.motion != RigMotion::kTrajectory || !s.rig.trajectory_csv.empty(),
           "rig.motion 'trajectory' needs rig.trajectory_csv");
   require(s.render.width_px % 2 == 0 && s.render.height_px % 2 == 0,

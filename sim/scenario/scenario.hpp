@@ -41,12 +41,19 @@ struct FieldParams {
   double length_m = 30;                    // terrain length along x [m]
   double width_m = 2.4;                    // terrain width across y, centred on the target line [m]
   double grid_mm = 5;                      // terrain grid spacing in x and y [mm]
-  double roughness_rms_mm = 8;             // harrowed soil height RMS [mm]
-  double roughness_correlation_mm = 60;    // harrowed soil correlation length [mm]
-  double groove_width_mm = 60;             // V-groove opening [mm]
-  double groove_depth_mm = 70;             // V-groove depth [mm]
-  double meander_amplitude_mm = 0;         // target line meander amplitude [mm]
-  double meander_wavelength_m = 12;        // target line meander wavelength [m]
+  // A measured digital elevation model (GeoTIFF or any GDAL raster, a
+  // projected CRS in metres) the soil lies on; empty: flat. The world
+  // origin's place in the raster's CRS, and the row's azimuth there.
+  std::string terrain;
+  double terrain_origin_x_m = 0;         // easting of world (0, 0) [m, raster CRS]
+  double terrain_origin_y_m = 0;         // northing of world (0, 0) [m, raster CRS]
+  double terrain_heading_deg = 0;        // azimuth of world +x, clockwise from grid north [deg]
+  double roughness_rms_mm = 8;           // harrowed soil height RMS [mm]
+  double roughness_correlation_mm = 60;  // harrowed soil correlation length [mm]
+  double groove_width_mm = 60;           // V-groove opening [mm]
+  double groove_depth_mm = 70;           // V-groove depth [mm]
+  double meander_amplitude_mm = 0;       // target line meander amplitude [mm]
+  double meander_wavelength_m = 12;      // target line meander wavelength [m]
   std::string line_csv;  // surveyed target line: CSV (x_m, y_m) [m, world]; replaces the meander
   double row_spacing_mm = 600;          // soybean row spacing [mm]
   int row_count = 3;                    // rows: the target row and its neighbours

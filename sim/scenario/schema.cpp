@@ -37,6 +37,16 @@ std::vector<KeySpec> makeKeys() {
       ROWSIM_KEY("field.width_m", field.width_m, "m", 1.0, 10, "terrain width across y"),
       ROWSIM_KEY("field.grid_mm", field.grid_mm, "mm", 1, 20,
                  "terrain grid spacing (5 mm or finer resolves the groove)"),
+      ROWSIM_KEY("field.terrain", field.terrain, "path", 0, 0,
+                 "measured elevation model (GeoTIFF or another GDAL raster, projected CRS in "
+                 "metres) the soil roughness and groove lie on; empty: flat"),
+      ROWSIM_KEY("field.terrain_origin_x_m", field.terrain_origin_x_m, "m", -1e8, 1e8,
+                 "easting of the world origin (the row's start) in field.terrain's CRS"),
+      ROWSIM_KEY("field.terrain_origin_y_m", field.terrain_origin_y_m, "m", -1e8, 1e8,
+                 "northing of the world origin in field.terrain's CRS"),
+      ROWSIM_KEY("field.terrain_heading_deg", field.terrain_heading_deg, "deg", -360, 360,
+                 "the row's direction (world +x) in field.terrain's CRS: degrees clockwise from "
+                 "grid north"),
       ROWSIM_KEY("field.roughness_rms_mm", field.roughness_rms_mm, "mm", 0, 50,
                  "harrowed soil height RMS"),
       ROWSIM_KEY("field.roughness_correlation_mm", field.roughness_correlation_mm, "mm", 5, 1000,

@@ -5,11 +5,13 @@ add_executable(field_test
   height_grid_test.cpp
   gaussian_random_field_test.cpp
   terrain_test.cpp
+  elevation_raster_test.cpp
   plant_mesh_test.cpp
   plant_field_test.cpp
   field_tiles_test.cpp
 )
-target_link_libraries(field_test PRIVATE rowsim_field GTest::gtest_main)
+# GDAL writes the GeoTIFFs the elevation tests read.
+target_link_libraries(field_test PRIVATE rowsim_field GDAL::GDAL GTest::gtest_main)
 target_compile_definitions(field_test PRIVATE ROWSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 gtest_discover_tests(field_test PROPERTIES LABELS unit)
 

@@ -199,7 +199,20 @@ INSTANTIATE_TEST_SUITE_P(
                    {"tractor.hitch_xyz_m", "three numbers"}},
         StrictCase{"roles_unknown_steered_wheel",
                    "run --set tractor.steered_wheels=front_wheel",
-                   {"tractor.steered_wheels", "'front_wheel'", "tractor.wheel_links"}}),
+                   {"tractor.steered_wheels", "'front_wheel'", "tractor.wheel_links"}},
+        // 13. A measured terrain: a raster, placed over the whole field.
+        StrictCase{"terrain_missing",
+                   "run --set field.terrain=" + kBad + "/no_such_dem.tif",
+                   {"no_such_dem.tif", "field.terrain", "no such file"}},
+        StrictCase{"terrain_not_a_raster",
+                   "run --set field.terrain=" + std::string(ROWSIM_SOURCE_DIR) +
+                       "/tests/data/surveyed_line.csv",
+                   {"surveyed_line.csv", "field.terrain", "cannot be read as a raster"}},
+        StrictCase{"terrain_elsewhere",
+                   "run --set field.terrain=" + std::string(ROWSIM_SOURCE_DIR) +
+                       "/tests/data/surveyed_terrain.tif",
+                   {"surveyed_terrain.tif", "does not overlap the run", "field.terrain_origin_x_m",
+                    "the raster covers easting 612335.6 to 612375.6"}}),
     [](const ::testing::TestParamInfo<StrictCase>& info) { return std::string(info.param.name); });
 
 // Cases that need a file made at run time.

@@ -1,0 +1,174 @@
+// A measured elevation model read with GDAL (field.terrain): GeoTIFFs made
+// here, a tilted plane at a known place and heading, read back in the world
+// frame; and the rasters rowsim must refuse, each with its reason.
+
+#include "sim/field/elevation_raster.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sim/core/input_error.hpp"
+#include "sim/core/units.hpp"
+#include "tests/field/geotiff_writer.hpp"
+
+namespace rowsim::field {
+namespace {
+
+constexpr double kOriginEast_m = 500000.0;  // a place in UTM zone 33N
+constexpr double kOriginNorth_m = 5300000.0;
+constexpr double kHeading_deg = 30.0;  // the row runs north-north-east
+const WorldRectangle kField{0.0, 30.0, -1.2, 1.2};
+
+// A plane 250 m above the datum rising 2 % to the east and falling 1 % to
+// the north [m].
+double plane_m(double east_m, double north_m) {
+  return 250.0 + 0.02 * (east_m - kOriginEast_m) - 0.01 * (north_m - kOriginNorth_m);
+}
+
+// North-up, 0.25 m pixels, from 20 m west and 40 m north of the origin.
+test::GeoTiff planeTiff() {
+  test::GeoTiff tiff;
+  tiff.width = 240;
+  tiff.height = 200;
+  tiff.geotransform = {kOriginEast_m - 20.0, 0.25, 0.0, kOriginNorth_m + 40.0, 0.0, -0.25};
+  tiff.height_m = plane_m;
+  return tiff;
+}
+
+class ElevationRaster : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() /
+              ("rowsim_elevation_" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(folder_);
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+
+  std::filesystem::path write(const test::GeoTiff& tiff) {
+    const std::filesystem::path file = folder_ / "dem.tif";
+    test::writeGeoTiff(file, tiff);
+    return file;
+  }
+
+  // The error reading `file` at the test's placement, or "" if it reads.
+  static std::string errorOf(const std::filesystem::path& file,
+                             const RowPlacement& placement = {kOriginEast_m, kOriginNorth_m,
+                                                              kHeading_deg}) {
+    try {
+      readElevationRaster(file, "field.terrain", placement, kField);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  std::filesystem::path folder_;
+};
+
+TEST_F(ElevationRaster, APlaneIsReadBackInTheWorldFrameRelativeToTheOrigin) {
+  const ElevationModel dem = readElevationRaster(
+      write(planeTiff()), "field.terrain", {kOriginEast_m, kOriginNorth_m, kHeading_deg}, kField);
+  // Only the pixels around the field are held: its 30 m x 2.4 m at 30
+  // degrees spans about 16 x 27 m, 65 x 110 pixels.
+  EXPECT_LT(dem.columns() * dem.rows(), 90 * 130);
+  const double s = std::sin(kHeading_deg * kRadPerDeg);
+  const double c = std::cos(kHeading_deg * kRadPerDeg);
+  // Bilinear interpolation is exact on a plane; the raster's Float32
+  // heights round 250 m to 15 um.
+  constexpr double kFloat32_m = 1e-4;
+  for (double x_m = 0.0; x_m <= 30.0; x_m += 1.7) {
+    for (double y_m = -1.2; y_m <= 1.2; y_m += 0.3) {
+      const double east_m = kOriginEast_m + x_m * s - y_m * c;
+      const double north_m = kOriginNorth_m + x_m * c + y_m * s;
+      EXPECT_NEAR(dem.height_m(x_m, y_m), plane_m(east_m, north_m) - 250.0, kFloat32_m)
+          << "x " << x_m << " y " << y_m;
+    }
+  }
+  EXPECT_NEAR(dem.height_m(0.0, 0.0), 0.0, kFloat32_m);
+  // Along the row the plane rises 0.02 sin 30 - 0.01 cos 30 = 0.13 %.
+  EXPECT_NEAR(dem.height_m(30.0, 0.0), 30.0 * (0.02 * s - 0.01 * c), kFloat32_m);
+}
+
+TEST_F(ElevationRaster, ARotatedRasterIsPlacedByItsGeotransform) {
+  test::GeoTiff tiff = planeTiff();
+  // Pixels turned 90 degrees: columns run south, rows run east.
+  tiff.width = 200;
+  tiff.height = 240;
+  tiff.geotransform = {kOriginEast_m - 20.0, 0.0, 0.25, kOriginNorth_m + 40.0, -0.25, 0.0};
+  const ElevationModel dem = readElevationRaster(write(tiff), "field.terrain",
+                                                 {kOriginEast_m, kOriginNorth_m, 90.0}, kField);
+  // Heading east: world +x is east, +y north.
+  EXPECT_NEAR(dem.height_m(10.0, 0.0), 0.2, 1e-4);
+  EXPECT_NEAR(dem.height_m(0.0, 1.0), -0.01, 1e-4);
+}
+
+TEST_F(ElevationRaster, NodataAwayFromTheFieldIsHarmlessAndUnderItIsRefused) {
+  test::GeoTiff tiff = planeTiff();
+  tiff.nodata = -9999.0;
+  // A hole far west of the field.
+  tiff.height_m = [](double east_m, double north_m) {
+    return east_m < kOriginEast_m - 15.0 ? -9999.0 : plane_m(east_m, north_m);
+  };
+  EXPECT_EQ(errorOf(write(tiff)), "");
+  // A hole 10 m up the row.
+  tiff.height_m = [](double east_m, double north_m) {
+    const double x_m = 10.0;
+    const double hole_east_m = kOriginEast_m + x_m * std::sin(kHeading_deg * kRadPerDeg);
+    const double hole_north_m = kOriginNorth_m + x_m * std::cos(kHeading_deg * kRadPerDeg);
+    return std::hypot(east_m - hole_east_m, north_m - hole_north_m) < 0.5
+               ? -9999.0
+               : plane_m(east_m, north_m);
+  };
+  const std::string error = errorOf(write(tiff));
+  EXPECT_NE(error.find("field.terrain: has no data (its nodata value)"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("under the field"), std::string::npos) << error;
+}
+
+TEST_F(ElevationRaster, RefusesWhatItCannotPlaceInMetres) {
+  const std::filesystem::path missing = folder_ / "no_such.tif";
+  EXPECT_EQ(errorOf(missing), missing.string() + ": field.terrain: no such file");
+
+  const std::filesystem::path text = folder_ / "notes.tif";
+  std::ofstream(text) << "not a raster\n";
+  EXPECT_NE(errorOf(text).find("cannot be read as a raster"), std::string::npos) << errorOf(text);
+
+  test::GeoTiff degrees = planeTiff();
+  degrees.epsg = 4326;
+  degrees.geotransform = {16.0, 1e-6, 0.0, 47.8, 0.0, -1e-6};
+  const std::string geographic = errorOf(write(degrees), {16.0001, 47.7999, 30.0});
+  EXPECT_NE(geographic.find("geographic (degrees"), std::string::npos) << geographic;
+
+  test::GeoTiff feet = planeTiff();
+  feet.epsg = 2227;  // California zone 3, US survey feet
+  const std::string us_feet = errorOf(write(feet));
+  EXPECT_NE(us_feet.find("unit is US survey foot"), std::string::npos) << us_feet;
+
+  test::GeoTiff unreferenced = planeTiff();
+  unreferenced.georeferenced = false;
+  EXPECT_NE(errorOf(write(unreferenced)).find("has no georeferencing"), std::string::npos);
+
+  test::GeoTiff height_in_feet = planeTiff();
+  height_in_feet.unit = "ft";
+  EXPECT_NE(errorOf(write(height_in_feet)).find("its heights are in 'ft'"), std::string::npos);
+}
+
+TEST_F(ElevationRaster, RefusesARasterThatMissesTheRun) {
+  const std::filesystem::path file = write(planeTiff());
+  // 1 km east: nowhere near.
+  const std::string away = errorOf(file, {kOriginEast_m + 1000.0, kOriginNorth_m, kHeading_deg});
+  EXPECT_NE(away.find("field.terrain: does not overlap the run"), std::string::npos) << away;
+  EXPECT_NE(away.find("the raster covers easting 499980 to 500040"), std::string::npos) << away;
+  // Heading south from the origin: the raster reaches only 10 m south.
+  const std::string part = errorOf(file, {kOriginEast_m, kOriginNorth_m, 180.0});
+  EXPECT_NE(part.find("covers only part of the run"), std::string::npos) << part;
+}
+
+}  // namespace
+}  // namespace rowsim::field
