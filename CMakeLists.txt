@@ -53,6 +53,9 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# NLopt's C++ build (libnlopt-cxx-dev): its pkg-config file names it alone;
+# its two CMake packages share one name.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)

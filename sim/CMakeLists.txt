@@ -62,8 +62,14 @@ add_library(rowsim_app
   app/progress.cpp
   app/metrics_table.cpp
   app/case_runner.cpp
+  app/case_plan.cpp
+  app/slurm_engine.cpp
+  app/case_engine.cpp
+  app/yaml_overrides.cpp
   app/sweep.cpp
   app/sweep_command.cpp
+  app/tune_spec.cpp
+  app/tune_command.cpp
   app/bench_command.cpp
   app/transport_bench.cpp
   app/length_bench.cpp
@@ -75,7 +81,8 @@ target_link_libraries(rowsim_app PUBLIC rowsim_drawing rowsim_reports CLI11::CLI
 # What the commands use themselves.
 target_link_libraries(rowsim_app PUBLIC
   rowsim_run rowsim_scenario rowsim_control rowsim_sensor rowsim_world rowsim_metrics rowsim_input
-  rowsim_fault_report rowsim_os yaml-cpp nlohmann_json::nlohmann_json)
+  rowsim_fault_report rowsim_os rowsim_process yaml-cpp nlohmann_json::nlohmann_json
+  PkgConfig::NLOPT)
 target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}"
                                               ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(rowsim app/main.cpp)

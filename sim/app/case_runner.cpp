@@ -14,19 +14,20 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "sim/app/output_folder.hpp"
 #include "sim/core/interrupt.hpp"
 
 namespace rowsim::app {
-namespace {
-
 std::filesystem::path selfExecutable() {
   std::error_code ec;
   const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot find the rowsim executable: " + ec.message());
   return path;
 }
+
+namespace {
 
 pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log) {
   std::vector<std::string> args{exe.string(), "run",          c.scenario.string(),
@@ -52,6 +53,14 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
       ::close(fd);
     }
     ::execv(argv[0], argv.data());
+    // Into the case's log (async-signal-safe calls only, after fork).
+    const char* reason = std::strerror(errno);
+    const char* lead = "cannot start ";
+    [[maybe_unused]] ssize_t w = ::write(STDERR_FILENO, lead, std::strlen(lead));
+    w = ::write(STDERR_FILENO, argv[0], std::strlen(argv[0]));
+    w = ::write(STDERR_FILENO, ": ", 2);
+    w = ::write(STDERR_FILENO, reason, std::strlen(reason));
+    w = ::write(STDERR_FILENO, "\n", 1);
     _exit(127);
   }
   ::setpgid(pid, pid);  // also here, so the group exists before any signal is forwarded
@@ -95,6 +104,17 @@ std::string readFile(const std::filesystem::path& file) {
 
 }  // namespace
 
+CaseResult finishedCase(const Case& c, int exit_code, std::string log) {
+  CaseResult r;
+  r.exit_code = exit_code;
+  r.log = std::move(log);
+  const auto summary = c.out / "summary.json";
+  if (r.exit_code >= 0 && r.exit_code <= 1 && std::filesystem::exists(summary)) {
+    r.summary = nlohmann::json::parse(readFile(summary), nullptr, false);
+  }
+  return r;
+}
+
 std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet) {
   const std::filesystem::path exe = selfExecutable();
   std::vector<CaseResult> results(cases.size());
@@ -127,18 +147,15 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool 
     if (it == running.end()) continue;
     const std::size_t i = it->second;
     running.erase(it);
-    CaseResult& r = results[i];
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.log = readFile(logOf(i));
-    if (r.log.find_first_not_of(" \n") == std::string::npos) {
-      r.log = "the case printed nothing and ended with " + describeExit(status) + "\n";
+    std::string log = readFile(logOf(i));
+    if (log.find_first_not_of(" \n") == std::string::npos) {
+      log = "the case printed nothing and ended with " + describeExit(status) + "\n";
     }
     std::filesystem::remove(logOf(i));
     OutputFolder::removeStalePartials(cases[i].out);  // a crashed case's staging folder
-    const auto summary = cases[i].out / "summary.json";
-    if (r.exit_code <= 1 && std::filesystem::exists(summary)) {
-      r.summary = nlohmann::json::parse(readFile(summary), nullptr, false);
-    }
+    CaseResult& r = results[i];
+    r = finishedCase(cases[i], WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status),
+                     std::move(log));
     ++done;
     if (show) {
       std::fprintf(stderr, "[%zu/%zu] %s %s\n", done, cases.size(), cases[i].label.c_str(),

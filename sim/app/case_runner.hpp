@@ -25,6 +25,13 @@ struct CaseResult {
   std::string log;         // what the run printed on stderr
 };
 
+// The running rowsim executable [absolute]: what runs every case.
+std::filesystem::path selfExecutable();
+
+// A finished case's result: its exit code and log, and its summary.json
+// when it wrote one (exit code 0 or 1).
+CaseResult finishedCase(const Case& c, int exit_code, std::string log);
+
 // Runs every case with at most `jobs` at once; prints progress lines on a
 // terminal unless quiet. Results are in the order of `cases`.
 std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet);

@@ -1,6 +1,6 @@
 // rowsim: co-simulation testbed for automatic row guidance of
-// tractor-mounted implements. Subcommands: run, sweep, validate, bench, model-check, keys,
-// metrics.
+// tractor-mounted implements. Subcommands: run, sweep (and sweep-case, a
+// Slurm task's), tune, validate, bench, model-check, keys, metrics.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "sim/app/model_check_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/sweep_command.hpp"
+#include "sim/app/tune_command.hpp"
 #include "sim/app/validate_command.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
@@ -26,8 +27,12 @@ int main(int argc, char** argv) {
   rowsim::app::addRunCommand(app, run);
   rowsim::app::SweepRequest sweep;
   rowsim::app::addSweepCommand(app, sweep);
+  rowsim::app::SweepCaseRequest sweep_case;
+  rowsim::app::addSweepCaseCommand(app, sweep_case);
   rowsim::app::BenchRequest bench;
   rowsim::app::addBenchCommand(app, bench);
+  rowsim::app::TuneRequest tune;
+  rowsim::app::addTuneCommand(app, tune);
   rowsim::app::ValidateRequest validate;
   rowsim::app::addValidateCommand(app, validate);
   rowsim::app::ModelCheckRequest model_check;
@@ -51,6 +56,8 @@ int main(int argc, char** argv) {
   // A signal ends here too, after the partial output has been removed.
   try {
     if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
+    if (app.got_subcommand("sweep-case")) return rowsim::app::sweepCaseCommand(sweep_case);
+    if (app.got_subcommand("tune")) return rowsim::app::tuneCommand(tune);
     if (app.got_subcommand("bench")) return rowsim::app::benchCommand(bench);
     if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
     if (app.got_subcommand("model-check")) return rowsim::app::modelCheckCommand(model_check);

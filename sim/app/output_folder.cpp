@@ -68,8 +68,18 @@ std::string whyNotReplaceable(const fs::path& target) {
     if (e.is_string()) written.insert(e.get<std::string>());
   }
   written.insert(OutputFolder::markerName());
+  std::vector<std::string> open;
+  for (const auto& e : manifest.value("open", nlohmann::json::array())) {
+    if (e.is_string() && !e.get<std::string>().empty()) open.push_back(e.get<std::string>());
+  }
+  const auto inOpenFolder = [&open](const std::string& entry) {
+    for (const std::string& folder : open) {
+      if (entry.compare(0, folder.size(), folder) == 0) return true;  // the folder or within it
+    }
+    return false;
+  };
   for (const std::string& entry : listEntries(target)) {
-    if (written.count(entry) == 0) {
+    if (written.count(entry) == 0 && !inOpenFolder(entry)) {
       return "holds '" + entry + "', which rowsim did not write there; move it away first";
     }
   }
@@ -137,17 +147,58 @@ void OutputFolder::removeStalePartials(const fs::path& target) {
   }
 }
 
-void OutputFolder::commit() {
+namespace {
+
+void writeMarker(const nlohmann::json& manifest, const fs::path& folder) {
+  const fs::path marker = folder / OutputFolder::markerName();
+  const fs::path partial = marker.string() + ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream out(partial);
+    out << manifest.dump(1) << "\n";
+    out.flush();
+    if (!out) throw std::runtime_error(partial.string() + ": write failed");
+  }
+  fs::rename(partial, marker);  // a reader sees the older marker or the new one
+}
+
+nlohmann::json readMarker(const fs::path& folder) {
+  std::ifstream in(folder / OutputFolder::markerName());
+  nlohmann::json manifest = nlohmann::json::parse(in, nullptr, false);
+  if (!manifest.is_object()) {
+    throw InputError(folder, "not a rowsim output folder (no readable " +
+                                 std::string(OutputFolder::markerName()) + ")");
+  }
+  return manifest;
+}
+
+}  // namespace
+
+void OutputFolder::seal(const fs::path& folder) {
+  nlohmann::json manifest = readMarker(folder);
+  std::set<std::string> entries = listEntries(folder);
+  entries.erase(markerName());
+  manifest["entries"] = entries;
+  manifest.erase("open");
+  writeMarker(manifest, folder);
+}
+
+void OutputFolder::reopen(const fs::path& folder, const std::vector<std::string>& open_entries) {
+  nlohmann::json manifest = readMarker(folder);
+  std::set<std::string> open(open_entries.begin(), open_entries.end());
+  for (const auto& e : manifest.value("open", nlohmann::json::array())) {
+    if (e.is_string()) open.insert(e.get<std::string>());
+  }
+  manifest["open"] = open;
+  writeMarker(manifest, folder);
+}
+
+void OutputFolder::commit(const std::vector<std::string>& open_entries) {
   nlohmann::json manifest;
   manifest["made_by"] = "rowsim " + rowsimVersion();
   manifest["kind"] = kind_;
   manifest["entries"] = listEntries(staging_);
-  {
-    std::ofstream out(staging_ / markerName());
-    out << manifest.dump(1) << "\n";
-    out.flush();
-    if (!out) throw std::runtime_error((staging_ / markerName()).string() + ": write failed");
-  }
+  if (!open_entries.empty()) manifest["open"] = open_entries;
+  writeMarker(manifest, staging_);
   // The target may have changed while the run went on.
   refuseUnlessReplaceable(target_);
   std::error_code ec;

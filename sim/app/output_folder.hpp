@@ -13,9 +13,14 @@
 // staging folder left by a process that no longer lives on this host
 // (killed, or a power cut) never looks complete, and the next OutputFolder
 // for the same target removes it.
+//
+// A folder whose work goes on elsewhere (a sweep's cases on a cluster) is
+// committed open: its marker names folders ("cases/") that rowsim's tasks
+// fill later, and seal() lists what they wrote once it is all there.
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rowsim::app {
 
@@ -32,8 +37,15 @@ class OutputFolder {
   const std::filesystem::path& staging() const { return staging_; }
   const std::filesystem::path& target() const { return target_; }
   // Writes the marker and moves the staging folder into place, replacing an
-  // older rowsim output folder atomically.
-  void commit();
+  // older rowsim output folder atomically. `open_entries` ("cases/"): the
+  // folders in it that rowsim's own tasks add to after the commit.
+  void commit(const std::vector<std::string>& open_entries = {});
+
+  // A committed folder's marker rewritten to list what it holds now and to
+  // have no open folders (sealed), or to add `open_entries` (reopened).
+  static void seal(const std::filesystem::path& folder);
+  static void reopen(const std::filesystem::path& folder,
+                     const std::vector<std::string>& open_entries);
 
   // The marker's file name inside a complete output folder.
   static const char* markerName() { return ".rowsim-output.json"; }

@@ -1,5 +1,7 @@
 #include "sim/app/sweep_command.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include "render/reports/html/report.hpp"
 #include "render/reports/plot/figure_writer.hpp"
 #include "render/reports/plot/thesis_figures.hpp"
+#include "sim/app/case_plan.hpp"
 #include "sim/app/case_runner.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/sweep.hpp"
@@ -160,38 +163,53 @@ void writeSweepReport(const SweepSpec& spec, const nlohmann::json& json,
   report::writeReport(page, dir / "report.html");
 }
 
-}  // namespace
-
-void addSweepCommand(CLI::App& app, SweepRequest& request) {
-  CLI::App* sweep =
-      app.add_subcommand("sweep", "Run a parameter sweep (base scenario x grid of overrides)");
-  sweep->add_option("sweep", request.file, "sweep file (YAML)")->required();
-  sweep->add_option("--out", request.out_dir, "output folder (default out/<sweep name>)");
-  sweep->add_option("-j,--jobs", request.jobs, "cases run at once")->check(CLI::Range(1, 256));
-  sweep->add_option("--max-cases", request.max_cases, "run a sweep of up to this many cases")
-      ->check(CLI::PositiveNumber);
-  sweep->add_flag("--quiet", request.quiet, "no progress on the terminal");
+// The spec in a plan, and back: what a collector needs of the sweep.
+nlohmann::json specToJson(const SweepSpec& spec) {
+  nlohmann::json j{{"name", spec.name},
+                   {"source", spec.source.string()},
+                   {"base", spec.base.string()},
+                   {"swept_keys", spec.swept_keys}};
+  j["cases"] = nlohmann::json::array();
+  for (const SweepCase& c : spec.cases)
+    j["cases"].push_back({{"label", c.label}, {"sets", c.sets}});
+  return j;
 }
 
-int sweepCommand(const SweepRequest& request) {
-  const SweepSpec spec = loadSweep(request.file, request.max_cases);
-  const std::filesystem::path out = request.out_dir.empty()
-                                        ? std::filesystem::path("out") / spec.name
-                                        : std::filesystem::path(request.out_dir);
-  OutputFolder folder(out, "sweep");
+SweepSpec specFromJson(const nlohmann::json& j, const std::filesystem::path& plan) {
+  try {
+    SweepSpec spec;
+    spec.name = j.at("name").get<std::string>();
+    spec.source = j.at("source").get<std::string>();
+    spec.base = j.at("base").get<std::string>();
+    spec.swept_keys = j.at("swept_keys").get<std::vector<std::string>>();
+    for (const auto& c : j.at("cases")) {
+      spec.cases.push_back({c.at("label").get<std::string>(),
+                            c.at("sets").get<std::vector<std::pair<std::string, std::string>>>()});
+    }
+    return spec;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(plan, std::string("not a sweep's plan: ") + e.what());
+  }
+}
+
+// The cases of `spec`, their folders DIR/cases/NNN.
+std::vector<Case> casesOf(const SweepSpec& spec, const std::filesystem::path& dir) {
   std::vector<Case> cases;
   for (std::size_t i = 0; i < spec.cases.size(); ++i) {
     std::string name = std::to_string(i);
     name.insert(0, name.size() < 3 ? 3 - name.size() : 0, '0');
-    Case c{spec.cases[i].label, spec.base, {}, folder.staging() / "cases" / name};
+    Case c{spec.cases[i].label, spec.base, {}, dir / "cases" / name};
     for (const auto& [k, v] : spec.cases[i].sets) c.sets.push_back(k + "=" + v);
     cases.push_back(c);
   }
-  if (!request.quiet) {
-    std::cerr << spec.name << ": " << cases.size() << " cases, " << request.jobs << " at a time\n";
-  }
-  const std::vector<CaseResult> results = runCases(cases, request.jobs, request.quiet);
+  return cases;
+}
 
+// sweep.csv, sweep.json, the Bode data and plot, report.html: the same
+// files from the same results, whichever engine ran the cases. Returns the
+// sweep's exit code.
+int writeSweepOutputs(const SweepSpec& spec, const std::vector<Case>& cases,
+                      const std::vector<CaseResult>& results, const std::filesystem::path& dir) {
   nlohmann::json json;
   json["name"] = spec.name;
   json["sweep_file"] = spec.source.string();
@@ -212,15 +230,21 @@ int sweepCommand(const SweepRequest& request) {
       c["error"] = results[i].log;
       std::cerr << "case " << i << " (" << spec.cases[i].label << ") failed:\n" << results[i].log;
     }
-    worst = std::max(worst, results[i].exit_code > 1 ? 2 : results[i].exit_code);
+    const bool ran = results[i].exit_code == 0 || results[i].exit_code == 1;
+    worst = std::max(worst, ran ? results[i].exit_code : 2);
     json["cases"].push_back(c);
   }
-  json["bode"] = bodeData(spec, results, folder.staging());
-  writeSweepCsv(spec, results, folder.staging() / "sweep.csv");
-  run::writeJson(json, folder.staging() / "sweep.json");
-  writeSweepReport(spec, json, folder.staging());
-  folder.commit();
-  if (!request.quiet) {
+  json["bode"] = bodeData(spec, results, dir);
+  writeSweepCsv(spec, results, dir / "sweep.csv");
+  run::writeJson(json, dir / "sweep.json");
+  writeSweepReport(spec, json, dir);
+  return worst;
+}
+
+void printSweepOutcome(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "sweep.json");
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  if (json.is_object()) {
     for (const auto& g : json["bode"]) {
       std::cout << "bode "
                 << (g["group"].get<std::string>().empty() ? ""
@@ -228,8 +252,175 @@ int sweepCommand(const SweepRequest& request) {
                 << "-3 dB bandwidth " << g["bandwidth_3db_hz"].dump() << " Hz, phase lag there "
                 << g["phase_lag_at_bandwidth_deg"].dump() << " deg\n";
     }
-    std::cout << "wrote " << folder.target().string() << "/sweep.csv and sweep.json\n";
   }
+  std::cout << "wrote " << dir.string() << "/sweep.csv and sweep.json\n";
+}
+
+// The folders a planned sweep's tasks write into after its folder exists.
+const std::vector<std::string> kTaskFolders = {"cases/", "cluster/"};
+
+// A Slurm sweep's results collected into its folder: written beside it
+// first, then moved in, then the folder sealed.
+int collect(const std::filesystem::path& dir, bool quiet) {
+  const CasePlan plan = readCasePlan(dir);
+  const SweepSpec spec = specFromJson(plan.about, planFile(dir));
+  const std::vector<CaseResult> results = plannedResults(plan);
+  const std::filesystem::path scratch = dir / ("cluster/.collect-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  const int worst = writeSweepOutputs(spec, plan.cases, results, scratch);
+  for (const auto& entry : std::filesystem::directory_iterator(scratch)) {
+    std::filesystem::rename(entry.path(), dir / entry.path().filename());
+  }
+  std::filesystem::remove(scratch);
+  OutputFolder::seal(dir);
+  if (!quiet) printSweepOutcome(dir);
+  return worst;
+}
+
+// The collecting job and, with --wait, the wait for both; the sweep's exit
+// code, or 0 when the jobs were only submitted.
+int followSubmission(const SweepRequest& request, const CasePlan& plan,
+                     const std::filesystem::path& dir, const std::string& array_job) {
+  const std::string collect_job =
+      submitAfter(array_job, {plan.rowsim.string(), "sweep", "--collect", dir.string(), "--quiet"},
+                  plan, dir, request.engine.slurm, "rowsim-collect");
+  std::cout << "slurm: job array " << array_job << " (" << plan.taskCount()
+            << " tasks), collecting job " << collect_job << "\n";
+  if (!request.wait) {
+    std::cout << "follow with: squeue --jobs=" << array_job << "," << collect_job
+              << "\nthe results appear in " << dir.string()
+              << "; to collect them yourself: rowsim sweep --collect " << dir.string() << "\n";
+    return 0;
+  }
+  waitForJobs({array_job, collect_job}, plan, request.quiet);
+  if (!std::filesystem::exists(dir / "sweep.json")) {
+    std::cerr << "slurm: the collecting job " << collect_job << " wrote no sweep.json (see "
+              << (dir / "cluster").string() << "); collecting here\n";
+    return collect(dir, request.quiet);
+  }
+  const std::vector<CaseResult> results = plannedResults(plan);
+  int worst = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const bool ran = results[i].exit_code == 0 || results[i].exit_code == 1;
+    if (!ran) {
+      std::cerr << "case " << i << " (" << plan.cases[i].label << ") failed:\n" << results[i].log;
+    }
+    worst = std::max(worst, ran ? results[i].exit_code : 2);
+  }
+  if (!request.quiet) printSweepOutcome(dir);
+  return worst;
+}
+
+int submitSweep(const SweepRequest& request, const SweepSpec& spec,
+                const std::filesystem::path& out) {
+  requireSlurmTools();
+  OutputFolder folder(out, "sweep");
+  CasePlan plan = planCases(casesOf(spec, folder.target()), specToJson(spec));
+  writeCasePlan(plan, folder.staging());
+  std::filesystem::create_directories(folder.staging() / "cases");
+  folder.commit(kTaskFolders);
+  const std::filesystem::path dir = folder.target();
+  std::string array_job;
+  try {
+    array_job = submitTaskArray(plan, dir, {}, request.engine.slurm, "rowsim-" + spec.name);
+  } catch (...) {
+    // Nothing was submitted: the folder made for it would only mislead.
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+    throw;
+  }
+  return followSubmission(request, plan, dir, array_job);
+}
+
+int resubmitFailed(const SweepRequest& request) {
+  requireSlurmTools();
+  const std::filesystem::path dir =
+      std::filesystem::absolute(request.resubmit_dir).lexically_normal();
+  const CasePlan plan = readCasePlan(dir);
+  const std::vector<CaseResult> results = plannedResults(plan);
+  std::vector<std::size_t> failed;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (results[i].exit_code != 0 && results[i].exit_code != 1) failed.push_back(i);
+  }
+  if (failed.empty()) {
+    std::cout << "every case of " << dir.string() << " has its result: nothing to resubmit\n";
+    return 0;
+  }
+  for (const std::size_t i : failed) {
+    std::cout << "resubmitting case " << i << " (" << plan.cases[i].label << ")\n";
+  }
+  OutputFolder::reopen(dir, kTaskFolders);
+  forgetResults(plan, failed);
+  const std::string array_job = submitTaskArray(plan, dir, tasksOfCases(plan, failed),
+                                                request.engine.slurm, "rowsim-resubmit");
+  return followSubmission(request, plan, dir, array_job);
+}
+
+}  // namespace
+
+void addSweepCommand(CLI::App& app, SweepRequest& request) {
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Run a parameter sweep (base scenario x grid of overrides)");
+  sweep->add_option("sweep", request.file, "sweep file (YAML)");
+  sweep->add_option("--out", request.out_dir, "output folder (default out/<sweep name>)");
+  addEngineOptions(*sweep, request.engine);
+  sweep->add_flag("--wait", request.wait,
+                  "slurm: follow the jobs and end with the sweep's exit code");
+  sweep
+      ->add_option("--collect", request.collect_dir,
+                   "collect a Slurm sweep's results in DIR (sweep.csv, sweep.json, report)")
+      ->type_name("DIR");
+  sweep
+      ->add_option("--resubmit-failed", request.resubmit_dir,
+                   "rerun, on Slurm, the cases of DIR without a result or that failed to run")
+      ->type_name("DIR");
+  sweep->add_option("--max-cases", request.max_cases, "run a sweep of up to this many cases")
+      ->check(CLI::PositiveNumber);
+  sweep->add_flag("--quiet", request.quiet, "no progress on the terminal");
+}
+
+void addSweepCaseCommand(CLI::App& app, SweepCaseRequest& request) {
+  CLI::App* command = app.add_subcommand(
+      "sweep-case", "Run one task of a planned sweep (what each Slurm array task runs)");
+  command->add_option("dir", request.dir, "the sweep's output folder (with cluster/plan.json)")
+      ->required();
+  command->add_option("task", request.task, "the task's index ($SLURM_ARRAY_TASK_ID)")->required();
+}
+
+int sweepCaseCommand(const SweepCaseRequest& request) {
+  runPlannedTask(readCasePlan(request.dir), request.task);
+  return 0;
+}
+
+int sweepCommand(const SweepRequest& request) {
+  const int given = (request.file.empty() ? 0 : 1) + (request.collect_dir.empty() ? 0 : 1) +
+                    (request.resubmit_dir.empty() ? 0 : 1);
+  if (given != 1) {
+    throw InputError(std::string("rowsim sweep"),
+                     "give exactly one of: a sweep file, --collect DIR, --resubmit-failed DIR");
+  }
+  if (!request.collect_dir.empty()) {
+    return collect(std::filesystem::absolute(request.collect_dir).lexically_normal(),
+                   request.quiet);
+  }
+  if (!request.resubmit_dir.empty()) return resubmitFailed(request);
+
+  const SweepSpec spec = loadSweep(request.file, request.max_cases);
+  const std::filesystem::path out = request.out_dir.empty()
+                                        ? std::filesystem::path("out") / spec.name
+                                        : std::filesystem::path(request.out_dir);
+  if (request.engine.onSlurm()) return submitSweep(request, spec, out);
+
+  OutputFolder folder(out, "sweep");
+  const std::vector<Case> cases = casesOf(spec, folder.staging());
+  if (!request.quiet) {
+    std::cerr << spec.name << ": " << cases.size() << " cases, " << request.engine.jobs
+              << " at a time\n";
+  }
+  const std::vector<CaseResult> results = runCases(cases, request.engine.jobs, request.quiet);
+  const int worst = writeSweepOutputs(spec, cases, results, folder.staging());
+  folder.commit();
+  if (!request.quiet) printSweepOutcome(folder.target());
   return worst;
 }
 

@@ -70,12 +70,24 @@ const MetricSpec* findMetric(const std::string& name) {
   return nullptr;
 }
 
-std::vector<std::string> expectableMetricNames(RunKind kind) {
+namespace {
+
+std::vector<std::string> namesWhere(unsigned MetricSpec::*bits, RunKind kind) {
   std::vector<std::string> names;
   for (const MetricSpec& spec : metricTable()) {
-    if ((spec.expect_in & kind) != 0) names.emplace_back(spec.name);
+    if ((spec.*bits & kind) != 0) names.emplace_back(spec.name);
   }
   return names;
+}
+
+}  // namespace
+
+std::vector<std::string> producedMetricNames(RunKind kind) {
+  return namesWhere(&MetricSpec::produced_by, kind);
+}
+
+std::vector<std::string> expectableMetricNames(RunKind kind) {
+  return namesWhere(&MetricSpec::expect_in, kind);
 }
 
 std::string metricsMarkdown() {

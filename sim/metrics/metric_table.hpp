@@ -131,6 +131,8 @@ inline constexpr MetricSpec kRenderTime{
 const std::vector<MetricSpec>& metricTable();
 // The entry of that name, or nullptr.
 const MetricSpec* findMetric(const std::string& name);
+// Names a run of this kind reports, in table order.
+std::vector<std::string> producedMetricNames(RunKind kind);
 // Names an `expect` block of a run of this kind may bound, in table order.
 std::vector<std::string> expectableMetricNames(RunKind kind);
 // The table as Markdown (`rowsim metrics`, docs/metrics.md).

@@ -191,5 +191,35 @@ TEST_F(OutputFolderTest, TrailingSlashNamesTheSameFolder) {
   EXPECT_TRUE(fs::is_directory(dir_ / "run"));
 }
 
+// A sweep whose cases run on a cluster: its folder is committed open, the
+// tasks add to its open folders, and sealing lists what they wrote.
+TEST_F(OutputFolderTest, AnOpenFolderTakesItsTasksFilesAndIsSealedAfterwards) {
+  const fs::path target = dir_ / "sweep";
+  {
+    OutputFolder out(target, "sweep");
+    fs::create_directories(out.staging() / "cluster");
+    writeFile(out.staging() / "cluster" / "plan.json", "{}");
+    out.commit({"cases/", "cluster/"});
+  }
+  fs::create_directories(target / "cases" / "000");
+  writeFile(target / "cases" / "000" / "trace.csv", "t_s\n");
+  writeFile(target / "cluster" / "task-1_0.out", "");
+  // Replaceable: all it holds is listed or lies in an open folder.
+  EXPECT_NO_THROW(OutputFolder(target, "sweep"));
+  writeFile(target / "notes.txt", "mine");
+  EXPECT_THROW(OutputFolder(target, "sweep"), InputError);  // not rowsim's, not in an open folder
+  fs::remove(target / "notes.txt");
+
+  OutputFolder::seal(target);
+  EXPECT_NO_THROW(OutputFolder(target, "sweep"));
+  writeFile(target / "cases" / "stray.csv", "mine");
+  EXPECT_THROW(OutputFolder(target, "sweep"), InputError);  // sealed: cases/ is closed
+  fs::remove(target / "cases" / "stray.csv");
+
+  OutputFolder::reopen(target, {"cases/"});
+  writeFile(target / "cases" / ".001.result.json", "{}");
+  EXPECT_NO_THROW(OutputFolder(target, "sweep"));
+}
+
 }  // namespace
 }  // namespace rowsim::app

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/app/sweep.hpp"
+#include "sim/app/tune_spec.hpp"
 #include "sim/app/validation_references.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
@@ -149,7 +150,7 @@ TEST_F(SweepFile, ACaseTheBaseCannotTakeNamesTheCase) {
                     HasSubstr("sensor.range_min_mm must be below sensor.range_max_mm")));
 }
 
-// Every scenario, sweep and reference file the repository ships loads as before.
+// Every scenario, sweep, tune and reference file the repository ships loads as before.
 TEST(ShippedFiles, EveryScenarioAndSweepLoads) {
   int files = 0;
   for (const char* folder : {"scenarios", "tests/scenario"}) {
@@ -160,6 +161,8 @@ TEST(ShippedFiles, EveryScenarioAndSweepLoads) {
       ++files;
       if (file == thesisReferencesFile()) {
         EXPECT_NO_THROW(loadReferences(file)) << file;  // validate's references, not a scenario
+      } else if (YAML::LoadFile(file.string())["parameters"]) {
+        EXPECT_NO_THROW(loadTune(file)) << file;
       } else if (YAML::LoadFile(file.string())["base"]) {
         // The convergence study's sweeps are large on purpose (run_study.sh
         // passes --max-cases); the others stay within the default limit.

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "run_helpers.hpp"
 
@@ -218,6 +220,60 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   EXPECT_TRUE(std::filesystem::exists(serial / "bode.png"));
   EXPECT_TRUE(std::filesystem::exists(serial / "sweep.csv"));
   EXPECT_TRUE(std::filesystem::exists(serial / "report.html"));
+}
+
+// rowsim tune: the same candidates whatever the worker count (every
+// candidate on the same seeds, the search deterministic), and best.yaml's
+// keys, run by hand on those seeds, give the objective tune.csv reports.
+TEST(Cli, ATuneIsRepeatableAndItsBestReproducesByHand) {
+  const auto serial = freshDir("tune_serial");
+  const auto parallel = freshDir("tune_parallel");
+  const std::string tune = std::string(SCENARIO_TEST_DIR) + "/tiny_tune.yaml";
+  ASSERT_EQ(runRowsim("tune " + tune + " -j 1 --quiet --out " + serial.string()).exit_code, 0);
+  ASSERT_EQ(runRowsim("tune " + tune + " -j 2 --quiet --out " + parallel.string()).exit_code, 0);
+  EXPECT_EQ(readFile(serial / "tune.csv"), readFile(parallel / "tune.csv"));
+  EXPECT_EQ(readFile(serial / "best.yaml"), readFile(parallel / "best.yaml"));
+  for (const char* file : {"convergence.png", "report.html"}) {
+    EXPECT_TRUE(std::filesystem::exists(serial / file)) << file;
+  }
+
+  // The best search candidate's row: its keys and objective.
+  std::istringstream csv(readFile(serial / "tune.csv"));
+  std::string line;
+  std::getline(csv, line);  // header: candidate,phase,label,seeds,moving_average,deadband,objective
+  std::string best_average, best_deadband;
+  double best_objective = INFINITY;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 7u) << line;
+    if (f[1] == "holdout") continue;
+    if (std::stod(f[6]) < best_objective) {
+      best_objective = std::stod(f[6]);
+      best_average = f[4];
+      best_deadband = f[5];
+    }
+  }
+  const std::string yaml = readFile(serial / "best.yaml");
+  EXPECT_NE(yaml.find("controller.moving_average: " + best_average + "\n"), std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("controller.deadband_mm: " + best_deadband + "\n"), std::string::npos)
+      << yaml;
+  double sum_mm = 0;
+  for (const int seed : {1, 2}) {
+    const auto out = freshDir("tune_by_hand_" + std::to_string(seed));
+    ASSERT_EQ(runRowsim("run " + std::string(ROWSIM_SOURCE_DIR) +
+                        "/scenarios/field/soybean_1.5.yaml --set tractor.run_length_m=5" +
+                        " --set controller.moving_average=" + best_average +
+                        " --set controller.deadband_mm=" + best_deadband + " --seed " +
+                        std::to_string(seed) + " --quiet --out " + out.string())
+                  .exit_code,
+              0);
+    sum_mm += readJson(out / "summary.json")["metrics"]["implement_rms_mm"].get<double>();
+  }
+  // The same runs: the same numbers, to the last bits of the mean.
+  EXPECT_NEAR(sum_mm / 2.0, best_objective, 1e-12 * best_objective);
 }
 
 TEST(Cli, BenchLengthReportsPeakMemoryAndTimePerMetreAtBothEnds) {

@@ -200,7 +200,22 @@ INSTANTIATE_TEST_SUITE_P(
         StrictCase{"roles_unknown_steered_wheel",
                    "run --set tractor.steered_wheels=front_wheel",
                    {"tractor.steered_wheels", "'front_wheel'", "tractor.wheel_links"}},
-        // 13. A measured terrain: a raster, placed over the whole field.
+        // 13. Tune files: known keys, ranges within the keys', metrics the
+        // runs report, a budget that reaches every integer combination.
+        StrictCase{"tune_unknown_key",
+                   "tune " + kBad + "/tune_unknown_key.yaml",
+                   {"tune_unknown_key.yaml:7", "unknown key 'iterations'", "budget"}},
+        StrictCase{"tune_out_of_range",
+                   "tune " + kBad + "/tune_out_of_range.yaml",
+                   {"tune_out_of_range.yaml:4", "parameters.controller.deadband_mm",
+                    "within the key's own, 0 to 100 mm"}},
+        StrictCase{"tune_rig_metric",
+                   "tune " + kBad + "/tune_rig_metric.yaml",
+                   {"tune_rig_metric.yaml", "metric 'gain_db'", "soybean_1.5.yaml"}},
+        StrictCase{"tune_small_budget",
+                   "tune " + kBad + "/tune_small_budget.yaml",
+                   {"tune_small_budget.yaml", "budget: 10 runs", "7 combinations"}},
+        // 14. A measured terrain: a raster, placed over the whole field.
         StrictCase{"terrain_missing",
                    "run --set field.terrain=" + kBad + "/no_such_dem.tif",
                    {"no_such_dem.tif", "field.terrain", "no such file"}},
