@@ -161,6 +161,18 @@ rows:
   - {id: detection.soybean_1.5, experiment: "detection, soybean (ch. 4)", source: chapter 4,
      quantity: "detection RMS at 1.5 m/s [mm]", check: band, run: soybean_1.5,
      metric: detection_rms_mm, thesis: 29, band_times: [0.7, 1.3]}
+  # The thesis read these off video stills at stations: the same runs
+  # measured that way (the last detection at each 0.2 m station against
+  # the row's place then), beside the per-face figures above.
+  - {id: detection.soybean_0.5.at_stations, experiment: "detection, soybean (ch. 4)",
+     source: chapter 4, quantity: "detection at the stations, 0.5 m/s [mm]", check: report,
+     run: soybean_0.5, metric: detection_station_rms_mm, thesis_text: "17 (stills)"}
+  - {id: detection.soybean_1.0.at_stations, experiment: "detection, soybean (ch. 4)",
+     source: chapter 4, quantity: "detection at the stations, 1.0 m/s [mm]", check: report,
+     run: soybean_1.0, metric: detection_station_rms_mm, thesis_text: "between 17 and 29"}
+  - {id: detection.soybean_1.5.at_stations, experiment: "detection, soybean (ch. 4)",
+     source: chapter 4, quantity: "detection at the stations, 1.5 m/s [mm]", check: report,
+     run: soybean_1.5, metric: detection_station_rms_mm, thesis_text: "29 (stills)"}
   - {id: detection.soybean_grows_with_speed, experiment: "detection, soybean (ch. 4)",
      source: chapter 4, quantity: "grows with speed", check: greater,
      runs: [soybean_0.5, soybean_1.5], metric: detection_rms_mm, thesis_text: "17 -> 29 mm",

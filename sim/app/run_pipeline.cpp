@@ -87,6 +87,10 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   if (const auto* stations = sim.stage().stations()) {
     run::writeStationsCsv(*stations, dir / "stations.csv");
   }
+  if (const auto spectra = run::lateralSpectra(sim)) {
+    run::writePsdCsv(*spectra, dir / "psd.csv");
+    summary["lateral_psd"] = run::spectraSummary(*spectra);
+  }
   if (options.report && options.write_report) options.write_report(sim, summary, dir);
   run::writeJson(summary, dir / "summary.json");
   throwIfInterrupted();  // a signal during the report: still nothing complete

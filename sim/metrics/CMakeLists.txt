@@ -1,6 +1,7 @@
 # rowsim_metrics: pure functions that turn logged time series into the
 # thesis's figures of merit (step response, frequency response, Bode
-# bandwidth, tracking error statistics). Standard library and Eigen only.
+# bandwidth, tracking error statistics, spatial PSD). Standard library and
+# Eigen only (its FFT module for the PSD).
 add_library(rowsim_metrics
   bode.cpp
   dwell.cpp
@@ -10,6 +11,7 @@ add_library(rowsim_metrics
   line_fit.cpp
   series.cpp
   sine_fit.cpp
+  spatial_psd.cpp
   step_response.cpp
 )
 # Sources and users include "sim/metrics/<name>.hpp" from the repository root.

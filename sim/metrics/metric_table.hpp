@@ -50,6 +50,12 @@ inline constexpr MetricSpec kImplementRms{
 inline constexpr MetricSpec kImplementMax{"implement_max_mm", "mm",
                                           "largest absolute implement centre offset at a station",
                                           kFieldRun, kFieldRun};
+// The actuator speed the weave demands (chapter 2's requirement): the
+// tractor's lateral speed against its line, from station to station.
+inline constexpr MetricSpec kWeaveSpeedP95{
+    "weave_speed_p95_mm_s", "mm/s",
+    "95th percentile of the tractor's lateral speed from its line, station to station", kFieldRun,
+    kFieldRun};
 inline constexpr MetricSpec kImplementToTractorRmsRatio{
     "implement_to_tractor_rms_ratio", "-", "implement RMS over tractor RMS", kFieldRun, kFieldRun};
 
@@ -105,6 +111,10 @@ inline constexpr MetricSpec kTrackingMax{"tracking_max_mm", "mm",
 inline constexpr MetricSpec kDetectionRms{
     "detection_rms_mm", "mm", "RMS of detected minus true target position over found faces",
     kAnyRun, kAnyRun};
+inline constexpr MetricSpec kDetectionAtStationRms{
+    "detection_station_rms_mm", "mm",
+    "RMS over the stations of the last detection then against the target's place then", kFieldRun,
+    kFieldRun};
 inline constexpr MetricSpec kDetectionFoundFraction{
     "detection_found_fraction", "-", "share of faces in the run that found the target", kAnyRun,
     kFieldRun};

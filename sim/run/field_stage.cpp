@@ -167,7 +167,7 @@ class FieldStage : public Stage {
     tractor_->drive(steer_rad, force_n);
   }
 
-  void afterStep(double, double, double) override {
+  void afterStep(double, double t1_s, double) override {
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const Eigen::Isometry3d X_WS = implement_->X_WS();
     keepScenery(std::min(X_WC.translation().x(), X_WS.translation().x()),
@@ -176,7 +176,7 @@ class FieldStage : public Stage {
     const double tractor_offset = X_WC.translation().y() - nominalY_m(x);
     const double implement_offset =
         X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
-    stations_.add(x, tractor_offset, implement_offset);
+    stations_.add(x, t1_s, tractor_offset, implement_offset);
     distance_m_ = x - run_start_x_m_;
     tractor_y_m_ = X_WC.translation().y();
     tractor_nominal_y_m_ = nominalY_m(x);

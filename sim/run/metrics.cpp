@@ -1,5 +1,6 @@
 #include "sim/run/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -38,6 +39,49 @@ void detectionMetrics(const Simulation& sim, nlohmann::json& m) {
   m[metric::kFaces.name] = in_run;
 }
 
+// Detection as the thesis read it, off video stills at the stations: at
+// each station the last detection the controller holds (its last face that
+// found the target, however old), against where the target lies from the
+// sensor at that moment. While no face finds the row, an older detection
+// stands as the tractor weaves on, and its error grows.
+void stationDetectionMetric(const Simulation& sim, nlohmann::json& m) {
+  std::vector<double> errors_mm;
+  const std::vector<FaceRow>& faces = sim.faces();
+  std::size_t next = 0;
+  const FaceRow* last = nullptr;
+  for (const StationRow& st : *sim.stage().stations()) {
+    for (; next < faces.size() && faces[next].t_s <= st.t_s; ++next) {
+      if (faces[next].found) last = &faces[next];
+    }
+    // The target from the sensor is minus the sensor's offset from it.
+    if (last != nullptr) errors_mm.push_back((last->detected_y_m + st.implement_offset_m) * 1e3);
+  }
+  m[metric::kDetectionAtStationRms.name] =
+      errors_mm.empty() ? nlohmann::json(nullptr) : number(metrics::errorStats(errors_mm).rms);
+}
+
+// The speed the slide must reach to cancel the weave: the tractor's
+// lateral speed against its line between consecutive stations (0.2 m of
+// travel: 0.1 s at 2 m/s), its 95th percentile (nearest rank).
+void weaveSpeedMetric(const Simulation& sim, nlohmann::json& m) {
+  const std::vector<StationRow>& st = *sim.stage().stations();
+  std::vector<double> speeds_mm_s;
+  for (std::size_t i = 1; i < st.size(); ++i) {
+    const double dt_s = st[i].t_s - st[i - 1].t_s;
+    if (dt_s > 0.0) {
+      speeds_mm_s.push_back(std::abs(st[i].tractor_offset_m - st[i - 1].tractor_offset_m) / dt_s *
+                            1e3);
+    }
+  }
+  if (speeds_mm_s.empty()) {
+    m[metric::kWeaveSpeedP95.name] = nullptr;
+    return;
+  }
+  std::sort(speeds_mm_s.begin(), speeds_mm_s.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * speeds_mm_s.size()));
+  m[metric::kWeaveSpeedP95.name] = number(speeds_mm_s[std::max<std::size_t>(rank, 1) - 1]);
+}
+
 void fieldMetrics(const Simulation& sim, nlohmann::json& m) {
   std::vector<double> tractor_mm;
   std::vector<double> implement_mm;
@@ -59,6 +103,8 @@ void fieldMetrics(const Simulation& sim, nlohmann::json& m) {
   m[metric::kImplementRms.name] = number(implement.rms);
   m[metric::kImplementMax.name] = number(implement.max_abs);
   m[metric::kImplementToTractorRmsRatio.name] = number(implement.rms / tractor.rms);
+  stationDetectionMetric(sim, m);
+  weaveSpeedMetric(sim, m);
 }
 
 void stepMetrics(const Simulation& sim, nlohmann::json& m) {

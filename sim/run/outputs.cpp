@@ -43,6 +43,17 @@ void writeTraceCsv(const Simulation& sim, const std::filesystem::path& file) {
   finish(f, file);
 }
 
+void writePsdCsv(const LateralSpectra& spectra, const std::filesystem::path& file) {
+  File f = openForWriting(file);
+  std::fputs("frequency_cpm,tractor_psd_mm2_m,implement_psd_mm2_m\n", f.get());
+  for (std::size_t k = 0; k < spectra.tractor.frequency_cpm.size(); ++k) {
+    std::fprintf(f.get(), "%.9g,%.9g,%.9g\n", spectra.tractor.frequency_cpm[k],
+                 1e6 * spectra.tractor.density_m2_cpm[k],
+                 1e6 * spectra.implement.density_m2_cpm[k]);
+  }
+  finish(f, file);
+}
+
 void writeStationsCsv(const std::vector<StationRow>& stations, const std::filesystem::path& file) {
   File f = openForWriting(file);
   std::fputs("distance_m,tractor_offset_m,implement_offset_m\n", f.get());

@@ -25,6 +25,7 @@ struct TraceRow {
 // thesis read them from video stills.
 struct StationRow {
   double distance_m;          // travel since the measured run's start [m]
+  double t_s;                 // when the tractor passed it [s]
   double tractor_offset_m;    // tractor centre from its nominal line [m, +left]
   double implement_offset_m;  // sensor centre from the target line [m, +left]
 };

@@ -17,15 +17,15 @@ class StationSampler {
   // Stations at start_x_m + i * spacing_m for i = 0 .. floor(length / spacing).
   StationSampler(double start_x_m, double length_m, double spacing_m);
 
-  // Travel position x [m] and the two offsets [m] now.
-  void add(double x_m, double tractor_offset_m, double implement_offset_m);
+  // Travel position x [m], the time [s] and the two offsets [m] now.
+  void add(double x_m, double t_s, double tractor_offset_m, double implement_offset_m);
 
   bool complete() const { return next_ >= count_; }
   const std::vector<StationRow>& stations() const { return stations_; }
 
  private:
   struct Sample {
-    double x_m, tractor_m, implement_m;
+    double x_m, t_s, tractor_m, implement_m;
   };
   double start_x_m_;
   double spacing_m_;

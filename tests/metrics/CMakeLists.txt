@@ -8,6 +8,7 @@ add_executable(rowsim_metrics_tests
   series_test.cpp
   sine_fit_test.cpp
   step_response_test.cpp
+  spatial_psd_test.cpp
 )
 target_link_libraries(rowsim_metrics_tests PRIVATE rowsim_metrics GTest::gtest_main)
 # The prefix keeps these names apart from other folders' tests in CTest.

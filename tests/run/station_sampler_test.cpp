@@ -21,6 +21,9 @@ constexpr double kPi = 3.14159265358979323846;
 // double operations on values of order 10 m [m].
 constexpr double kExact_m = 1e-12;
 
+// The travel speed the feeds assume: the time is x / speed [m/s].
+constexpr double kSpeed_m_s = 2.0;
+
 // Feeds the sampler from x_begin to x_end in steps drawn from [min, max];
 // the offsets are given by two functions of x.
 template <typename F, typename G>
@@ -28,8 +31,10 @@ void feed(StationSampler& sampler, double x_begin, double x_end, double step_min
           F tractor, G implement, unsigned seed = 5) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> step(step_min, step_max);
-  for (double x = x_begin; x <= x_end; x += step(rng)) sampler.add(x, tractor(x), implement(x));
-  sampler.add(x_end, tractor(x_end), implement(x_end));
+  for (double x = x_begin; x <= x_end; x += step(rng)) {
+    sampler.add(x, x / kSpeed_m_s, tractor(x), implement(x));
+  }
+  sampler.add(x_end, x_end / kSpeed_m_s, tractor(x_end), implement(x_end));
 }
 
 TEST(StationSampler, TwentyMetresAtTwentyCentimetresAreOneHundredAndOneStations) {
@@ -60,6 +65,7 @@ TEST(StationSampler, InterpolatesLinearlyBetweenStepsOfAnySize) {
       const StationRow& row = sampler.stations()[i];
       EXPECT_NEAR(row.tractor_offset_m, tractor(x), kExact_m) << "station " << i;
       EXPECT_NEAR(row.implement_offset_m, implement(x), kExact_m) << "station " << i;
+      EXPECT_NEAR(row.t_s, x / kSpeed_m_s, kExact_m) << "station " << i;  // time is linear too
     }
   }
 }
@@ -89,14 +95,14 @@ TEST(StationSampler, CurvedOffsetsAreReadToTheInterpolationErrorBound) {
 TEST(StationSampler, CompletesAtTheLastStationAndAddsNoMore) {
   StationSampler sampler(5.0, 20.0, 0.2);
   EXPECT_FALSE(sampler.complete());
-  sampler.add(4.99, 0.0, 0.0);
-  sampler.add(24.9, 0.0, 0.0);
+  sampler.add(4.99, 0.0, 0.0, 0.0);
+  sampler.add(24.9, 1.0, 0.0, 0.0);
   EXPECT_FALSE(sampler.complete());
   EXPECT_EQ(sampler.stations().size(), 100u);  // 5.0 .. 24.8 m
-  sampler.add(25.0, 0.0, 0.0);                 // the last station exactly
+  sampler.add(25.0, 1.1, 0.0, 0.0);            // the last station exactly
   EXPECT_TRUE(sampler.complete());
   EXPECT_EQ(sampler.stations().size(), 101u);
-  sampler.add(30.0, 0.0, 0.0);
+  sampler.add(30.0, 1.2, 0.0, 0.0);
   EXPECT_TRUE(sampler.complete());
   EXPECT_EQ(sampler.stations().size(), 101u);
 }

@@ -147,6 +147,31 @@ Figure fieldRunFigure(const std::string& title, const std::vector<double>& dista
   return figure;
 }
 
+Figure spatialPsdFigure(const std::string& title, const std::vector<double>& frequency_cpm,
+                        const std::vector<double>& tractor_m2_cpm,
+                        const std::vector<double>& implement_m2_cpm) {
+  requireSeries("spatialPsdFigure", frequency_cpm, {&tractor_m2_cpm, &implement_m2_cpm});
+  std::vector<double> f, tractor_db, implement_db;
+  const auto db = [](double m2_cpm) { return 10.0 * std::log10(std::max(m2_cpm * 1e6, 1e-12)); };
+  for (std::size_t k = 1; k < frequency_cpm.size(); ++k) {
+    f.push_back(frequency_cpm[k]);
+    tractor_db.push_back(db(tractor_m2_cpm[k]));
+    implement_db.push_back(db(implement_m2_cpm[k]));
+  }
+  Panel panel;
+  panel.x_label = "spatial frequency [cycles/m]";
+  panel.y_label = "PSD [dB re 1 mm^2/(cycle/m)]";
+  panel.log_x = true;
+  if (!f.empty()) panel.x_range = span(f);
+  panel.curves.push_back(line("tractor centre", f, tractor_db, kThinLine, kTractorColour));
+  panel.curves.push_back(
+      line("implement (sensor) centre", f, implement_db, kThickLine, kImplementColour));
+  Figure figure;
+  figure.title = title;
+  figure.panels.push_back(std::move(panel));
+  return figure;
+}
+
 Figure stepResponseFigure(const std::string& title, const std::vector<double>& t_s,
                           const std::vector<double>& target_y_m,
                           const std::vector<double>& implement_y_m,

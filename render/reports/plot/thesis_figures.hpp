@@ -20,6 +20,14 @@ Figure fieldRunFigure(const std::string& title, const std::vector<double>& dista
                       const std::vector<double>& tractor_offset_m,
                       const std::vector<double>& implement_offset_m);
 
+// Chapter 2's description of weaving: the PSD of the tractor's and the
+// implement's lateral offsets per unit of travel [m^2 / (cycles/m)]
+// against spatial frequency [cycles/m] (log axis, the zero bin left out),
+// drawn in dB re 1 mm^2 / (cycle/m).
+Figure spatialPsdFigure(const std::string& title, const std::vector<double>& frequency_cpm,
+                        const std::vector<double>& tractor_m2_cpm,
+                        const std::vector<double>& implement_m2_cpm);
+
 // Figure 6.6: target and implement lateral position [mm] against time [s],
 // and below it the control voltage [V] on the same time axis.
 Figure stepResponseFigure(const std::string& title, const std::vector<double>& t_s,

@@ -11,6 +11,7 @@
 #include "render/reports/plot/figure_writer.hpp"
 #include "render/reports/plot/thesis_figures.hpp"
 #include "sim/metrics/metric_table.hpp"
+#include "sim/run/lateral_spectra.hpp"
 
 namespace rowsim::render {
 namespace {
@@ -68,6 +69,37 @@ void fieldPlots(const run::Simulation& sim, const std::filesystem::path& dir, Im
                                          tractor, implement),
                     dir / "field_run");
   images.push_back(dir / "field_run.png");
+  if (const auto spectra = run::lateralSpectra(sim)) {
+    plot::writeFigure(
+        plot::spatialPsdFigure(name + ": lateral offsets' PSD per metre of travel",
+                               spectra->tractor.frequency_cpm, spectra->tractor.density_m2_cpm,
+                               spectra->implement.density_m2_cpm),
+        dir / "psd");
+    images.push_back(dir / "psd.png");
+  }
+}
+
+// The weave's mean square per band of spatial frequency, and the share of
+// it the implement removes (summary.json's lateral_psd).
+report::ReportSection spectrumSection(const nlohmann::json& psd) {
+  report::ReportSection section;
+  section.heading = "Weave spectrum";
+  section.facts = {{"method", psd.at("method").get<std::string>()},
+                   {"segments", std::to_string(psd.at("segments").get<int>())}};
+  for (const auto& band : psd.at("bands")) {
+    std::ostringstream name;
+    name << band.at("from_cpm").get<double>() << "-" << band.at("to_cpm").get<double>()
+         << " cycles/m: ";
+    section.metrics.push_back({name.str() + "tractor mean square",
+                               formatNumber(band.at("tractor_mean_square_mm2")), "mm^2", "", ""});
+    section.metrics.push_back({name.str() + "implement mean square",
+                               formatNumber(band.at("implement_mean_square_mm2")), "mm^2", "", ""});
+    if (band.at("removed_fraction").is_number()) {
+      section.metrics.push_back(
+          {name.str() + "share removed", formatNumber(band.at("removed_fraction")), "", "", ""});
+    }
+  }
+  return section;
 }
 
 void stepPlots(const run::Simulation& sim, const std::filesystem::path& dir, Images& images) {
@@ -142,6 +174,8 @@ void writeRunReport(const run::Simulation& sim, const nlohmann::json& summary,
   page.title = "rowsim: " + s.name;
   page.subtitle = s.description;
   page.sections.push_back(section);
+  if (summary.contains("lateral_psd"))
+    page.sections.push_back(spectrumSection(summary["lateral_psd"]));
   report::writeReport(page, dir / "report.html");
 }
 
