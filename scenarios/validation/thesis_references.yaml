@@ -40,6 +40,12 @@ runs:
   static_h300: {scenario: indoor/static_detection.yaml, set: [sensor.mount_height_mm=300]}
   static_h400: {scenario: indoor/static_detection.yaml, set: [sensor.mount_height_mm=400]}
   static_h500: {scenario: indoor/static_detection.yaml, set: [sensor.mount_height_mm=500]}
+  crop_h300: {scenario: indoor/static_detection.yaml,
+              set: [rig.target=crop_model, sensor.mount_height_mm=300]}
+  crop_h400: {scenario: indoor/static_detection.yaml,
+              set: [rig.target=crop_model, sensor.mount_height_mm=400]}
+  crop_h500: {scenario: indoor/static_detection.yaml,
+              set: [rig.target=crop_model, sensor.mount_height_mm=500]}
   groove_0.5: {scenario: field/line_marker_0.5.yaml}
   groove_1.0: {scenario: field/line_marker_1.0.yaml}
   groove_1.5: {scenario: field/line_marker_1.5.yaml}
@@ -139,6 +145,15 @@ rows:
   - {id: detection.static_500mm, experiment: "detection, static indoor (ch. 4)", source: chapter 4,
      quantity: "detection RMS, sensor at 500 mm [mm]", check: band, run: static_h500,
      metric: detection_rms_mm, thesis_text: "<= 5.7", band: [0, 5.7]}
+  - {id: detection.crop_static_300mm, experiment: "detection, static crop model (ch. 4)",
+     source: chapter 4, quantity: "detection RMS, sensor at 300 mm [mm]", check: band,
+     run: crop_h300, metric: detection_rms_mm, thesis_text: "<= 5.7", band: [0, 5.7]}
+  - {id: detection.crop_static_400mm, experiment: "detection, static crop model (ch. 4)",
+     source: chapter 4, quantity: "detection RMS, sensor at 400 mm [mm]", check: band,
+     run: crop_h400, metric: detection_rms_mm, thesis_text: "<= 5.7", band: [0, 5.7]}
+  - {id: detection.crop_static_500mm, experiment: "detection, static crop model (ch. 4)",
+     source: chapter 4, quantity: "detection RMS, sensor at 500 mm [mm]", check: band,
+     run: crop_h500, metric: detection_rms_mm, thesis_text: "<= 5.7", band: [0, 5.7]}
   - {id: detection.groove_0.5, experiment: "detection, groove in the field (ch. 4)",
      source: chapter 4, quantity: "detection RMS at 0.5 m/s [mm]", check: band, run: groove_0.5,
      metric: detection_rms_mm, thesis_text: "< 20", band: [0, 20]}

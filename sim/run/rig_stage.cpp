@@ -9,12 +9,16 @@
 //   crank:      one V-model moved sideways sinusoidally by a crank.
 //   trajectory: one V-model moved sideways along a CSV trajectory.
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
 #include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/seeds.hpp"
 #include "sim/core/units.hpp"
+#include "sim/field/plant_field.hpp"
+#include "sim/geometry/triangle_mesh.hpp"
 #include "sim/run/stage.hpp"
 #include "sim/world/collision_groups.hpp"
 #include "sim/world/rig_models.hpp"
@@ -89,7 +93,9 @@ class RigStage : public Stage {
       plate_ = world_.addKinematicMesh(plate_mesh, world::kRigTargetGroup, atBoard(0.0));
       scene_.props.push_back({plate_mesh, atBoard(0.0), true});
     } else {
-      const auto board_mesh = world::vModelBoard({0.0}, v_width_m, v_depth_m, board);
+      const auto board_mesh = s_.rig.target == scenario::RigTarget::kCropModel
+                                  ? cropModel(board)
+                                  : world::vModelBoard({0.0}, v_width_m, v_depth_m, board);
       board_ =
           world_.addKinematicMesh(board_mesh, world::kRigTargetGroup, atBoard(targetMotion_m(0.0)));
       scene_.props.push_back({board_mesh, atBoard(targetMotion_m(0.0)), false});
@@ -143,6 +149,51 @@ class RigStage : public Stage {
     if (plate_) return t_s >= s_.rig.step_time_s ? sensor_y0_m_ + step_m_ : sensor_y0_m_;
     return sensor_y0_m_ + targetMotion_m(t_s);
   }
+  // Chapter 4's crop model: a replica soybean plant standing on the
+  // table, made by the field's plant model from the field.* plant keys
+  // (its height, leaf span and leaflet mesh; no scatter, no size
+  // variation: a replica is the nominal plant), its stem at the board's
+  // origin, under the scan line. In the board's frame [m].
+  geometry::TriangleMesh cropModel(const world::Rect& board) const {
+    geometry::TriangleMesh mesh = world::vModelBoard({}, 0.0, 0.0, board);
+    field::PlantFieldSpec spec;
+    spec.row_offsets_m = {0.0};
+    spec.x_begin_m = 0.0;
+    spec.x_end_m = 0.5 * mmToM(s_.field.plant_spacing_mm);  // one slot
+    spec.spacing_m = mmToM(s_.field.plant_spacing_mm);
+    spec.scatter_along_m = 0.0;
+    spec.scatter_across_m = 0.0;
+    spec.gap_probability = 0.0;
+    spec.height_m = mmToM(s_.field.plant_height_mm);
+    spec.leaf_width_m = mmToM(s_.field.leaf_width_mm);
+    spec.size_variation = 0.0;
+    spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
+    const field::PlantGenerator replica(spec, streamSeed(s_.sim.seed, Stream::kPlants));
+    for (field::Plant plant : replica.plantsIn(-1.0, 1.0, [](double, double) { return 0.0; })) {
+      turnAcrossTheScan(plant);
+      geometry::appendMesh(mesh, plant.mesh_W);
+    }
+    return mesh;
+  }
+
+  // As the thesis's operator set a replica down, its leaves across the
+  // laser's line: the plant is turned about its stem until its canopy's
+  // long horizontal axis (the principal axis of its vertices seen from
+  // above) lies across the row, along y.
+  static void turnAcrossTheScan(field::Plant& plant) {
+    Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+    for (const Eigen::Vector3d& v : plant.mesh_W.vertices_m) {
+      const Eigen::Vector2d d = (v - plant.base_W).head<2>();
+      spread += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(spread);
+    const Eigen::Vector2d longest = axes.eigenvectors().col(1);
+    const double turn_rad = 0.5 * kPi - std::atan2(longest.y(), longest.x());
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (Eigen::Vector3d& v : plant.mesh_W.vertices_m) v = plant.base_W + R * (v - plant.base_W);
+  }
+
   Eigen::Isometry3d atBoard(double y_m, double x_m = 0.0) const {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = Eigen::Vector3d(scan_x_m_ + x_m, sensor_y0_m_ + y_m, 0.0);

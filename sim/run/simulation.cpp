@@ -35,9 +35,10 @@ std::string shortestText(double value) {
 
 std::string controllerConfig(const scenario::Scenario& s) {
   std::ostringstream config;
-  // The rig's target is a V-model: a groove to the controller.
-  const bool groove =
-      s.sim.type == scenario::SimType::kRig || s.field.target == scenario::FieldTarget::kGroove;
+  // The rig's V-model is a groove to the controller, its crop model a row.
+  const bool groove = s.sim.type == scenario::SimType::kRig
+                          ? s.rig.target == scenario::RigTarget::kVModel
+                          : s.field.target == scenario::FieldTarget::kGroove;
   config << "mode=" << (groove ? "groove" : "row")
          << ";mount_height_m=" << shortestText(mmToM(s.sensor.mount_height_mm))
          << ";deadband_mm=" << shortestText(s.controller.deadband_mm)

@@ -654,6 +654,10 @@ void validateScenario(const Scenario& s) {
   if (s.sim.type == SimType::kField && !s.field.line_csv.empty()) checkSurveyedLine(s);
   if (s.sim.type == SimType::kField && !s.field.plants_csv.empty()) checkSurveyedPlants(s);
   if (s.sim.type == SimType::kField && !s.field.terrain.empty()) checkMeasuredTerrain(s);
+  require(s.sim.type != SimType::kRig || s.rig.target != RigTarget::kCropModel ||
+              s.rig.motion != RigMotion::kStep,
+          "rig.target 'crop_model' stands on the table and moves with it: rig.motion crank or "
+          "trajectory (the step's sliding plate is made for the V-model)");
   require(s.rig.motion != RigMotion::kTrajectory || !s.rig.trajectory_csv.empty(),
           "rig.motion 'trajectory' needs rig.trajectory_csv");
   require(s.render.width_px % 2 == 0 && s.render.height_px % 2 == 0,

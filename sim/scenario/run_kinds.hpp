@@ -1,5 +1,6 @@
 #pragma once
-// The kinds of run a scenario names (sim.type, field.target, rig.motion),
+// The kinds of run a scenario names (sim.type, field.target, rig.motion,
+// rig.target),
 // read from their text once, when the scenario loads; code compares the
 // enums. The scenario file, `rowsim keys` and the JSON dumps use the names
 // below, indexed by the enum's value: the schema's choices are these lists.
@@ -15,10 +16,12 @@ namespace rowsim::scenario {
 enum class SimType { kField, kRig };       // the tractor drives a row; the indoor test rig
 enum class FieldTarget { kGroove, kRow };  // line-marker V-groove; soybean rows
 enum class RigMotion { kStep, kCrank, kTrajectory };  // sliding plate; crank; rig.trajectory_csv
+enum class RigTarget { kVModel, kCropModel };         // cardboard V-model; a replica soybean plant
 
 inline const std::vector<std::string> kSimTypeNames{"field", "rig"};
 inline const std::vector<std::string> kFieldTargetNames{"groove", "row"};
 inline const std::vector<std::string> kRigMotionNames{"step", "crank", "trajectory"};
+inline const std::vector<std::string> kRigTargetNames{"v_model", "crop_model"};
 
 inline const std::string& name(SimType type) {
   return kSimTypeNames[static_cast<std::size_t>(type)];
@@ -28,6 +31,9 @@ inline const std::string& name(FieldTarget target) {
 }
 inline const std::string& name(RigMotion motion) {
   return kRigMotionNames[static_cast<std::size_t>(motion)];
+}
+inline const std::string& name(RigTarget target) {
+  return kRigTargetNames[static_cast<std::size_t>(target)];
 }
 
 // The run kind of the metric table: a field run, or the rig's motion (a

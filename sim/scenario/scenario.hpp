@@ -153,18 +153,19 @@ struct ControllerParams {
 
 // The indoor test rig (type: rig).
 struct RigParams {
-  RigMotion motion = RigMotion::kStep;  // step, crank or trajectory
-  double duration_s = 6;                // simulated time [s]
-  double step_mm = 60;                  // step distance (sliding plate) [mm]
-  double step_time_s = 1.0;             // when the plate is pulled [s]
-  double plate_speed_m_s = 0.4;         // speed of the sliding plate as pulled by hand [m/s]
-  double crank_amplitude_mm = 75;       // half of the full 150 mm crank stroke [mm]
-  double frequency_hz = 0.1;            // crank frequency [Hz]
-  double settle_cycles = 1;             // crank cycles skipped before analysis [-]
-  int cycles = 3;                       // crank cycles analysed [-]
-  std::string trajectory_csv;           // trajectory: CSV (t_s, target_y_m)
-  double v_model_width_mm = 60;         // V-model opening [mm]
-  double v_model_depth_mm = 70;         // V-model depth [mm]
+  RigMotion motion = RigMotion::kStep;    // step, crank or trajectory
+  RigTarget target = RigTarget::kVModel;  // what lies under the sensor: V-model or crop model
+  double duration_s = 6;                  // simulated time [s]
+  double step_mm = 60;                    // step distance (sliding plate) [mm]
+  double step_time_s = 1.0;               // when the plate is pulled [s]
+  double plate_speed_m_s = 0.4;           // speed of the sliding plate as pulled by hand [m/s]
+  double crank_amplitude_mm = 75;         // half of the full 150 mm crank stroke [mm]
+  double frequency_hz = 0.1;              // crank frequency [Hz]
+  double settle_cycles = 1;               // crank cycles skipped before analysis [-]
+  int cycles = 3;                         // crank cycles analysed [-]
+  std::string trajectory_csv;             // trajectory: CSV (t_s, target_y_m)
+  double v_model_width_mm = 60;           // V-model opening [mm]
+  double v_model_depth_mm = 70;           // V-model depth [mm]
 };
 
 // Offscreen rendering, when asked for.

@@ -193,6 +193,9 @@ std::vector<KeySpec> makeKeys() {
       ROWSIM_KEY("controller.extra", controller.extra, "-", 0, 0,
                  "further key=value;... passed to the controller as they are"),
 
+      ROWSIM_CHOICE("rig.target", rig.target, kRigTargetNames,
+                    "under the sensor: v_model (the cardboard V) or crop_model (a replica soybean "
+                    "plant made with the field.* plant keys, chapter 4)"),
       ROWSIM_CHOICE("rig.motion", rig.motion, kRigMotionNames,
                     "step: sliding plate; crank: sinusoid; trajectory: rig.trajectory_csv"),
       ROWSIM_KEY("rig.duration_s", rig.duration_s, "s", 0.5, 3600,
