@@ -5,6 +5,7 @@
 #include "sim/field/elevation_raster.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -44,7 +45,8 @@ class ElevationRaster : public ::testing::Test {
   void SetUp() override {
     folder_ = std::filesystem::temp_directory_path() /
               ("rowsim_elevation_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+               std::to_string(::getpid()));
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
   }

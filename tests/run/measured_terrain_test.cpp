@@ -6,6 +6,7 @@
 // groove over it.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -52,7 +53,11 @@ double rms(const std::vector<double>& values) {
 class MeasuredTerrain : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() / "rowsim_measured_terrain_test";
+    // A folder per test and process: ctest runs this fixture's tests side by side.
+    folder_ = std::filesystem::temp_directory_path() /
+              ("rowsim_measured_terrain_" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+               std::to_string(::getpid()));
     std::filesystem::remove_all(folder_);
     std::filesystem::create_directories(folder_);
     test::GeoTiff tiff;
