@@ -262,6 +262,12 @@ const std::vector<std::string> kTaskFolders = {"cases/", "cluster/"};
 // A Slurm sweep's results collected into its folder: written beside it
 // first, then moved in, then the folder sealed.
 int collect(const std::filesystem::path& dir, bool quiet) {
+  // Only into a folder rowsim made for the sweep (its marker), before
+  // anything is written there.
+  if (!OutputFolder::isComplete(dir)) {
+    throw InputError(dir, std::string("not a rowsim sweep folder (no ") +
+                              OutputFolder::markerName() + "): nothing to collect into");
+  }
   const CasePlan plan = readCasePlan(dir);
   const SweepSpec spec = specFromJson(plan.about, planFile(dir));
   const std::vector<CaseResult> results = plannedResults(plan);
