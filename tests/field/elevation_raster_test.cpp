@@ -5,7 +5,6 @@
 #include "sim/field/elevation_raster.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "sim/core/input_error.hpp"
 #include "sim/core/units.hpp"
 #include "tests/field/geotiff_writer.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::field {
 namespace {
@@ -40,20 +40,10 @@ test::GeoTiff planeTiff() {
   return tiff;
 }
 
-class ElevationRaster : public ::testing::Test {
+class ElevationRaster : public test::TempFolderTest {
  protected:
-  void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() /
-              ("rowsim_elevation_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-               std::to_string(::getpid()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
-  }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
-
-  std::filesystem::path write(const test::GeoTiff& tiff) {
-    const std::filesystem::path file = folder_ / "dem.tif";
+  std::filesystem::path writeTiff(const test::GeoTiff& tiff) {
+    const std::filesystem::path file = dir_ / "dem.tif";
     test::writeGeoTiff(file, tiff);
     return file;
   }
@@ -69,13 +59,12 @@ class ElevationRaster : public ::testing::Test {
     }
     return "";
   }
-
-  std::filesystem::path folder_;
 };
 
 TEST_F(ElevationRaster, APlaneIsReadBackInTheWorldFrameRelativeToTheOrigin) {
-  const ElevationModel dem = readElevationRaster(
-      write(planeTiff()), "field.terrain", {kOriginEast_m, kOriginNorth_m, kHeading_deg}, kField);
+  const ElevationModel dem =
+      readElevationRaster(writeTiff(planeTiff()), "field.terrain",
+                          {kOriginEast_m, kOriginNorth_m, kHeading_deg}, kField);
   // Only the pixels around the field are held: its 30 m x 2.4 m at 30
   // degrees spans about 16 x 27 m, 65 x 110 pixels.
   EXPECT_LT(dem.columns() * dem.rows(), 90 * 130);
@@ -103,7 +92,7 @@ TEST_F(ElevationRaster, ARotatedRasterIsPlacedByItsGeotransform) {
   tiff.width = 200;
   tiff.height = 240;
   tiff.geotransform = {kOriginEast_m - 20.0, 0.0, 0.25, kOriginNorth_m + 40.0, -0.25, 0.0};
-  const ElevationModel dem = readElevationRaster(write(tiff), "field.terrain",
+  const ElevationModel dem = readElevationRaster(writeTiff(tiff), "field.terrain",
                                                  {kOriginEast_m, kOriginNorth_m, 90.0}, kField);
   // Heading east: world +x is east, +y north.
   EXPECT_NEAR(dem.height_m(10.0, 0.0), 0.2, 1e-4);
@@ -117,7 +106,7 @@ TEST_F(ElevationRaster, NodataAwayFromTheFieldIsHarmlessAndUnderItIsRefused) {
   tiff.height_m = [](double east_m, double north_m) {
     return east_m < kOriginEast_m - 15.0 ? -9999.0 : plane_m(east_m, north_m);
   };
-  EXPECT_EQ(errorOf(write(tiff)), "");
+  EXPECT_EQ(errorOf(writeTiff(tiff)), "");
   // A hole 10 m up the row.
   tiff.height_m = [](double east_m, double north_m) {
     const double x_m = 10.0;
@@ -127,42 +116,42 @@ TEST_F(ElevationRaster, NodataAwayFromTheFieldIsHarmlessAndUnderItIsRefused) {
                ? -9999.0
                : plane_m(east_m, north_m);
   };
-  const std::string error = errorOf(write(tiff));
+  const std::string error = errorOf(writeTiff(tiff));
   EXPECT_NE(error.find("field.terrain: has no data (its nodata value)"), std::string::npos)
       << error;
   EXPECT_NE(error.find("under the field"), std::string::npos) << error;
 }
 
 TEST_F(ElevationRaster, RefusesWhatItCannotPlaceInMetres) {
-  const std::filesystem::path missing = folder_ / "no_such.tif";
+  const std::filesystem::path missing = dir_ / "no_such.tif";
   EXPECT_EQ(errorOf(missing), missing.string() + ": field.terrain: no such file");
 
-  const std::filesystem::path text = folder_ / "notes.tif";
+  const std::filesystem::path text = dir_ / "notes.tif";
   std::ofstream(text) << "not a raster\n";
   EXPECT_NE(errorOf(text).find("cannot be read as a raster"), std::string::npos) << errorOf(text);
 
   test::GeoTiff degrees = planeTiff();
   degrees.epsg = 4326;
   degrees.geotransform = {16.0, 1e-6, 0.0, 47.8, 0.0, -1e-6};
-  const std::string geographic = errorOf(write(degrees), {16.0001, 47.7999, 30.0});
+  const std::string geographic = errorOf(writeTiff(degrees), {16.0001, 47.7999, 30.0});
   EXPECT_NE(geographic.find("geographic (degrees"), std::string::npos) << geographic;
 
   test::GeoTiff feet = planeTiff();
   feet.epsg = 2227;  // California zone 3, US survey feet
-  const std::string us_feet = errorOf(write(feet));
+  const std::string us_feet = errorOf(writeTiff(feet));
   EXPECT_NE(us_feet.find("unit is US survey foot"), std::string::npos) << us_feet;
 
   test::GeoTiff unreferenced = planeTiff();
   unreferenced.georeferenced = false;
-  EXPECT_NE(errorOf(write(unreferenced)).find("has no georeferencing"), std::string::npos);
+  EXPECT_NE(errorOf(writeTiff(unreferenced)).find("has no georeferencing"), std::string::npos);
 
   test::GeoTiff height_in_feet = planeTiff();
   height_in_feet.unit = "ft";
-  EXPECT_NE(errorOf(write(height_in_feet)).find("its heights are in 'ft'"), std::string::npos);
+  EXPECT_NE(errorOf(writeTiff(height_in_feet)).find("its heights are in 'ft'"), std::string::npos);
 }
 
 TEST_F(ElevationRaster, RefusesARasterThatMissesTheRun) {
-  const std::filesystem::path file = write(planeTiff());
+  const std::filesystem::path file = writeTiff(planeTiff());
   // 1 km east: nowhere near.
   const std::string away = errorOf(file, {kOriginEast_m + 1000.0, kOriginNorth_m, kHeading_deg});
   EXPECT_NE(away.find("field.terrain: does not overlap the run"), std::string::npos) << away;

@@ -6,7 +6,6 @@
 // groove over it.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -21,6 +20,7 @@
 #include "sim/run/simulation.hpp"
 #include "tests/field/geotiff_writer.hpp"
 #include "tests/run/short_run.hpp"
+#include "tests/support/temp_folder_test.hpp"
 
 namespace rowsim::run {
 namespace {
@@ -50,16 +50,10 @@ double rms(const std::vector<double>& values) {
   return std::sqrt(sum / static_cast<double>(values.size()));
 }
 
-class MeasuredTerrain : public ::testing::Test {
+class MeasuredTerrain : public test::TempFolderTest {
  protected:
   void SetUp() override {
-    // A folder per test and process: ctest runs this fixture's tests side by side.
-    folder_ = std::filesystem::temp_directory_path() /
-              ("rowsim_measured_terrain_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-               std::to_string(::getpid()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
+    test::TempFolderTest::SetUp();
     test::GeoTiff tiff;
     // 0.1 m pixels over 40 m x 40 m around the row, north-up.
     tiff.width = 400;
@@ -69,10 +63,9 @@ class MeasuredTerrain : public ::testing::Test {
       const auto [x_m, y_m] = worldOf(east_m, north_m);
       return 180.0 + surface_m(x_m, y_m);
     };
-    dem_ = folder_ / "survey.tif";
+    dem_ = dir_ / "survey.tif";
     test::writeGeoTiff(dem_, tiff);
   }
-  void TearDown() override { std::filesystem::remove_all(folder_); }
 
   // The groove at 1 m/s on the survey, then `more` overrides.
   scenario::Scenario groove(const std::vector<std::string>& more) const {
@@ -87,7 +80,6 @@ class MeasuredTerrain : public ::testing::Test {
     return test::shippedScenario("scenarios/field/line_marker_1.0.yaml", overrides);
   }
 
-  std::filesystem::path folder_;
   std::filesystem::path dem_;
 };
 
