@@ -5,8 +5,10 @@ add_library(rowsim_core INTERFACE)
 target_include_directories(rowsim_core INTERFACE ${PROJECT_SOURCE_DIR})
 
 # What rowsim asks of the operating system everywhere: interrupt handling,
-# interruptible waits, how a child ended, a function run in a forked child.
+# interruptible waits, how a child ended, a function run in a forked child,
+# a worker thread.
 add_library(rowsim_os
+  core/background_worker.cpp
   core/interrupt.cpp
   core/interruptible_wait.cpp
   core/exit_status.cpp

@@ -18,6 +18,8 @@
 #include "sim/app/run_pipeline.hpp"
 #include "sim/app/transport_bench.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/run/field_scenery.hpp"
+#include "sim/run/field_specs.hpp"
 #include "sim/run/part_params.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/load.hpp"
@@ -33,13 +35,66 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 }
 
 struct Timing {
-  double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0;
+  double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0, pose_rays_s = 0;
   world::PhysicsWorld::WorkTime in_loop;  // Bullet's work timed inside the run's loop
   std::int64_t steps = 0, rays = 0;
   double sim_time_s = 0;
 };
 
-Timing measure(const scenario::Scenario& s) {
+double castAll(const world::PhysicsWorld& world,
+               const std::vector<world::PhysicsWorld::RayQuery>& rays, std::size_t begin,
+               std::size_t end, double& sink) {
+  const auto a = Clock::now();
+  for (std::size_t i = begin; i < end; ++i) {
+    sink += world.castRay(rays[i].origin_W, rays[i].direction_W, rays[i].max_m, rays[i].mask)
+                .distance_m;
+  }
+  return seconds(a, Clock::now());
+}
+
+// The run's own rays cast again in a bare world of the same scenery: their
+// time [s]. A field's tiles are made around the rays as they go, untimed,
+// with every plant in; a rig's world is the rig as it stands at the start.
+double castAgain(const scenario::Scenario& s,
+                 const std::vector<world::PhysicsWorld::RayQuery>& rays,
+                 const world::PhysicsWorld& rig_world, double& sink) {
+  if (s.sim.type == scenario::SimType::kRig) return castAll(rig_world, rays, 0, rays.size(), sink);
+  world::PhysicsWorld world(s.sim.solver_iterations);
+  run::FieldSpecs specs = run::fieldSpecs(s);
+  run::FieldScene scene;
+  scene.line = specs.line;
+  scene.terrain = specs.terrain;
+  run::FieldScenery scenery(run::tiledField(s, std::move(specs)), scene, world,
+                            run::laserParams(s.sensor));
+  // Tiles stand from kSceneryBehind_m behind a ray's origin to
+  // kSceneryAhead_m ahead of it; a ray reaches under 1 m: they serve every
+  // ray starting within this much of it [m].
+  constexpr double kServed_m = 4.0;
+  double total_s = 0;
+  for (std::size_t begin = 0; begin < rays.size();) {
+    const double x_m = rays[begin].origin_W.x();
+    scenery.keep(x_m, x_m);
+    scenery.admitAllPlants();
+    std::size_t end = begin;
+    while (end < rays.size() && std::abs(rays[end].origin_W.x() - x_m) < kServed_m) ++end;
+    total_s += castAll(world, rays, begin, end, sink);
+    begin = end;
+  }
+  return total_s;
+}
+
+// Every ray a run of the scenario casts, in order (the run is the same
+// every time: the same scenario and seed).
+std::vector<world::PhysicsWorld::RayQuery> raysOfRun(const scenario::Scenario& s) {
+  std::vector<world::PhysicsWorld::RayQuery> rays;
+  run::Simulation sim(s);
+  sim.physics().recordRays(&rays);
+  while (!sim.finished()) sim.step();
+  return rays;
+}
+
+Timing measure(const scenario::Scenario& s,
+               const std::vector<world::PhysicsWorld::RayQuery>& rays) {
   Timing t;
   {
     const auto a = Clock::now();
@@ -56,19 +111,25 @@ Timing measure(const scenario::Scenario& s) {
     t.sim_time_s = sim.time_s();
   }
   // The same work, bare: a fresh world of the same scenario stepped as many
-  // times (the machine at rest: Bullet's work per step is the same), and as
-  // many laser rays cast over one face's fan of beams.
+  // times (the machine at rest: Bullet's work per step is the same), and
+  // the run's rays cast again.
   run::Simulation bare(s);
   world::PhysicsWorld& world = bare.physics();
   const auto a = Clock::now();
   for (std::int64_t i = 0; i < t.steps; ++i) world.step(bare.dt_s());
   const auto b = Clock::now();
+  t.steps_s = seconds(a, b);
+  double sink = 0;  // keeps the casts from being optimised away
+  t.rays_s = castAgain(s, rays, world, sink);
+
+  // The measure of earlier benches, for comparison: as many rays over one
+  // face's fan of beams from the rest pose.
   const Eigen::Isometry3d X_WS = bare.implement().X_WS();
   const sensor::LaserParams laser = run::laserParams(s.sensor);
   const sensor::PolygonMirrorParams& mirror = laser.mirror;
   const double face_s = sensor::faceDuration_s(mirror);
-  const double reach_m = laser.range_max_m * 1.2;
-  double sink = 0;  // keeps the casts from being optimised away
+  const double reach_m = sensor::castReach_m(laser);
+  const auto c = Clock::now();
   for (std::int64_t i = 0; i < t.rays; ++i) {
     const sensor::Beam beam =
         sensor::beamAt(mirror, face_s * (0.3 + 0.4 * static_cast<double>(i % 64) / 64.0));
@@ -76,9 +137,7 @@ Timing measure(const scenario::Scenario& s) {
                                       reach_m, world::kLaserSees);
     sink += answer.distance_m;
   }
-  const auto c = Clock::now();
-  t.steps_s = seconds(a, b);
-  t.rays_s = seconds(b, c);
+  t.pose_rays_s = seconds(c, Clock::now());
   if (std::isnan(sink)) std::fprintf(stderr, " ");
   return t;
 }
@@ -232,9 +291,10 @@ int benchCommand(const BenchRequest& request) {
     benchLength(s);
     return 0;
   }
+  const std::vector<world::PhysicsWorld::RayQuery> rays = raysOfRun(s);
   Timing best;
   for (int i = 0; i < request.repeat; ++i) {
-    const Timing t = measure(s);
+    const Timing t = measure(s, rays);
     if (i == 0 || t.loop_s < best.loop_s) best = t;
   }
   const double bare_s = best.steps_s + best.rays_s;
@@ -248,9 +308,12 @@ int benchCommand(const BenchRequest& request) {
               best.sim_time_s / best.loop_s);
   std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s,
               1e6 * best.steps_s / best.steps);
-  std::printf("bare Bullet: rays        %.3f s, %.2f us per ray\n", best.rays_s,
-              1e6 * best.rays_s / best.rays);
+  std::printf("bare Bullet: rays        %.3f s, %.2f us per ray (the run's rays cast again)\n",
+              best.rays_s, 1e6 * best.rays_s / best.rays);
   std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
+  std::printf("  rays from one pose     %.3f s, %.2f us per ray; run / bare with these %.2f\n",
+              best.pose_rays_s, 1e6 * best.pose_rays_s / best.rays,
+              best.loop_s / (best.steps_s + best.pose_rays_s));
   // The same Bullet calls timed where the run makes them: what the loop
   // adds around Bullet (the controller, the scanner, the stage, records),
   // with the caches as the run leaves them.

@@ -12,6 +12,8 @@ target_link_libraries(rowsim_part_params
 # and output files: the one room that puts the others together.
 add_library(rowsim_run
   field_scene.cpp
+  field_scenery.cpp
+  field_specs.cpp
   field_stage.cpp
   rig_stage.cpp
   simulation.cpp

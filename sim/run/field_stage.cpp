@@ -5,10 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <future>
 #include <limits>
-#include <map>
 #include <optional>
 
 #include "sim/core/csv_table.hpp"
@@ -18,12 +15,11 @@
 #include "sim/driver/driver.hpp"
 #include "sim/driver/throttle.hpp"
 #include "sim/driver/weave.hpp"
-#include "sim/field/elevation_raster.hpp"
-#include "sim/field/field_tiles.hpp"
-#include "sim/field/plant_field.hpp"
 #include "sim/field/terrain.hpp"
 #include "sim/model/robot_description.hpp"
 #include "sim/run/field_scene.hpp"
+#include "sim/run/field_scenery.hpp"
+#include "sim/run/field_specs.hpp"
 #include "sim/run/part_params.hpp"
 #include "sim/run/stage.hpp"
 #include "sim/run/station_sampler.hpp"
@@ -39,14 +35,6 @@ constexpr double kAcceleration_m_s2 = 0.5;  // the driver pulls away gently
 // away, has stalled (stuck on the terrain, too little drive force): end it.
 constexpr double kStallDurationFactor = 3.0;
 constexpr double kStallGrace_s = 10.0;
-// Plants stop this far short of the terrain's ends [m]: a plant's canopy and
-// its scatter along the row stay on the terrain.
-constexpr double kPlantEndMargin_m = 0.3;
-constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per row and metre
-// Tiles of the field generated at a time [m]: small against the scenery
-// kept (kSceneryBehind_m + kSceneryAhead_m), so little more is held than
-// needed; any length gives the same field.
-constexpr double kTileLength_m = 2.0;
 // Around the start point, the ground the tractor is set down above [m]:
 // from its front axle (ahead) to its rear axle (behind), its track across.
 constexpr double kFootprintHalfLength_m = 2.0;
@@ -69,39 +57,13 @@ class FieldStage : public Stage {
       : s_(s),
         world_(world),
         stations_(kStartX_m + s.tractor.run_up_m, s.tractor.run_length_m, s.sim.station_spacing_m) {
-    const bool groove = s.field.target == scenario::FieldTarget::kGroove;
-    scene_.line.meander_amplitude_m = mmToM(s.field.meander_amplitude_mm);
-    scene_.line.meander_wavelength_m = s.field.meander_wavelength_m;
-    if (!s.field.line_csv.empty()) {
-      const InterpolationTable survey =
-          readInterpolationTable(s.resolve(s.field.line_csv), "x_m, y_m");
-      scene_.line.surveyed = std::make_shared<field::CubicSpline>(survey.x, survey.y);
-    }
+    FieldSpecs specs = fieldSpecs(s);
+    scene_.line = specs.line;
+    scene_.terrain = specs.terrain;
     sensor_offset_m_ = s.sensorLateralOffset_m();
-
-    field::TerrainSpec& terrain = scene_.terrain;
-    terrain.x_min_m = 0;
-    terrain.x_max_m = s.field.length_m;
-    terrain.y_min_m = -0.5 * s.field.width_m;
-    terrain.y_max_m = 0.5 * s.field.width_m;
-    terrain.spacing_m = mmToM(s.field.grid_mm);
-    terrain.roughness_rms_m = mmToM(s.field.roughness_rms_mm);
-    terrain.roughness_correlation_m = mmToM(s.field.roughness_correlation_mm);
-    terrain.groove = groove;
-    terrain.groove_width_m = mmToM(s.field.groove_width_mm);
-    terrain.groove_depth_m = mmToM(s.field.groove_depth_mm);
-    terrain.line = scene_.line;
-    if (!s.field.terrain.empty()) {
-      terrain.measured = std::make_shared<field::ElevationModel>(field::readElevationRaster(
-          s.resolve(s.field.terrain), "field.terrain",
-          {s.field.terrain_origin_x_m, s.field.terrain_origin_y_m, s.field.terrain_heading_deg},
-          {terrain.x_min_m, terrain.x_max_m, terrain.y_min_m, terrain.y_max_m}));
-    }
     try {
-      field_.emplace(terrain, streamSeed(s.sim.seed, Stream::kTerrain),
-                     groove ? std::nullopt : std::optional<field::PlantFieldSpec>(plantSpec()),
-                     streamSeed(s.sim.seed, Stream::kPlants), kTileLength_m);
-      keepScenery(kStartX_m, kStartX_m, false);
+      scenery_.emplace(tiledField(s, std::move(specs)), scene_, world_, laserParams(s.sensor));
+      scenery_->prepare(kStartX_m);
     } catch (const std::invalid_argument& e) {
       throw InputError(s.source.empty() ? "scenario" : s.source.string(),
                        std::string("field: ") + e.what());
@@ -156,6 +118,7 @@ class FieldStage : public Stage {
   }
 
   void beforeStep(double t_s, double dt_s) override {
+    scenery_->admitPlantsNear(implement_->X_WS());
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const driver::DriverView view{X_WC.translation().x(), X_WC.translation().y(),
                                   tractor_->heading_rad()};
@@ -170,8 +133,8 @@ class FieldStage : public Stage {
   void afterStep(double, double t1_s, double) override {
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const Eigen::Isometry3d X_WS = implement_->X_WS();
-    keepScenery(std::min(X_WC.translation().x(), X_WS.translation().x()),
-                std::max(X_WC.translation().x(), X_WS.translation().x()), true);
+    scenery_->keep(std::min(X_WC.translation().x(), X_WS.translation().x()),
+                   std::max(X_WC.translation().x(), X_WS.translation().x()));
     const double x = X_WC.translation().x();
     const double tractor_offset = X_WC.translation().y() - nominalY_m(x);
     const double implement_offset =
@@ -238,133 +201,11 @@ class FieldStage : public Stage {
                           run_end_x_m_, streamSeed(s_.sim.seed, Stream::kWeave));
   }
 
-  field::PlantFieldSpec plantSpec() const {
-    field::PlantFieldSpec spec;
-    spec.line = scene_.line;
-    spec.row_offsets_m.clear();
-    const int n = s_.field.row_count;
-    for (int i = 0; i < n; ++i) {
-      spec.row_offsets_m.push_back(mmToM((i - (n - 1) / 2) * s_.field.row_spacing_mm));
-    }
-    spec.x_begin_m = kPlantEndMargin_m;
-    spec.x_end_m = s_.field.length_m - kPlantEndMargin_m;
-    spec.spacing_m = mmToM(s_.field.plant_spacing_mm);
-    spec.scatter_along_m = mmToM(s_.field.plant_scatter_along_mm);
-    spec.scatter_across_m = mmToM(s_.field.plant_scatter_across_mm);
-    spec.gap_probability = s_.field.gap_probability;
-    spec.height_m = mmToM(s_.field.plant_height_mm);
-    spec.leaf_width_m = mmToM(s_.field.leaf_width_mm);
-    spec.size_variation = s_.field.plant_size_variation;
-    spec.stage = s_.field.plant_stage;
-    spec.stage_spread = s_.field.plant_stage_spread;
-    spec.weeds_per_m2 = s_.field.weeds_per_m2;
-    spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
-    if (!s_.field.plants_csv.empty()) spec.surveyed = surveyedPlants();
-    return spec;
-  }
-
-  // field.plants_csv's plants on the field (checked when the scenario was
-  // loaded), along x.
-  std::vector<field::SurveyedPlant> surveyedPlants() const {
-    const NamedColumns table =
-        readNamedColumns(s_.resolve(s_.field.plants_csv), "surveyed plants",
-                         scenario::kSurveyedPlantColumns, scenario::kSurveyedPlantOptionalColumns);
-    std::vector<field::SurveyedPlant> plants;
-    for (std::size_t i = 0; i < table.rows(); ++i) {
-      field::SurveyedPlant plant;
-      plant.x_m = table.columns.at("x_m")[i];
-      plant.y_m = table.columns.at("y_m")[i];
-      if (plant.x_m < 0.0 || plant.x_m > s_.field.length_m) continue;
-      if (table.has("height_mm")) plant.height_m = mmToM(table.columns.at("height_mm")[i]);
-      if (table.has("leaf_width_mm")) {
-        plant.leaf_width_m = mmToM(table.columns.at("leaf_width_mm")[i]);
-      }
-      if (table.has("trifoliates")) {
-        plant.trifoliates = static_cast<int>(table.columns.at("trifoliates")[i]);
-      }
-      plants.push_back(plant);
-    }
-    std::stable_sort(
-        plants.begin(), plants.end(),
-        [](const field::SurveyedPlant& a, const field::SurveyedPlant& b) { return a.x_m < b.x_m; });
-    return plants;
-  }
-
-  // Makes the tiles from kSceneryBehind_m behind x_rear_m to
-  // kSceneryAhead_m ahead of x_front_m and drops those behind them, in
-  // the scene and in the physics world. With `prefetch`, the next tile and
-  // its Bullet shapes are then made on a worker thread while the run goes
-  // on: a tile depends on its index alone, and it joins the world at the
-  // same step either way, so the run's results do not depend on when it
-  // was made. (Not while the run is being set up: the controller and mesh
-  // loading fork then.)
-  void keepScenery(double x_rear_m, double x_front_m, bool prefetch) {
-    const std::int64_t first = field_->tileIndexAt(x_rear_m - kSceneryBehind_m);
-    const std::int64_t last = field_->tileIndexAt(x_front_m + kSceneryAhead_m);
-    while (!scene_.tiles.empty() && scene_.tiles.front().index < first) {
-      for (btRigidBody* body : tile_bodies_.front()) world_.removeStatic(body);
-      tile_bodies_.pop_front();
-      scene_.tiles.pop_front();
-    }
-    std::int64_t next = scene_.tiles.empty() ? first : scene_.tiles.back().index + 1;
-    for (; next <= last; ++next) {
-      if (next_tile_.valid() && next_tile_index_ == next) {
-        addTile(next_tile_.get());
-      } else {
-        addTile(makeReadyTile(next));
-      }
-    }
-    if (next_tile_.valid() && next_tile_index_ < next) next_tile_.get();  // overtaken: unused
-    if (prefetch && !next_tile_.valid() && next < field_->tileCount()) {
-      next_tile_index_ = next;
-      next_tile_ = std::async(std::launch::async, [this, next] { return makeReadyTile(next); });
-    }
-  }
-
-  // A tile and the Bullet shapes of its terrain and plants, ready to join
-  // the world.
-  struct ReadyTile {
-    field::FieldTile tile;
-    std::vector<world::StaticShape> shapes;  // the heightfield refers to tile.terrain's heights
-  };
-
-  ReadyTile makeReadyTile(std::int64_t index) const {
-    ReadyTile ready{field_->makeTile(index), {}};
-    ready.shapes.push_back(world::terrainShape(ready.tile.terrain));
-    // One static mesh per row and metre keeps the broadphase small while
-    // each mesh's own BVH stays shallow.
-    std::map<std::pair<long, long>, geometry::TriangleMesh> chunks;
-    for (const field::Plant& plant : ready.tile.plants) {
-      const long cx = static_cast<long>(std::floor(plant.base_W.x() / kPlantChunk_m));
-      const long cy = static_cast<long>(std::lround(plant.row_offset_m * 10.0));
-      geometry::appendMesh(chunks[{cx, plant.weed ? 1000 + cy : cy}], plant.mesh_W);
-    }
-    for (const auto& [key, mesh] : chunks) {
-      if (auto shape = world::staticMeshShape(mesh, world::kPlantGroup)) {
-        ready.shapes.push_back(std::move(*shape));
-      }
-    }
-    return ready;
-  }
-
-  // The tile's heights move with it (a moved vector keeps its buffer), so
-  // its heightfield shape still refers to them.
-  void addTile(ReadyTile ready) {
-    scene_.tiles.push_back(std::move(ready.tile));
-    std::vector<btRigidBody*> bodies;
-    for (world::StaticShape& shape : ready.shapes)
-      bodies.push_back(world_.addStatic(std::move(shape)));
-    tile_bodies_.push_back(std::move(bodies));
-  }
-
   const scenario::Scenario& s_;
   world::PhysicsWorld& world_;
   FieldScene scene_;
-  SceneGround ground_{scene_};  // what the tyres stand on: the live tiles' terrain
-  std::optional<field::TiledField> field_;
-  std::deque<std::vector<btRigidBody*>> tile_bodies_;  // each live tile's bodies, as scene_.tiles
-  std::future<ReadyTile> next_tile_;                   // the tile after the kept ones, being made
-  std::int64_t next_tile_index_ = -1;                  // its index
+  SceneGround ground_{scene_};           // what the tyres stand on: the live tiles' terrain
+  std::optional<FieldScenery> scenery_;  // after scene_ and ground_: makes and drops scene_'s tiles
   double sensor_offset_m_ = 0;
   double run_start_x_m_ = 0;
   double run_end_x_m_ = 0;

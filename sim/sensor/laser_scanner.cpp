@@ -5,9 +5,10 @@
 namespace rowsim::sensor {
 namespace {
 
-Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
-  const Eigen::Quaterniond qa(a.rotation());
-  const Eigen::Quaterniond qb(b.rotation());
+// A pose between a and b (their rotations as quaternions qa and qb), a
+// fraction s of the way.
+Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Quaterniond& qa,
+                              const Eigen::Isometry3d& b, const Eigen::Quaterniond& qb, double s) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.linear() = qa.slerp(s, qb).toRotationMatrix();
   out.translation() = (1.0 - s) * a.translation() + s * b.translation();
@@ -31,6 +32,8 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
   const auto first = static_cast<std::int64_t>(std::floor(t0_s * rate)) + 1;
   const auto last = static_cast<std::int64_t>(std::floor(t1_s * rate));
   const double span_s = t1_s - t0_s;
+  const Eigen::Quaterniond q0(X_WS0.rotation());
+  const Eigen::Quaterniond q1(X_WS1.rotation());
 
   auto closeFacesBefore = [&](double t_s) {
     while (current_.t_end_s <= t_s) {
@@ -49,13 +52,13 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
     if (std::abs(beam.alpha_rad) > params_.half_angle_rad) continue;  // inside the housing
 
     const Eigen::Isometry3d X_WS =
-        interpolate(X_WS0, X_WS1, span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
+        interpolate(X_WS0, q0, X_WS1, q1, span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
     ScanSample sample;
     sample.t_s = t_s;
     sample.angle_rad = beam.alpha_rad;
     sample.origin_W = X_WS * beam.origin_S;
     const Eigen::Vector3d direction_W = X_WS.linear() * beam.direction_S;
-    const double reach_m = params_.range_max_m * 1.2;
+    const double reach_m = castReach_m(params_);
     const RayAnswer answer = cast(sample.origin_W, direction_W, reach_m);
     const double noise_m = params_.range_noise_m * unit_normal_(noise_rng_);
     const double measured_m = answer.distance_m + noise_m;

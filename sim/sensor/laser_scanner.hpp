@@ -30,6 +30,11 @@ struct LaserParams {
   double range_noise_m;  // range noise std-dev [m]
 };
 
+// How far each sample's ray is cast [m]: a fifth past the measuring
+// range's end, so a surface just beyond it still answers and is rejected as
+// out of range, as the real sensor rejects it, rather than going unseen.
+inline double castReach_m(const LaserParams& params) { return params.range_max_m * 1.2; }
+
 struct ScanSample {
   double t_s;                // sample time [s]
   double angle_rad;          // encoder's beam angle from straight down, +left [rad]

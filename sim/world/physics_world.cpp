@@ -49,12 +49,14 @@ btRigidBody* PhysicsWorld::addBody(std::unique_ptr<btCollisionShape> shape, doub
   return raw;
 }
 
-void PhysicsWorld::removeStatic(btRigidBody* body) {
+PhysicsWorld::OwnedBody PhysicsWorld::detachStatic(btRigidBody* body) {
   const auto it = std::find_if(bodies_.begin(), bodies_.end(),
                                [body](const OwnedBody& owned) { return owned.body.get() == body; });
-  if (it == bodies_.end()) return;
+  if (it == bodies_.end()) return {};
   dynamics_->removeRigidBody(body);
+  OwnedBody detached = std::move(*it);
   bodies_.erase(it);
+  return detached;
 }
 
 StaticShape terrainShape(const field::HeightGrid& grid) {
@@ -179,6 +181,7 @@ class ScopeTimer {
 
 RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
                                 double max_m, int mask) const {
+  if (recorded_rays_ != nullptr) recorded_rays_->push_back({origin_W, direction_W, max_m, mask});
   const ScopeTimer timer(timing_, work_time_.rays_s);
   const btVector3 from = toBt(origin_W);
   const btVector3 to = toBt(Eigen::Vector3d(origin_W + direction_W * max_m));

@@ -45,16 +45,26 @@ class PhysicsWorld {
 
   btDiscreteDynamicsWorld& dynamics() { return *dynamics_; }
 
+  // A body and what it is made of, destroyed body first (members in reverse).
+  struct OwnedBody {
+    std::unique_ptr<btTriangleMesh> mesh;  // null unless the shape is a triangle mesh
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btMotionState> motion;
+    std::unique_ptr<btRigidBody> body;
+  };
+
   // A static body of the shape, seen by the laser's rays.
   btRigidBody* addStatic(StaticShape shape);
   // addStatic of terrainShape(grid) (the grid must outlive the body: until
-  // removeStatic or the world's end).
+  // the body detachStatic hands over is freed, or the world's end).
   btRigidBody* addTerrain(const field::HeightGrid& grid);
   // addStatic of staticMeshShape; null for a mesh without triangles.
   btRigidBody* addStaticMesh(const geometry::TriangleMesh& mesh_W, int group);
-  // Takes a body that addStatic made out of the world and frees it
-  // (scenery the machine has left behind).
-  void removeStatic(btRigidBody* body);
+  // Takes a body that addStatic made out of the world and hands it over
+  // (scenery the machine has left behind): freeing a tile's meshes and
+  // BVHs costs more than making the world forget them, so the caller may
+  // free them on another thread. Empty for a body this world does not own.
+  OwnedBody detachStatic(btRigidBody* body);
   // A kinematic triangle mesh (its frame M posed by setKinematicPose).
   btRigidBody* addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
                                 const Eigen::Isometry3d& X_WM);
@@ -88,18 +98,21 @@ class PhysicsWorld {
   void timeWork(bool on) { timing_ = on; }
   const WorkTime& workTime() const { return work_time_; }
 
+  // A ray as castRay was asked it (rowsim bench casts a run's rays again
+  // in a bare world).
+  struct RayQuery {
+    Eigen::Vector3d origin_W;     // [m, world]
+    Eigen::Vector3d direction_W;  // unit, world frame
+    double max_m;                 // [m]
+    int mask;                     // collision groups seen
+  };
+  // Appends every ray cast from now on to `into` (null: none).
+  void recordRays(std::vector<RayQuery>* into) { recorded_rays_ = into; }
+
  private:
   btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
                        const btVector3& inertia, const btTransform& X_W, int group, int mask,
                        std::unique_ptr<btTriangleMesh> mesh = nullptr);
-
-  // A body and what it is made of, destroyed body first (members in reverse).
-  struct OwnedBody {
-    std::unique_ptr<btTriangleMesh> mesh;  // null unless the shape is a triangle mesh
-    std::unique_ptr<btCollisionShape> shape;
-    std::unique_ptr<btMotionState> motion;
-    std::unique_ptr<btRigidBody> body;
-  };
 
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
@@ -110,6 +123,7 @@ class PhysicsWorld {
   std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
   std::vector<std::unique_ptr<btActionInterface>> actions_;
   bool timing_ = false;
+  std::vector<RayQuery>* recorded_rays_ = nullptr;
   mutable WorkTime work_time_;  // castRay is const; its timing is not the world's state
 };
 
