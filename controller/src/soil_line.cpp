@@ -1,6 +1,7 @@
 #include "soil_line.h"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 
 namespace rowguide {
@@ -55,12 +56,14 @@ std::optional<SoilLine> consensus_line(const std::vector<ProfilePoint>& points, 
   const std::size_t last = points.size() - 1;
   // points is sorted by y, so its ends give the width.
   const double min_span_m = kMinPairSpanFraction * (points[last].y_m - points[0].y_m);
+  std::array<const ProfilePoint*, kMaxConsensusPoints> picked{};
+  for (std::size_t i = 0; i < count; ++i) picked[i] = &points[i * last / (count - 1)];
   std::optional<SoilLine> best;
   int best_score = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const ProfilePoint& a = points[i * last / (count - 1)];
+    const ProfilePoint& a = *picked[i];
     for (std::size_t j = i + 1; j < count; ++j) {
-      const ProfilePoint& b = points[j * last / (count - 1)];
+      const ProfilePoint& b = *picked[j];
       if (b.y_m - a.y_m < min_span_m || b.y_m - a.y_m <= 0.0) continue;
       const double slope = (b.height_m - a.height_m) / (b.y_m - a.y_m);
       const SoilLine line{a.height_m - slope * a.y_m, slope};

@@ -99,16 +99,22 @@ Timing measure(const scenario::Scenario& s,
   {
     const auto a = Clock::now();
     run::Simulation sim(s);
-    sim.physics().timeWork(true);
     const auto b = Clock::now();
     while (!sim.finished()) sim.step();
     const auto c = Clock::now();
-    t.in_loop = sim.physics().workTime();
     t.setup_s = seconds(a, b);
     t.loop_s = seconds(b, c);
     t.steps = sim.steps();
     t.rays = sim.raysCast();
     t.sim_time_s = sim.time_s();
+  }
+  {
+    // Bullet's calls timed where the run makes them, in a run of their own
+    // (the timers cost the loop a little).
+    run::Simulation sim(s);
+    sim.physics().timeWork(true);
+    while (!sim.finished()) sim.step();
+    t.in_loop = sim.physics().workTime();
   }
   // The same work, bare: a fresh world of the same scenario stepped as many
   // times (the machine at rest: Bullet's work per step is the same), and

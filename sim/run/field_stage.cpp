@@ -150,6 +150,7 @@ class FieldStage : public Stage {
     return stations_.complete() ||
            t_s > kStallDurationFactor * expectedDuration_s() + kStallGrace_s;
   }
+  double plannedDuration_s() const override { return expectedDuration_s(); }
   double progress(double) const override {
     return std::clamp(
         (distance_m_ + s_.tractor.run_up_m) / (s_.tractor.run_length_m + s_.tractor.run_up_m), 0.0,

@@ -121,6 +121,7 @@ class RigStage : public Stage {
   }
 
   bool finished(double t_s) const override { return t_s >= duration_s(); }
+  double plannedDuration_s() const override { return duration_s(); }
   double progress(double t_s) const override { return std::clamp(t_s / duration_s(), 0.0, 1.0); }
 
   double targetRelative_m(double t_s, const Eigen::Isometry3d& X_WS) const override {

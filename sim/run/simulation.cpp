@@ -90,6 +90,11 @@ Simulation::Simulation(const scenario::Scenario& scenario)
                                " (while it starts)");
     controller_ = control::makeControllerLink(scenario_, controller_config_);
   }
+  // Room for the planned run's trace rows (and a little more), so that the
+  // loop does not copy them as they grow.
+  trace_.reserve(static_cast<std::size_t>(
+                     std::ceil(stage_->plannedDuration_s() * scenario_.sim.trace_rate_hz * 1.05)) +
+                 16);
   recordTrace();
 }
 

@@ -35,6 +35,9 @@ class Stage {
   virtual void afterStep(double t0_s, double t1_s, double voltage_v) = 0;
   virtual bool finished(double t_s) const = 0;
   virtual double progress(double t_s) const = 0;  // 0..1
+  // How long the run is planned to take, simulated [s] (its records are
+  // reserved for that long; a run may end later, a field run that stalls).
+  virtual double plannedDuration_s() const = 0;
 
   // True target position relative to the sensor along its lateral axis
   // [m, +left]; NaN when no target is visible (the rig's plate covers both).

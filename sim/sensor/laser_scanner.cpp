@@ -1,26 +1,65 @@
 #include "sim/sensor/laser_scanner.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace rowsim::sensor {
 namespace {
 
-// A pose between a and b (their rotations as quaternions qa and qb), a
-// fraction s of the way.
-Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Quaterniond& qa,
-                              const Eigen::Isometry3d& b, const Eigen::Quaterniond& qb, double s) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = qa.slerp(s, qb).toRotationMatrix();
-  out.translation() = (1.0 - s) * a.translation() + s * b.translation();
-  return out;
-}
+// Poses between a and b: the translation linear, the rotation slerped as
+// Eigen's Quaternion::slerp does, bit for bit, with the angle between the
+// two rotations (the same for every sample of a step) worked out once.
+class PoseInterpolation {
+ public:
+  PoseInterpolation(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b)
+      : a_(a), b_(b), qa_(a.rotation()), qb_(b.rotation()) {
+    const double one = 1.0 - Eigen::NumTraits<double>::epsilon();
+    d_ = qa_.dot(qb_);
+    const double abs_d = std::abs(d_);
+    linear_ = abs_d >= one;
+    if (!linear_) {
+      theta_ = std::acos(abs_d);
+      sin_theta_ = std::sin(theta_);
+    }
+  }
+
+  // The pose a fraction s of the way from a to b.
+  Eigen::Isometry3d at(double s) const {
+    double scale0 = 1.0 - s;
+    double scale1 = s;
+    if (!linear_) {
+      scale0 = std::sin((1.0 - s) * theta_) / sin_theta_;
+      scale1 = std::sin(s * theta_) / sin_theta_;
+    }
+    if (d_ < 0.0) scale1 = -scale1;
+    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+    out.linear() =
+        Eigen::Quaterniond(scale0 * qa_.coeffs() + scale1 * qb_.coeffs()).toRotationMatrix();
+    out.translation() = (1.0 - s) * a_.translation() + s * b_.translation();
+    return out;
+  }
+
+ private:
+  const Eigen::Isometry3d& a_;
+  const Eigen::Isometry3d& b_;
+  Eigen::Quaterniond qa_, qb_;
+  double d_ = 0;                      // the quaternions' dot product
+  bool linear_ = false;               // so close that slerp is linear
+  double theta_ = 0, sin_theta_ = 0;  // the angle between them [rad]
+};
 
 }  // namespace
 
 LaserScanner::LaserScanner(const LaserParams& params, std::uint64_t seed)
-    : params_(params), noise_rng_(seed) {
+    : params_(params),
+      // A face's samples at most (the housing hides some): one buffer each.
+      samples_per_face_(static_cast<std::size_t>(
+                            std::ceil(params.sample_rate_hz * faceDuration_s(params.mirror))) +
+                        1),
+      noise_rng_(seed) {
   current_.face = faceAt(params_.mirror, 0.0);
   current_.t_end_s = faceEnd_s(params_.mirror, current_.face);
+  current_.samples.reserve(samples_per_face_);
 }
 
 std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
@@ -32,8 +71,9 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
   const auto first = static_cast<std::int64_t>(std::floor(t0_s * rate)) + 1;
   const auto last = static_cast<std::int64_t>(std::floor(t1_s * rate));
   const double span_s = t1_s - t0_s;
-  const Eigen::Quaterniond q0(X_WS0.rotation());
-  const Eigen::Quaterniond q1(X_WS1.rotation());
+  // Made at the step's first sample outside the housing: half the steps
+  // have none.
+  std::optional<PoseInterpolation> poses;
 
   auto closeFacesBefore = [&](double t_s) {
     while (current_.t_end_s <= t_s) {
@@ -42,17 +82,20 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
       current_ = Scan{};
       current_.face = next;
       current_.t_end_s = faceEnd_s(params_.mirror, next);
+      current_.samples.reserve(samples_per_face_);
     }
   };
 
   for (std::int64_t i = first; i <= last; ++i) {
     const double t_s = static_cast<double>(i) / rate;
     closeFacesBefore(t_s);
+    if (std::abs(beamAngle_rad(params_.mirror, t_s)) > params_.half_angle_rad) {
+      continue;  // inside the housing
+    }
     const Beam beam = beamAt(params_.mirror, t_s);
-    if (std::abs(beam.alpha_rad) > params_.half_angle_rad) continue;  // inside the housing
 
     const Eigen::Isometry3d X_WS =
-        interpolate(X_WS0, q0, X_WS1, q1, span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
+        (poses ? *poses : poses.emplace(X_WS0, X_WS1)).at(span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
     ScanSample sample;
     sample.t_s = t_s;
     sample.angle_rad = beam.alpha_rad;

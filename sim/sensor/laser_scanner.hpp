@@ -76,6 +76,7 @@ class LaserScanner {
 
  private:
   LaserParams params_;
+  std::size_t samples_per_face_;  // the most samples a face can take [-]
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   Scan current_;

@@ -26,13 +26,24 @@ double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face) {
          params.speed_rad_s;
 }
 
-Beam beamAt(const PolygonMirrorParams& params, double t_s) {
+namespace {
+// The face in use at t_s and its rotation from square [rad].
+double faceAngle_rad(const PolygonMirrorParams& params, double t_s, std::int64_t face) {
   const double face_span_rad = 2.0 * kPi / params.faces;
+  const double turned_rad =
+      mirrorAngle_rad(params, t_s) - static_cast<double>(face) * face_span_rad;
+  return turned_rad - 0.5 * face_span_rad;
+}
+}  // namespace
+
+double beamAngle_rad(const PolygonMirrorParams& params, double t_s) {
+  return 2.0 * faceAngle_rad(params, t_s, faceAt(params, t_s));
+}
+
+Beam beamAt(const PolygonMirrorParams& params, double t_s) {
   Beam beam;
   beam.face = faceAt(params, t_s);
-  const double turned_rad =
-      mirrorAngle_rad(params, t_s) - static_cast<double>(beam.face) * face_span_rad;
-  beam.face_angle_rad = turned_rad - 0.5 * face_span_rad;
+  beam.face_angle_rad = faceAngle_rad(params, t_s, beam.face);
   beam.alpha_rad = 2.0 * beam.face_angle_rad;
 
   // Face normal: square (theta = 0) it points down and to the left at

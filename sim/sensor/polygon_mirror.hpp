@@ -42,5 +42,8 @@ double faceEnd_s(const PolygonMirrorParams& params, std::int64_t face);
 // The beam leaving the mirror at t_s. Mirror angle zero is the start of
 // face 0; each face sweeps alpha from -2 pi/faces to +2 pi/faces.
 Beam beamAt(const PolygonMirrorParams& params, double t_s);
+// beamAt(params, t_s).alpha_rad alone, bit for bit, at a fraction of the
+// cost (no face normal) [rad].
+double beamAngle_rad(const PolygonMirrorParams& params, double t_s);
 
 }  // namespace rowsim::sensor

@@ -105,9 +105,7 @@ double Implement::slideVelocity_m_s() const {
   return toEigen(body_->getLinearVelocity() - carrier.getLinearVelocity()).dot(axis_W);
 }
 
-Eigen::Isometry3d Implement::X_WI() const {
-  return toEigen(body_->getCenterOfMassTransform()) * X_Com_I_;
-}
+Eigen::Isometry3d Implement::X_WI() const { return pose_.X_WF(*body_, X_Com_I_); }
 
 Eigen::Isometry3d Implement::X_WS() const { return X_WI() * X_I_S_; }
 

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "sim/model/robot_description.hpp"
+#include "sim/world/body_pose.hpp"
 #include "sim/world/physics_world.hpp"
 
 namespace rowsim::world {
@@ -75,6 +76,7 @@ class Implement {
   btSliderConstraint* slider_ = nullptr;  // owned by the world
   Eigen::Isometry3d X_Com_I_;             // implement frame in its body (COM) frame
   Eigen::Isometry3d X_I_S_;               // sensor in the implement frame
+  BodyPose pose_;                         // X_WI, converted once per step
   double mass_kg_ = 0;
 };
 

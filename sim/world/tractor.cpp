@@ -299,9 +299,7 @@ void Tractor::drive(double steer_rad, double engine_force_n) {
   }
 }
 
-Eigen::Isometry3d Tractor::X_WC() const {
-  return toEigen(body_->getCenterOfMassTransform()) * X_Com_C_;
-}
+Eigen::Isometry3d Tractor::X_WC() const { return pose_.X_WF(*body_, X_Com_C_); }
 
 double Tractor::forwardSpeed_m_s() const {
   const Eigen::Isometry3d X = X_WC();

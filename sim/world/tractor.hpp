@@ -17,6 +17,7 @@
 #include <string>
 
 #include "sim/model/robot_description.hpp"
+#include "sim/world/body_pose.hpp"
 #include "sim/world/ground_surface.hpp"
 #include "sim/world/physics_world.hpp"
 
@@ -79,6 +80,7 @@ class Tractor {
   std::array<bool, 4> steered_{};           // which of them steer
   Eigen::Isometry3d X_C_Root_;              // the URDF's root link in C
   Eigen::Isometry3d X_Com_C_;
+  BodyPose pose_;  // X_WC, converted once per step
   btRigidBody* body_ = nullptr;
   btRaycastVehicle* vehicle_ = nullptr;  // owned by the world
   std::unique_ptr<btVehicleRaycaster> raycaster_;

@@ -255,6 +255,49 @@ TEST(LaserScanner, MovingSensorPoseIsInterpolatedToEachSampleTime) {
   }
 }
 
+TEST(LaserScanner, ATurningSensorIsSlerpedBitForBitAsEigenDoes) {
+  // The sensor rolls 0.3 rad and yaws 0.2 rad over each 2 ms step: each
+  // sample's pose is Eigen's slerp between the step's ends at the sample's
+  // fraction of the step, exactly (the scanner works out the angle between
+  // the ends once a step).
+  const auto turned = [](double roll_rad, double yaw_rad, double x_m) {
+    Eigen::Isometry3d X = poseAt(x_m);
+    X.linear() = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    return X;
+  };
+  constexpr double kStepTurn_s = 0.002;
+  LaserScanner scanner(noiselessLaser(), 1);
+  int checked = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double t0 = i * kStepTurn_s;
+    const double t1 = (i + 1) * kStepTurn_s;
+    const Eigen::Isometry3d X0 = turned(0.3 * i, 0.2 * i, 0.001 * i);
+    const Eigen::Isometry3d X1 = turned(0.3 * (i + 1), 0.2 * (i + 1), 0.001 * (i + 1));
+    std::vector<ScanSample> samples;
+    for (const Scan& scan : scanner.advance(t0, t1, X0, X1, flatGround, noTarget)) {
+      samples.insert(samples.end(), scan.samples.begin(), scan.samples.end());
+    }
+    for (const ScanSample& s : scanner.current().samples) {
+      if (s.t_s > t0 && s.t_s <= t1) samples.push_back(s);
+    }
+    for (const ScanSample& s : samples) {
+      if (s.t_s <= t0) continue;  // a sample of an earlier step
+      const double f = (s.t_s - t0) / (t1 - t0);
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::Quaterniond(X0.rotation())
+                       .slerp(f, Eigen::Quaterniond(X1.rotation()))
+                       .toRotationMatrix();
+      X.translation() = (1.0 - f) * X0.translation() + f * X1.translation();
+      const Beam beam = beamAt(noiselessLaser().mirror, s.t_s);
+      EXPECT_EQ(s.origin_W, X * beam.origin_S) << "t = " << s.t_s;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
 TEST(LaserScanner, TruthIsAskedAtTheSampleTimeAndInterpolatedPose) {
   LaserScanner scanner(noiselessLaser(), 1);
   // Truth: the sensor's own x, so the interpolated pose shows through.

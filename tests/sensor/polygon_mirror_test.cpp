@@ -110,6 +110,14 @@ TEST(PolygonMirror, FaceAngleSweepsTheFaceSpanAndAlphaIsTwiceIt) {
   }
 }
 
+TEST(PolygonMirror, BeamAngleAloneIsBeamAtsAngleBitForBit) {
+  const PolygonMirrorParams p = mirrorAt140Rpm(0.37);
+  for (int i = 0; i < 5000; ++i) {
+    const double t_s = 0.000173 * i;
+    EXPECT_EQ(beamAngle_rad(p, t_s), beamAt(p, t_s).alpha_rad) << "t = " << t_s;
+  }
+}
+
 TEST(PolygonMirror, ReflectedDirectionPointsDownAtAlphaTowardsTheLeft) {
   const PolygonMirrorParams p = mirrorAt140Rpm(0.7);
   for (const double alpha_deg : {-56.0, -28.0, -10.0, 0.0, 5.0, 17.0, 28.0, 56.0}) {
