@@ -75,6 +75,7 @@ double castAgain(const scenario::Scenario& s,
     const double x_m = rays[begin].origin_W.x();
     scenery.keep(x_m, x_m);
     scenery.admitAllPlants();
+    scenery.waitForWorker();
     std::size_t end = begin;
     while (end < rays.size() && std::abs(rays[end].origin_W.x() - x_m) < kServed_m) ++end;
     total_s += castAll(world, rays, begin, end, sink);

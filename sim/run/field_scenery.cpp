@@ -217,6 +217,10 @@ void FieldScenery::admitPlantsNear(const Eigen::Isometry3d& X_WS) {
   if (reach_W.isEmpty()) slack_m_ = 0;  // a sensor below the scenery: look again each step
 }
 
+void FieldScenery::waitForWorker() {
+  worker_.post([] {}).wait();
+}  // jobs run in order
+
 void FieldScenery::admitAllPlants() {
   for (LiveTile& tile : live_) {
     for (DeferredMesh& mesh : tile.deferred) {

@@ -58,6 +58,9 @@ class FieldScenery {
   // Every plant mesh of the live tiles joins the world (rowsim bench's
   // bare world: the whole field's scenery, none left out).
   void admitAllPlants();
+  // Waits until the worker has done everything asked of it so far (rowsim
+  // bench: nothing runs beside the rays it times).
+  void waitForWorker();
 
  private:
   struct DeferredMesh;
