@@ -66,13 +66,7 @@ struct FieldScenery::Leftovers {
 
 FieldScenery::FieldScenery(field::TiledField field, FieldScene& scene, world::PhysicsWorld& world,
                            const sensor::LaserParams& laser)
-    : field_(std::move(field)),
-      scene_(scene),
-      world_(world),
-      fan_(laser),
-      // The fan's farthest point from the sensor origin: the mirror's reach
-      // (under two inradii) and the cast's.
-      fan_radius_m_(2.0 * laser.mirror.inradius_m + sensor::castReach_m(laser)) {}
+    : field_(std::move(field)), scene_(scene), world_(world), fan_(laser) {}
 
 FieldScenery::~FieldScenery() = default;
 
@@ -171,12 +165,12 @@ void FieldScenery::tilesChanged() {
 }
 
 void FieldScenery::admitPlantsNear(const Eigen::Isometry3d& X_WS) {
-  // How far any point of the fan moved since the last step, at most [m]:
+  // How far any point of the fan's hull moved since the last step, at most [m]:
   // |R v - R' v| <= |R - R'| (Frobenius) for |v| <= 1.
   double moved_m = 0;
   if (last_X_WS_) {
     moved_m = (X_WS.translation() - last_X_WS_->translation()).norm() +
-              fan_radius_m_ * (X_WS.linear() - last_X_WS_->linear()).norm();
+              fan_.radius_m() * (X_WS.linear() - last_X_WS_->linear()).norm();
   }
   last_X_WS_ = X_WS;
   if (waiting_ == 0) return;

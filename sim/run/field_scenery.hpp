@@ -85,7 +85,6 @@ class FieldScenery {
   // Tiles asked of the worker (or made at set-up), in index order after
   // the live ones.
   std::deque<std::pair<std::int64_t, std::future<ReadyTile>>> coming_;
-  double fan_radius_m_;     // how far from the sensor origin its rays reach [m]
   double lowest_m_ = 0;     // the lowest point of the live tiles' terrain and plants [m, world z]
   int waiting_ = 0;         // the live tiles' plant meshes not yet in the world
   double slack_m_ = 0;      // how far the fan may move before a waiting mesh could come near [m]

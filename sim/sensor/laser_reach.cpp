@@ -1,5 +1,6 @@
 #include "sim/sensor/laser_reach.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rowsim::sensor {
@@ -14,6 +15,7 @@ LaserFan::LaserFan(const LaserParams& params) {
   hull_S_ = {Eigen::Vector3d(0, origin_m, 0),        Eigen::Vector3d(0, side_m, slant_z_m),
              Eigen::Vector3d(0, side_m, -reach_m),   Eigen::Vector3d(0, -side_m, -reach_m),
              Eigen::Vector3d(0, -side_m, slant_z_m), Eigen::Vector3d(0, -origin_m, 0)};
+  for (const Eigen::Vector3d& p_S : hull_S_) radius_m_ = std::max(radius_m_, p_S.norm());
 }
 
 Eigen::AlignedBox3d LaserFan::reach_W(const Eigen::Isometry3d& X_WS, double z_floor_m) const {

@@ -24,8 +24,14 @@ class LaserFan {
   // lower can answer. Empty when the whole fan lies below z_floor_m.
   Eigen::AlignedBox3d reach_W(const Eigen::Isometry3d& X_WS, double z_floor_m) const;
 
+  // The hull's farthest point from the sensor origin [m]: a pose change
+  // that moves no point at this distance by more than d moves the reach
+  // box's faces by at most d.
+  double radius_m() const { return radius_m_; }
+
  private:
   std::array<Eigen::Vector3d, 6> hull_S_;  // around the edge [m, sensor frame]
+  double radius_m_ = 0;                    // the farthest vertex's distance [m]
 };
 
 }  // namespace rowsim::sensor

@@ -14,6 +14,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // One or two double operations on values of order 1: rounding only.
 constexpr double kExact = 1e-12;
+// The 40/22 mm double-rod cylinder's annulus, pi / 4 * (40^2 - 22^2) mm^2 [m^2].
+const double kAnnulus_m2 = 0.25 * kPi * (0.040 * 0.040 - 0.022 * 0.022);
 
 TEST(PartParams, ValveTakesTheScenarioTimingAndVoltages) {
   const scenario::HydraulicsParams h;
@@ -32,8 +34,7 @@ TEST(PartParams, CylinderReliefAndAreaAreTheAnnulus) {
   // 14 MPa on the 40/22 mm double-rod cylinder's annulus,
   // pi / 4 * (40^2 - 22^2) mm^2 = 876.50 mm^2: 14e6 Pa * 876.50e-6 m^2 = 12271 N.
   const hydraulics::CylinderParams p = cylinderParams(scenario::HydraulicsParams{}, 150);
-  const double annulus_m2 = 0.25 * kPi * (0.040 * 0.040 - 0.022 * 0.022);
-  EXPECT_NEAR(p.area_m2, annulus_m2, kExact);
+  EXPECT_NEAR(p.area_m2, kAnnulus_m2, kExact);
   EXPECT_EQ(p.relief_pressure_pa, 14e6);
   EXPECT_NEAR(p.relief_pressure_pa * p.area_m2, 12271.0, 1.0);
 }
@@ -45,9 +46,8 @@ TEST(PartParams, OilStiffnessIsBothSidesCompressing) {
   // per metre, 6.58 MN/m as a force on the piston.
   const scenario::HydraulicsParams h;
   const hydraulics::CylinderParams p = cylinderParams(h, 150);
-  const double annulus_m2 = 0.25 * kPi * (0.040 * 0.040 - 0.022 * 0.022);
-  const double side_m3 = annulus_m2 * 0.150 + 32e-6;
-  EXPECT_NEAR(p.stiffness_pa_per_m, 2.0 * 700e6 * annulus_m2 / side_m3, 1.0);
+  const double side_m3 = kAnnulus_m2 * 0.150 + 32e-6;
+  EXPECT_NEAR(p.stiffness_pa_per_m, 2.0 * 700e6 * kAnnulus_m2 / side_m3, 1.0);
   EXPECT_NEAR(p.stiffness_pa_per_m * p.area_m2, 6.58e6, 0.01e6);
   // A longer stroke holds more oil: a softer column.
   EXPECT_LT(cylinderParams(h, 300).stiffness_pa_per_m, p.stiffness_pa_per_m);
@@ -66,8 +66,7 @@ TEST(PartParams, SlideFrictionTakesTheImplementsFigures) {
 TEST(PartParams, RatedFlowOverTheAnnulusCapsTheSpeed) {
   // 8 L/min = 133.3e-6 m^3/s over 876.50e-6 m^2 = 0.1521 m/s.
   const hydraulics::ValveParams p = valveParams(scenario::HydraulicsParams{});
-  const double annulus_m2 = 0.25 * kPi * (0.040 * 0.040 - 0.022 * 0.022);
-  EXPECT_NEAR(p.max_speed_m_s, 8.0e-3 / 60.0 / annulus_m2, kExact);
+  EXPECT_NEAR(p.max_speed_m_s, 8.0e-3 / 60.0 / kAnnulus_m2, kExact);
   EXPECT_NEAR(p.max_speed_m_s, 0.1521, 1e-4);
 }
 

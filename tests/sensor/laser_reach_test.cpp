@@ -73,6 +73,19 @@ TEST(LaserReach, ALevelSensorReachesNoFartherAcrossThanItsFanAboveTheSoil) {
   EXPECT_NEAR(box.min().z(), 0.0, kRounding_m);
 }
 
+TEST(LaserReach, EveryRayPointLiesWithinTheFansRadius) {
+  const LaserParams laser = run::laserParams(scenario::Scenario{}.sensor);
+  const LaserFan fan(laser);
+  const double face_s = faceDuration_s(laser.mirror);
+  for (int i = 0; i <= 400; ++i) {
+    const Beam beam = beamAt(laser.mirror, face_s * i / 400.0);
+    if (std::abs(beam.alpha_rad) > laser.half_angle_rad) continue;
+    const Eigen::Vector3d end_S = beam.origin_S + castReach_m(laser) * beam.direction_S;
+    EXPECT_LE(beam.origin_S.norm(), fan.radius_m());
+    EXPECT_LE(end_S.norm(), fan.radius_m() + kRounding_m) << "beam " << i;
+  }
+}
+
 TEST(LaserReach, NothingWhenTheFloorIsAboveTheFan) {
   const LaserParams laser = run::laserParams(scenario::Scenario{}.sensor);
   EXPECT_TRUE(LaserFan(laser).reach_W(pose(0, 0, 0, 0.4), 0.5).isEmpty());
