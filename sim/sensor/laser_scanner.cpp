@@ -1,7 +1,6 @@
 #include "sim/sensor/laser_scanner.hpp"
 
 #include <cmath>
-#include <optional>
 
 namespace rowsim::sensor {
 namespace {
@@ -71,9 +70,7 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
   const auto first = static_cast<std::int64_t>(std::floor(t0_s * rate)) + 1;
   const auto last = static_cast<std::int64_t>(std::floor(t1_s * rate));
   const double span_s = t1_s - t0_s;
-  // Made at the step's first sample outside the housing: half the steps
-  // have none.
-  std::optional<PoseInterpolation> poses;
+  const PoseInterpolation poses(X_WS0, X_WS1);
 
   auto closeFacesBefore = [&](double t_s) {
     while (current_.t_end_s <= t_s) {
@@ -94,8 +91,7 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
     }
     const Beam beam = beamAt(params_.mirror, t_s);
 
-    const Eigen::Isometry3d X_WS =
-        (poses ? *poses : poses.emplace(X_WS0, X_WS1)).at(span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
+    const Eigen::Isometry3d X_WS = poses.at(span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
     ScanSample sample;
     sample.t_s = t_s;
     sample.angle_rad = beam.alpha_rad;
