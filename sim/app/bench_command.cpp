@@ -36,14 +36,14 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 
 struct Timing {
   double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0, pose_rays_s = 0;
+  double one_thread_loop_s = 0;           // the loop with every ray cast on the stepping thread
   world::PhysicsWorld::WorkTime in_loop;  // Bullet's work timed inside the run's loop
   std::int64_t steps = 0, rays = 0;
   double sim_time_s = 0;
 };
 
-double castAll(const world::PhysicsWorld& world,
-               const std::vector<world::PhysicsWorld::RayQuery>& rays, std::size_t begin,
-               std::size_t end, double& sink) {
+double castAll(world::PhysicsWorld& world, const std::vector<world::RayQuery>& rays,
+               std::size_t begin, std::size_t end, double& sink) {
   const auto a = Clock::now();
   for (std::size_t i = begin; i < end; ++i) {
     sink += world.castRay(rays[i].origin_W, rays[i].direction_W, rays[i].max_m, rays[i].mask)
@@ -55,9 +55,8 @@ double castAll(const world::PhysicsWorld& world,
 // The run's own rays cast again in a bare world of the same scenery: their
 // time [s]. A field's tiles are made around the rays as they go, untimed,
 // with every plant in; a rig's world is the rig as it stands at the start.
-double castAgain(const scenario::Scenario& s,
-                 const std::vector<world::PhysicsWorld::RayQuery>& rays,
-                 const world::PhysicsWorld& rig_world, double& sink) {
+double castAgain(const scenario::Scenario& s, const std::vector<world::RayQuery>& rays,
+                 world::PhysicsWorld& rig_world, double& sink) {
   if (s.sim.type == scenario::SimType::kRig) return castAll(rig_world, rays, 0, rays.size(), sink);
   world::PhysicsWorld world(s.sim.solver_iterations);
   run::FieldSpecs specs = run::fieldSpecs(s);
@@ -86,20 +85,26 @@ double castAgain(const scenario::Scenario& s,
 
 // Every ray a run of the scenario casts, in order (the run is the same
 // every time: the same scenario and seed).
-std::vector<world::PhysicsWorld::RayQuery> raysOfRun(const scenario::Scenario& s) {
-  std::vector<world::PhysicsWorld::RayQuery> rays;
+std::vector<world::RayQuery> raysOfRun(const scenario::Scenario& s) {
+  std::vector<world::RayQuery> rays;
   run::Simulation sim(s);
   sim.physics().recordRays(&rays);
   while (!sim.finished()) sim.step();
   return rays;
 }
 
-Timing measure(const scenario::Scenario& s,
-               const std::vector<world::PhysicsWorld::RayQuery>& rays) {
+double loopTime_s(const scenario::Scenario& s, int threads) {
+  run::Simulation sim(s, threads);
+  const auto a = Clock::now();
+  while (!sim.finished()) sim.step();
+  return seconds(a, Clock::now());
+}
+
+Timing measure(const scenario::Scenario& s, const std::vector<world::RayQuery>& rays, int threads) {
   Timing t;
   {
     const auto a = Clock::now();
-    run::Simulation sim(s);
+    run::Simulation sim(s, threads);
     const auto b = Clock::now();
     while (!sim.finished()) sim.step();
     const auto c = Clock::now();
@@ -109,9 +114,10 @@ Timing measure(const scenario::Scenario& s,
     t.rays = sim.raysCast();
     t.sim_time_s = sim.time_s();
   }
+  t.one_thread_loop_s = threads > 1 ? loopTime_s(s, 1) : t.loop_s;
   {
-    // Bullet's calls timed where the run makes them, in a run of their own
-    // (the timers cost the loop a little).
+    // Bullet's calls timed where the run makes them, on one thread, in a
+    // run of their own (the timers cost the loop a little).
     run::Simulation sim(s);
     sim.physics().timeWork(true);
     while (!sim.finished()) sim.step();
@@ -267,6 +273,10 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
       ->check(CLI::Range(20.0, 4990.0));
   bench->add_option("--set", request.sets,
                     "override a scenario key, e.g. --set sim.physics_rate_hz=500 (repeatable)");
+  bench
+      ->add_option("--threads", request.threads,
+                   "threads the timed run may use, as rowsim run --threads (default as there)")
+      ->check(CLI::Range(1, 2));
 }
 
 int benchCommand(const BenchRequest& request) {
@@ -294,16 +304,20 @@ int benchCommand(const BenchRequest& request) {
   }
   for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
   scenario::validateScenario(s);
+  const int threads = request.threads.value_or(defaultRunThreads());
   if (request.length_m > 0) {
-    benchLength(s);
+    benchLength(s, threads);
     return 0;
   }
-  const std::vector<world::PhysicsWorld::RayQuery> rays = raysOfRun(s);
+  const std::vector<world::RayQuery> rays = raysOfRun(s);
   Timing best;
+  double best_one_thread_s = 0;
   for (int i = 0; i < request.repeat; ++i) {
-    const Timing t = measure(s, rays);
+    const Timing t = measure(s, rays, threads);
     if (i == 0 || t.loop_s < best.loop_s) best = t;
+    if (i == 0 || t.one_thread_loop_s < best_one_thread_s) best_one_thread_s = t.one_thread_loop_s;
   }
+  best.one_thread_loop_s = best_one_thread_s;
   const double bare_s = best.steps_s + best.rays_s;
   std::printf("scenario                 %s (%s, %.2f m/s, %.0f m)\n", s.name.c_str(),
               scenario::name(s.field.target).c_str(), s.tractor.speed_m_s, s.tractor.run_length_m);
@@ -311,13 +325,21 @@ int benchCommand(const BenchRequest& request) {
               best.sim_time_s, static_cast<long long>(best.steps),
               static_cast<long long>(best.rays));
   std::printf("world set-up             %.3f s (terrain, plants, BVHs, settling)\n", best.setup_s);
+  std::printf("threads                  %d%s\n", threads,
+              threads > 1 ? " (the laser's rays cast on the second)" : "");
   std::printf("run (step loop)          %.3f s wall, real-time factor %.1f\n", best.loop_s,
               best.sim_time_s / best.loop_s);
+  if (threads > 1) {
+    std::printf("  on one thread          %.3f s wall, real-time factor %.1f\n",
+                best.one_thread_loop_s, best.sim_time_s / best.one_thread_loop_s);
+  }
   std::printf("bare Bullet: steps       %.3f s, %.2f us per step\n", best.steps_s,
               1e6 * best.steps_s / best.steps);
   std::printf("bare Bullet: rays        %.3f s, %.2f us per ray (the run's rays cast again)\n",
               best.rays_s, 1e6 * best.rays_s / best.rays);
-  std::printf("run / bare Bullet work   %.2f\n", best.loop_s / bare_s);
+  std::printf("run / bare Bullet work   %.2f", best.loop_s / bare_s);
+  if (threads > 1) std::printf(" (on one thread %.2f)", best.one_thread_loop_s / bare_s);
+  std::printf("\n");
   std::printf("  rays from one pose     %.3f s, %.2f us per ray; run / bare with these %.2f\n",
               best.pose_rays_s, 1e6 * best.pose_rays_s / best.rays,
               best.loop_s / (best.steps_s + best.pose_rays_s));
@@ -325,9 +347,9 @@ int benchCommand(const BenchRequest& request) {
   // adds around Bullet (the controller, the scanner, the stage, records),
   // with the caches as the run leaves them.
   const double in_loop_s = best.in_loop.steps_s + best.in_loop.rays_s;
-  std::printf("Bullet inside the run    %.3f s (steps %.3f s, rays %.3f s)\n", in_loop_s,
-              best.in_loop.steps_s, best.in_loop.rays_s);
-  std::printf("run / Bullet in the run  %.2f\n", best.loop_s / in_loop_s);
+  std::printf("Bullet inside the run    %.3f s (steps %.3f s, rays %.3f s; on one thread)\n",
+              in_loop_s, best.in_loop.steps_s, best.in_loop.rays_s);
+  std::printf("run on one thread / Bullet in the run  %.2f\n", best.one_thread_loop_s / in_loop_s);
   if (request.render) benchRendering(s);
   return 0;
 }

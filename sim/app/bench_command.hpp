@@ -11,6 +11,7 @@
 // side by side (default scenario: the built-in soybean run at 1.0 m/s, as
 // `rowsim run` runs it).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct BenchRequest {
   double length_m = 0;        // > 0: only a run this long [m] (length_bench.hpp)
   std::vector<std::string> sets;         // --set KEY=VALUE overrides, applied in order
   std::vector<std::string> controllers;  // compare these controller specs instead
+  std::optional<int> threads;            // --threads; none: defaultRunThreads()
 };
 
 void addBenchCommand(CLI::App& app, BenchRequest& request);

@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "sim/app/output_folder.hpp"
+#include "sim/app/run_pipeline.hpp"
 #include "sim/core/interrupt.hpp"
 
 namespace rowsim::app {
@@ -29,9 +30,12 @@ std::filesystem::path selfExecutable() {
 
 namespace {
 
-pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log) {
-  std::vector<std::string> args{exe.string(), "run",          c.scenario.string(),
-                                "--out",      c.out.string(), "--quiet"};
+// threads: what the case may use (rowsim run --threads).
+pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log,
+             int threads) {
+  std::vector<std::string> args{
+      exe.string(),   "run",     c.scenario.string(), "--out",
+      c.out.string(), "--quiet", "--threads",         std::to_string(threads)};
   if (!c.report) args.push_back("--no-report");
   for (const auto& s : c.sets) {
     args.push_back("--set");
@@ -125,10 +129,13 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool 
   auto logOf = [&](std::size_t i) {
     return cases[i].out.parent_path() / ("." + cases[i].out.filename().string() + ".log");
   };
+  // Cases run side by side share the CPUs: then each takes one thread, and
+  // a case run alone the threads a run takes by itself.
+  const int threads = jobs > 1 ? 1 : defaultRunThreads();
   while (done < cases.size()) {
     while (next < cases.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       std::filesystem::create_directories(cases[next].out.parent_path());
-      running[launch(exe, cases[next], logOf(next))] = next;
+      running[launch(exe, cases[next], logOf(next), threads)] = next;
       ++next;
     }
     if (const int signal_number = interruptSignal()) {

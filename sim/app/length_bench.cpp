@@ -26,9 +26,9 @@ double peakResident_mb() {
 
 }  // namespace
 
-void benchLength(const scenario::Scenario& s) {
+void benchLength(const scenario::Scenario& s, int threads) {
   const auto a = Clock::now();
-  run::Simulation sim(s);
+  run::Simulation sim(s, threads);
   const auto b = Clock::now();
   // Wall time [s] when the tractor's rear axle first passed each whole
   // metre of world x after the start.

@@ -11,6 +11,6 @@ namespace rowsim::app {
 // tractor's travel, and prints the peak resident memory of this process and
 // the mean wall time per metre in the first and the last 100 m of the
 // measured run (or its halves, for a run under 200 m).
-void benchLength(const scenario::Scenario& s);
+void benchLength(const scenario::Scenario& s, int threads);
 
 }  // namespace rowsim::app

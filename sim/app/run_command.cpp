@@ -51,6 +51,10 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
   run->add_flag("--render", request.render, "also render video.mp4 and PNG stills (OSMesa)");
   run->add_flag("--quiet", request.quiet, "no progress or summary on the terminal");
   run->add_flag("--no-report", request.no_report, "skip the plots and report.html");
+  run->add_option("--threads", request.threads,
+                  "threads the run may use: 2 casts a field's laser rays on the second, with the "
+                  "same results (default: 2 where two CPUs are free to this process, else 1)")
+      ->check(CLI::Range(1, 2));
 }
 
 int runCommand(const RunRequest& request) {
@@ -62,6 +66,7 @@ int runCommand(const RunRequest& request) {
   RunOptions options;
   options.quiet = request.quiet;
   options.report = !request.no_report;
+  options.threads = request.threads.value_or(defaultRunThreads());
   options.write_report = render::writeRunReport;
   if (s.render.enabled) options.observers = render::makeRenderObservers;
   const RunOutcome outcome = executeRun(s, out, options);

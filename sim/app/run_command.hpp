@@ -25,7 +25,8 @@ struct RunRequest {
   std::vector<std::string> sets;    // key=value overrides
   bool render = false;
   bool quiet = false;
-  bool no_report = false;  // skip plots and report.html (sweeps)
+  bool no_report = false;      // skip plots and report.html (sweeps)
+  std::optional<int> threads;  // --threads; none: defaultRunThreads()
 };
 
 // The scenario a request asks for: file (or default), then every --set,

@@ -1,10 +1,12 @@
 #include "sim/app/run_pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 
 #include "sim/app/output_folder.hpp"
 #include "sim/app/progress.hpp"
+#include "sim/core/cpu_count.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/interrupt.hpp"
 #include "sim/metrics/metric_table.hpp"
@@ -21,11 +23,13 @@ namespace metric = metrics::metric;
 
 std::string rowsimVersion() { return ROWSIM_VERSION; }
 
+int defaultRunThreads() { return std::min(cpusAvailable(), 2); }
+
 RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
                       const RunOptions& options) {
   OutputFolder folder(out_dir, "run");
   const PendingResults pending("run " + s.name);
-  run::Simulation sim(s);
+  run::Simulation sim(s, options.threads);
   std::vector<std::unique_ptr<run::RunObserver>> observers;
   if (options.observers) observers = options.observers(sim, folder.staging());
 
@@ -70,6 +74,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   summary["scenario_file"] =
       s.source.empty() ? std::string("(built-in default)") : s.source.string();
   summary["seed"] = s.sim.seed;
+  summary["threads"] = options.threads;
   summary["controller"] = sim.controllerSummary();
   summary["metrics"] = metrics;
   nlohmann::json sentences = nlohmann::json::array();

@@ -17,8 +17,13 @@
 
 namespace rowsim::app {
 
+// The threads a run uses unless told: 2 (the laser's rays on the second)
+// where this process may run on two CPUs or more, else 1.
+int defaultRunThreads();
+
 struct RunOptions {
   bool quiet = false;  // no progress line, no summary table
+  int threads = 1;     // threads the run may use (run::Simulation) [-, >= 1]
   bool report = true;  // plots and report.html
   // Makes the observers for a run writing into the staging folder
   // (rendering); empty when not rendering.

@@ -111,7 +111,7 @@ class RigStage : public Stage {
     // The moving prop is the last one attach() added: the plate, or the V-model.
     RigScene::Prop& moving = scene_.props.back();
     moving.X_WM = plate_ ? atBoard(0.0, platePosition_m(t_end)) : atBoard(targetMotion_m(t_end));
-    world::PhysicsWorld::setKinematicPose(plate_ ? plate_ : board_, moving.X_WM);
+    world_.setKinematicPose(plate_ ? plate_ : board_, moving.X_WM);
   }
   void afterStep(double, double t1_s, double voltage_v) override {
     series_.t_s.push_back(t1_s);
@@ -121,6 +121,7 @@ class RigStage : public Stage {
   }
 
   bool finished(double t_s) const override { return t_s >= duration_s(); }
+  bool sceneryMovesEachStep() const override { return true; }
   double plannedDuration_s() const override { return duration_s(); }
   double progress(double t_s) const override { return std::clamp(t_s / duration_s(), 0.0, 1.0); }
 

@@ -24,6 +24,22 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // a time, so it lasts as long at every physics rate.
 constexpr double kSettle_s = 0.5;
 
+// The scanner's rays asked of the world, counted.
+class WorldRays : public sensor::RaySource {
+ public:
+  WorldRays(world::PhysicsWorld& world, std::int64_t& count) : world_(world), count_(count) {}
+  std::int64_t ask(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                   double max_m) override {
+    ++count_;
+    return world_.askRay({origin_W, direction_W, max_m, world::kLaserSees});
+  }
+  RayAnswer answer(std::int64_t n) override { return world_.rayAnswer(n); }
+
+ private:
+  world::PhysicsWorld& world_;
+  std::int64_t& count_;
+};
+
 // The shortest text that reads back as the same double ("0.4", not
 // "0.40000000000000002"), so the configuration reads back exactly and stays readable.
 std::string shortestText(double value) {
@@ -50,7 +66,7 @@ std::string controllerConfig(const scenario::Scenario& s) {
   return config.str();
 }
 
-Simulation::Simulation(const scenario::Scenario& scenario)
+Simulation::Simulation(const scenario::Scenario& scenario, int threads)
     : scenario_(scenario),
       dt_s_(1.0 / scenario.sim.physics_rate_hz),
       world_(scenario.sim.solver_iterations),
@@ -84,6 +100,10 @@ Simulation::Simulation(const scenario::Scenario& scenario)
       0x1.0p-53;
   scanner_ = std::make_unique<sensor::LaserScanner>(
       laser, streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
+  laser_rays_ = std::make_unique<WorldRays>(world_, rays_);
+  // A second CPU casts the laser's rays while this one steps the machine
+  // (the thread starts with the first rays, after the set-up has forked).
+  if (threads > 1 && !stage_->sceneryMovesEachStep()) world_.castRaysOnThread();
   controller_config_ = run::controllerConfig(scenario_);
   {
     const FaultContext context("controller " + control::controllerName(scenario_.controller) +
@@ -98,7 +118,14 @@ Simulation::Simulation(const scenario::Scenario& scenario)
   recordTrace();
 }
 
-Simulation::~Simulation() = default;
+// The stage's scenery (the terrain grids the world's heightfields read)
+// goes before the world: no ray may be in flight then.
+Simulation::~Simulation() { world_.settleRays(); }
+
+const sensor::LaserScanner& Simulation::scanner() const {
+  scanner_->settle(*laser_rays_);
+  return *scanner_;
+}
 
 bool Simulation::finished() const { return stage_->finished(time_s()); }
 
@@ -121,15 +148,10 @@ void Simulation::step() {
   const double t1 = time_s();
 
   const Eigen::Isometry3d X_WS1 = implement_->X_WS();
-  const auto cast = [this](const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                           double max_m) {
-    ++rays_;
-    return world_.castRay(origin, direction, max_m, world::kLaserSees);
-  };
   const auto truth = [this](double t, const Eigen::Isometry3d& X_WS) {
     return stage_->targetRelative_m(t, X_WS);
   };
-  for (const sensor::Scan& scan : scanner_->advance(t0, t1, X_WS0, X_WS1, cast, truth)) {
+  for (const sensor::Scan& scan : scanner_->advance(t0, t1, X_WS0, X_WS1, *laser_rays_, truth)) {
     handleScan(scan);
   }
   stage_->afterStep(t0, t1, voltage_v_);

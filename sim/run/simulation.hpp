@@ -10,9 +10,11 @@
 //   2. valve: commands older than the dead time reach the spool -> cylinder speed
 //   3. the slide's motor is set to that speed within the relief force; soil drag
 //   4. Bullet steps by dt (one substep, passed explicitly)
-//   5. the laser casts the samples of (t, t + dt], each at its own time
-//   6. each face that ended is handed to the controller; its voltage is
-//      commanded at the face's end time (the valve's dead time runs from then)
+//   5. the laser asks the rays of the samples of (t, t + dt], each at its
+//      own time (in a field they are cast on a thread beside the physics)
+//   6. each face that ended, its rays answered, is handed to the controller;
+//      its voltage is commanded at the face's end time (the valve's dead
+//      time runs from then)
 //   7. stage.afterStep (the field's stations, the rig's series), trace rows
 //      at the trace rate
 
@@ -35,7 +37,10 @@ namespace rowsim::run {
 
 class Simulation {
  public:
-  explicit Simulation(const scenario::Scenario& scenario);
+  // threads: how many the run may use [-, >= 1]. With 2 or more, a field's
+  // laser rays are cast on a second thread while this one steps the
+  // machine; the results are the same bit for bit (RayQueue).
+  explicit Simulation(const scenario::Scenario& scenario, int threads = 1);
   ~Simulation();
 
   void step();
@@ -60,7 +65,10 @@ class Simulation {
   const scenario::Scenario& scenario() const { return scenario_; }
   const Stage& stage() const { return *stage_; }
   const world::Implement& implement() const { return *implement_; }
-  const sensor::LaserScanner& scanner() const { return *scanner_; }
+  // The scanner with its face in progress complete so far (the rays cast
+  // beside the physics are waited for: what they answer does not depend on
+  // when they are read, so this changes nothing the run computes).
+  const sensor::LaserScanner& scanner() const;
   double voltage_v() const { return voltage_v_; }
   const std::string& controllerConfig() const { return controller_config_; }
   // For summary.json: the controller's transport and identity, its
@@ -89,6 +97,7 @@ class Simulation {
   world::PhysicsWorld world_;
   std::unique_ptr<Stage> stage_;
   std::unique_ptr<world::Implement> implement_;
+  std::unique_ptr<sensor::RaySource> laser_rays_;  // the scanner's rays, through world_
   std::unique_ptr<sensor::LaserScanner> scanner_;
   std::string controller_config_;
   std::unique_ptr<control::ControllerLink> controller_;

@@ -46,6 +46,11 @@ class Stage {
   // target, the tractor (the rig: its fixed frame) and, in a field, the travel.
   virtual void fillTrace(double t_s, const Eigen::Isometry3d& X_WS, TraceRow& row) const = 0;
 
+  // Whether what the laser sees moves every step (the rig's target): then
+  // each step's rays are cast at once, not on a thread beside the physics,
+  // which would have to wait for them every step.
+  virtual bool sceneryMovesEachStep() const { return false; }
+
   // Inside the measured part of the run (field) or the analysis window (rig).
   virtual bool measuring(double t_s) const = 0;
   virtual double soilDrag_n_s_per_m() const = 0;

@@ -59,10 +59,55 @@ LaserScanner::LaserScanner(const LaserParams& params, std::uint64_t seed)
   current_.face = faceAt(params_.mirror, 0.0);
   current_.t_end_s = faceEnd_s(params_.mirror, current_.face);
   current_.samples.reserve(samples_per_face_);
+  pending_.reserve(samples_per_face_);
 }
+
+namespace {
+// Each ray cast by a function as it is asked (advance() with a RayCaster).
+class CastAtOnce : public RaySource {
+ public:
+  explicit CastAtOnce(const RayCaster& cast) : cast_(cast) {}
+  std::int64_t ask(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                   double max_m) override {
+    answers_.push_back(cast_(origin_W, direction_W, max_m));
+    return static_cast<std::int64_t>(answers_.size()) - 1;
+  }
+  RayAnswer answer(std::int64_t n) override { return answers_[static_cast<std::size_t>(n)]; }
+
+ private:
+  const RayCaster& cast_;
+  std::vector<RayAnswer> answers_;
+};
+}  // namespace
 
 std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                                         const Eigen::Isometry3d& X_WS1, const RayCaster& cast,
+                                        const TargetTruth& truth) {
+  CastAtOnce rays(cast);
+  std::vector<Scan> done = advance(t0_s, t1_s, X_WS0, X_WS1, rays, truth);
+  settle(rays);  // the rays' numbers are this source's alone
+  return done;
+}
+
+void LaserScanner::settle(RaySource& rays) {
+  const std::size_t first = current_.samples.size() - pending_.size();
+  const double reach_m = castReach_m(params_);
+  for (std::size_t k = 0; k < pending_.size(); ++k) {
+    ScanSample& sample = current_.samples[first + k];
+    const RayAnswer answer = rays.answer(pending_[k].ray);
+    const double noise_m = params_.range_noise_m * unit_normal_(noise_rng_);
+    const double measured_m = answer.distance_m + noise_m;
+    sample.valid =
+        answer.hit && measured_m >= params_.range_min_m && measured_m <= params_.range_max_m;
+    sample.range_m = sample.valid ? measured_m : 0.0;
+    sample.hit_W =
+        sample.origin_W + pending_[k].direction_W * (answer.hit ? answer.distance_m : reach_m);
+  }
+  pending_.clear();
+}
+
+std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
+                                        const Eigen::Isometry3d& X_WS1, RaySource& rays,
                                         const TargetTruth& truth) {
   std::vector<Scan> done;
   const double rate = params_.sample_rate_hz;
@@ -71,9 +116,11 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
   const auto last = static_cast<std::int64_t>(std::floor(t1_s * rate));
   const double span_s = t1_s - t0_s;
   const PoseInterpolation poses(X_WS0, X_WS1);
+  const double reach_m = castReach_m(params_);
 
   auto closeFacesBefore = [&](double t_s) {
     while (current_.t_end_s <= t_s) {
+      settle(rays);
       done.push_back(std::move(current_));
       const std::int64_t next = done.back().face + 1;
       current_ = Scan{};
@@ -92,19 +139,13 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
     const Beam beam = beamAt(params_.mirror, t_s);
 
     const Eigen::Isometry3d X_WS = poses.at(span_s > 0 ? (t_s - t0_s) / span_s : 1.0);
-    ScanSample sample;
+    ScanSample sample{};
     sample.t_s = t_s;
     sample.angle_rad = beam.alpha_rad;
     sample.origin_W = X_WS * beam.origin_S;
     const Eigen::Vector3d direction_W = X_WS.linear() * beam.direction_S;
-    const double reach_m = castReach_m(params_);
-    const RayAnswer answer = cast(sample.origin_W, direction_W, reach_m);
-    const double noise_m = params_.range_noise_m * unit_normal_(noise_rng_);
-    const double measured_m = answer.distance_m + noise_m;
-    sample.valid =
-        answer.hit && measured_m >= params_.range_min_m && measured_m <= params_.range_max_m;
-    sample.range_m = sample.valid ? measured_m : 0.0;
-    sample.hit_W = sample.origin_W + direction_W * (answer.hit ? answer.distance_m : reach_m);
+    pending_.push_back({rays.ask(sample.origin_W, direction_W, reach_m), direction_W});
+    sample.hit_W = sample.origin_W;
     sample.truth_y_m = truth(t_s, X_WS);
     current_.samples.push_back(sample);
   }

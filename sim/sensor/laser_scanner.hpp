@@ -6,8 +6,11 @@
 // by the machine's motion as in the real sensor. The samples of one face
 // form one scan, handed over when the face's sweep ends.
 //
-// The scanner knows nothing of Bullet: the world casts its rays through a
-// callback.
+// The scanner knows nothing of Bullet: it asks its rays of a RaySource.
+// A sample's ray may be answered later (the world may cast it on a thread
+// of its own while the machine steps); the scanner needs the answers when
+// the face ends, and draws each sample's noise then, in the samples' order,
+// so the results do not depend on when the answers came.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -55,6 +58,19 @@ struct Scan {
 // answers its first hit within max_m [m].
 using RayCaster = std::function<RayAnswer(const Eigen::Vector3d& origin_W,
                                           const Eigen::Vector3d& direction_W, double max_m)>;
+
+// Where the scanner's rays go: asked in turn, answered in turn.
+class RaySource {
+ public:
+  virtual ~RaySource() = default;
+  // Asks for a ray's first hit (origin and unit direction in the world
+  // frame [m]) within max_m [m]; returns the ray's number, counting from 0
+  // in the order asked.
+  virtual std::int64_t ask(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                           double max_m) = 0;
+  // The answer to ray n; answers are read in the order the rays were asked.
+  virtual RayAnswer answer(std::int64_t n) = 0;
+};
 // The true target position relative to the sensor, +left [m], for a sensor
 // pose at a time.
 using TargetTruth = std::function<double(double t_s, const Eigen::Isometry3d& X_WS)>;
@@ -63,14 +79,23 @@ class LaserScanner {
  public:
   LaserScanner(const LaserParams& params, std::uint64_t seed);
 
-  // Casts every sample whose time lies in (t0_s, t1_s], the sensor pose
-  // interpolated between X_WS0 (at t0_s) and X_WS1 (at t1_s). Returns the
-  // scans whose faces ended by t1_s, oldest first.
+  // Asks the ray of every sample whose time lies in (t0_s, t1_s], the
+  // sensor pose interpolated between X_WS0 (at t0_s) and X_WS1 (at t1_s).
+  // Returns the scans whose faces ended by t1_s, oldest first, complete.
+  std::vector<Scan> advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
+                            const Eigen::Isometry3d& X_WS1, RaySource& rays,
+                            const TargetTruth& truth);
+  // advance() with every ray cast at once by `cast`, the face in progress
+  // complete as it returns.
   std::vector<Scan> advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                             const Eigen::Isometry3d& X_WS1, const RayCaster& cast,
                             const TargetTruth& truth);
+  // Completes the face in progress with the answers of its rays so far.
+  void settle(RaySource& rays);
 
-  // The face being swept now (for rendering the scan in progress).
+  // The face being swept now (for rendering the scan in progress): its
+  // samples complete as far as settle() or advance() with a RayCaster left
+  // them (a sample not yet complete has only its time, angle and origin).
   const Scan& current() const { return current_; }
   const LaserParams& params() const { return params_; }
 
@@ -80,6 +105,12 @@ class LaserScanner {
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   Scan current_;
+  // The last samples of current_, whose rays are not answered yet.
+  struct PendingRay {
+    std::int64_t ray;             // its number at the RaySource
+    Eigen::Vector3d direction_W;  // unit, world frame
+  };
+  std::vector<PendingRay> pending_;
 };
 
 }  // namespace rowsim::sensor

@@ -16,26 +16,37 @@ PhysicsWorld::PhysicsWorld(int solver_iterations)
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
       dynamics_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                          solver_.get(), config_.get())) {
+                                                          solver_.get(), config_.get())),
+      scenery_dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
+      scenery_broadphase_(std::make_unique<btDbvtBroadphase>()),
+      scenery_(std::make_unique<btCollisionWorld>(scenery_dispatcher_.get(),
+                                                  scenery_broadphase_.get(), config_.get())),
+      rays_([this](const RayQuery& ray) { return cast(ray); }) {
   dynamics_->setGravity(btVector3(0, 0, -9.81f));
   // The machine's joints (a 200 kg implement cantilevered off a slider)
   // converge with the iterations the scenario chose (docs/performance.md).
   dynamics_->getSolverInfo().m_numIterations = solver_iterations;
-  // Static scenery never moves: Bullet need not recompute its bounding
-  // boxes every step (by default it does, for every object; with the
-  // plant meshes that was about a tenth of the step loop).
+  // A fixed machine body (the rig's frame) never moves: Bullet need not
+  // recompute its bounding box every step.
   dynamics_->setForceUpdateAllAabbs(false);
 }
 
 PhysicsWorld::~PhysicsWorld() {
+  rays_.settle();
   for (auto& a : actions_) dynamics_->removeAction(a.get());
   for (auto& c : constraints_) dynamics_->removeConstraint(c.get());
-  for (auto& b : bodies_) dynamics_->removeRigidBody(b.body.get());
+  for (auto& b : bodies_) {
+    if (b.in_scenery) {
+      scenery_->removeCollisionObject(b.body.get());
+    } else {
+      dynamics_->removeRigidBody(b.body.get());
+    }
+  }
 }
 
-btRigidBody* PhysicsWorld::addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
-                                   const btVector3& inertia, const btTransform& X_W, int group,
-                                   int mask, std::unique_ptr<btTriangleMesh> mesh) {
+btRigidBody* PhysicsWorld::addBody(Room room, std::unique_ptr<btCollisionShape> shape,
+                                   double mass_kg, const btVector3& inertia, const btTransform& X_W,
+                                   int group, int mask, std::unique_ptr<btTriangleMesh> mesh) {
   OwnedBody owned;
   owned.mesh = std::move(mesh);
   owned.motion = std::make_unique<btDefaultMotionState>(X_W);
@@ -44,7 +55,13 @@ btRigidBody* PhysicsWorld::addBody(std::unique_ptr<btCollisionShape> shape, doub
   owned.shape = std::move(shape);
   owned.body = std::make_unique<btRigidBody>(info);
   btRigidBody* raw = owned.body.get();
-  dynamics_->addRigidBody(raw, group, mask);
+  if (room == Room::kScenery) {
+    rays_.settle();
+    scenery_->addCollisionObject(raw, group, mask);
+    owned.in_scenery = true;
+  } else {
+    dynamics_->addRigidBody(raw, group, mask);
+  }
   bodies_.push_back(std::move(owned));
   return raw;
 }
@@ -52,8 +69,9 @@ btRigidBody* PhysicsWorld::addBody(std::unique_ptr<btCollisionShape> shape, doub
 PhysicsWorld::OwnedBody PhysicsWorld::detachStatic(btRigidBody* body) {
   const auto it = std::find_if(bodies_.begin(), bodies_.end(),
                                [body](const OwnedBody& owned) { return owned.body.get() == body; });
-  if (it == bodies_.end()) return {};
-  dynamics_->removeRigidBody(body);
+  if (it == bodies_.end() || !it->in_scenery) return {};
+  rays_.settle();
+  scenery_->removeCollisionObject(body);
   OwnedBody detached = std::move(*it);
   bodies_.erase(it);
   return detached;
@@ -103,8 +121,8 @@ std::optional<StaticShape> staticMeshShape(const geometry::TriangleMesh& mesh_W,
 }
 
 btRigidBody* PhysicsWorld::addStatic(StaticShape shape) {
-  return addBody(std::move(shape.shape), 0.0, btVector3(0, 0, 0), shape.X_W, shape.group,
-                 kStaticSeenBy, std::move(shape.mesh));
+  return addBody(Room::kScenery, std::move(shape.shape), 0.0, btVector3(0, 0, 0), shape.X_W,
+                 shape.group, kStaticSeenBy, std::move(shape.mesh));
 }
 
 btRigidBody* PhysicsWorld::addTerrain(const field::HeightGrid& grid) {
@@ -120,32 +138,35 @@ btRigidBody* PhysicsWorld::addKinematicMesh(const geometry::TriangleMesh& mesh_M
                                             const Eigen::Isometry3d& X_WM) {
   auto mesh = toBulletMesh(mesh_M);
   auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
-  btRigidBody* body = addBody(std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_WM), group,
-                              kStaticSeenBy, std::move(mesh));
+  btRigidBody* body = addBody(Room::kScenery, std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_WM),
+                              group, kStaticSeenBy, std::move(mesh));
   body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-  body->setActivationState(DISABLE_DEACTIVATION);
   return body;
 }
 
 void PhysicsWorld::setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& X_WM) {
+  rays_.settle();
   const btTransform X = toBt(X_WM);
   body->setWorldTransform(X);
   body->getMotionState()->setWorldTransform(X);
+  // Nothing steps the scenery's world: its bounding box follows here.
+  scenery_->updateSingleAabb(body);
 }
 
 btRigidBody* PhysicsWorld::addMachineBody(double mass_kg, const Eigen::Vector3d& inertia_diag_kg_m2,
                                           const Eigen::Vector3d& box_half_extents_m,
                                           const Eigen::Isometry3d& X_W_com) {
   auto shape = std::make_unique<btBoxShape>(toBt(box_half_extents_m));
-  btRigidBody* body =
-      addBody(std::move(shape), mass_kg, toBt(inertia_diag_kg_m2), toBt(X_W_com), kMachineGroup, 0);
+  btRigidBody* body = addBody(Room::kMachine, std::move(shape), mass_kg, toBt(inertia_diag_kg_m2),
+                              toBt(X_W_com), kMachineGroup, 0);
   body->setActivationState(DISABLE_DEACTIVATION);
   return body;
 }
 
 btRigidBody* PhysicsWorld::addFixedMachineBody(const Eigen::Isometry3d& X_W) {
   auto shape = std::make_unique<btSphereShape>(0.01f);
-  return addBody(std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_W), kMachineGroup, 0);
+  return addBody(Room::kMachine, std::move(shape), 0.0, btVector3(0, 0, 0), toBt(X_W),
+                 kMachineGroup, 0);
 }
 
 void PhysicsWorld::addConstraint(std::unique_ptr<btTypedConstraint> constraint) {
@@ -179,22 +200,35 @@ class ScopeTimer {
 };
 }  // namespace
 
-RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
-                                double max_m, int mask) const {
-  if (recorded_rays_ != nullptr) recorded_rays_->push_back({origin_W, direction_W, max_m, mask});
+RayAnswer PhysicsWorld::cast(const RayQuery& ray) {
   const ScopeTimer timer(timing_, work_time_.rays_s);
-  const btVector3 from = toBt(origin_W);
-  const btVector3 to = toBt(Eigen::Vector3d(origin_W + direction_W * max_m));
+  const btVector3 from = toBt(ray.origin_W);
+  const btVector3 to = toBt(Eigen::Vector3d(ray.origin_W + ray.direction_W * ray.max_m));
   btCollisionWorld::ClosestRayResultCallback hit(from, to);
   hit.m_collisionFilterGroup = kLaserGroup;
-  hit.m_collisionFilterMask = mask;
-  dynamics_->rayTest(from, to, hit);
+  hit.m_collisionFilterMask = ray.mask;
+  scenery_->rayTest(from, to, hit);
   RayAnswer answer;
   if (hit.hasHit()) {
     answer.hit = true;
-    answer.distance_m = static_cast<double>(hit.m_closestHitFraction) * max_m;
+    answer.distance_m = static_cast<double>(hit.m_closestHitFraction) * ray.max_m;
   }
   return answer;
+}
+
+RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                                double max_m, int mask) {
+  const RayQuery ray{origin_W, direction_W, max_m, mask};
+  if (recorded_rays_ != nullptr) recorded_rays_->push_back(ray);
+  rays_.settle();
+  return cast(ray);
+}
+
+void PhysicsWorld::castRaysOnThread() { rays_.castOnOwnThread(); }
+
+std::int64_t PhysicsWorld::askRay(const RayQuery& ray) {
+  if (recorded_rays_ != nullptr) recorded_rays_->push_back(ray);
+  return rays_.ask(ray);
 }
 
 void PhysicsWorld::step(double dt_s) {

@@ -2,6 +2,12 @@
 // The Bullet world: owns Bullet's objects and the static scenery (terrain,
 // plants, rig floor), steps with an explicit fixed step, and answers ray
 // queries for the laser.
+//
+// Two Bullet worlds inside: the machine's bodies, which touch nothing, in a
+// dynamics world, and what the laser sees in a collision world of its own.
+// The laser's rays can then be cast on a thread of their own while the
+// machine steps (castRaysOnThread); every change to the scenery waits for
+// the rays asked before it, so the answers are those of casts made in turn.
 
 #include <btBulletDynamicsCommon.h>
 
@@ -13,6 +19,8 @@
 #include "sim/core/ray_answer.hpp"
 #include "sim/field/terrain.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
+#include "sim/world/ray_query.hpp"
+#include "sim/world/ray_queue.hpp"
 
 namespace rowsim::world {
 
@@ -51,6 +59,7 @@ class PhysicsWorld {
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btMotionState> motion;
     std::unique_ptr<btRigidBody> body;
+    bool in_scenery = false;  // in the laser's world (else the machine's)
   };
 
   // A static body of the shape, seen by the laser's rays.
@@ -65,10 +74,11 @@ class PhysicsWorld {
   // BVHs costs more than making the world forget them, so the caller may
   // free them on another thread. Empty for a body this world does not own.
   OwnedBody detachStatic(btRigidBody* body);
-  // A kinematic triangle mesh (its frame M posed by setKinematicPose).
+  // A kinematic triangle mesh seen by the laser's rays (its frame M posed
+  // by setKinematicPose).
   btRigidBody* addKinematicMesh(const geometry::TriangleMesh& mesh_M, int group,
                                 const Eigen::Isometry3d& X_WM);
-  static void setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& X_WM);
+  void setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& X_WM);
 
   // A dynamic body that touches nothing (the machine's parts); the body's
   // frame is its centre of mass.
@@ -81,50 +91,67 @@ class PhysicsWorld {
   void addConstraint(std::unique_ptr<btTypedConstraint> constraint);
   void addVehicle(std::unique_ptr<btActionInterface> vehicle);
 
-  // First hit along a ray among the groups in `mask`.
+  // First hit along a ray among the groups in `mask`, cast now (after the
+  // rays asked before it).
   RayAnswer castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
-                    double max_m, int mask) const;
+                    double max_m, int mask);
+
+  // The laser's rays asked in turn and answered later (RayQueue): cast at
+  // once, or, after castRaysOnThread(), on a thread of their own while the
+  // world steps. Worth it where the scenery changes now and then (a
+  // field's tiles), not every step (a rig's moving target).
+  void castRaysOnThread();
+  std::int64_t askRay(const RayQuery& ray);  // the ray's number, from 0
+  RayAnswer rayAnswer(std::int64_t n) { return rays_.answer(n); }
+  // Returns once every ray asked is answered (before what the scenery's
+  // shapes read, a terrain grid, goes).
+  void settleRays() { rays_.settle(); }
 
   // One fixed step of dt_s, passed to Bullet explicitly (one substep).
   void step(double dt_s);
 
-  // Bullet's own work in this world, the wall time of step() and castRay()
-  // summed while timing is on (rowsim bench: Bullet's share of a run as it
-  // runs, cache effects included) [s].
+  // Bullet's own work in this world, the wall time of step() and of each
+  // ray's cast summed while timing is on (rowsim bench: Bullet's share of a
+  // run as it runs, cache effects included; rays cast on their own thread
+  // are timed there) [s]. Read it after the rays are in (castRay settles).
   struct WorkTime {
     double steps_s = 0;
     double rays_s = 0;
   };
   void timeWork(bool on) { timing_ = on; }
-  const WorkTime& workTime() const { return work_time_; }
+  const WorkTime& workTime() {
+    rays_.settle();
+    return work_time_;
+  }
 
-  // A ray as castRay was asked it (rowsim bench casts a run's rays again
-  // in a bare world).
-  struct RayQuery {
-    Eigen::Vector3d origin_W;     // [m, world]
-    Eigen::Vector3d direction_W;  // unit, world frame
-    double max_m;                 // [m]
-    int mask;                     // collision groups seen
-  };
-  // Appends every ray cast from now on to `into` (null: none).
+  // Appends every ray asked or cast from now on to `into` (null: none;
+  // rowsim bench casts a run's rays again in a bare world).
   void recordRays(std::vector<RayQuery>* into) { recorded_rays_ = into; }
 
  private:
-  btRigidBody* addBody(std::unique_ptr<btCollisionShape> shape, double mass_kg,
+  enum class Room { kMachine, kScenery };
+  btRigidBody* addBody(Room room, std::unique_ptr<btCollisionShape> shape, double mass_kg,
                        const btVector3& inertia, const btTransform& X_W, int group, int mask,
                        std::unique_ptr<btTriangleMesh> mesh = nullptr);
+  // One ray through the scenery (on whichever thread casts it).
+  RayAnswer cast(const RayQuery& ray);
 
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
-  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
+  std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;  // the machine's bodies
+  std::unique_ptr<btCollisionDispatcher> scenery_dispatcher_;
+  std::unique_ptr<btDbvtBroadphase> scenery_broadphase_;
+  std::unique_ptr<btCollisionWorld> scenery_;  // what the laser sees
   std::vector<OwnedBody> bodies_;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
   std::vector<std::unique_ptr<btActionInterface>> actions_;
   bool timing_ = false;
   std::vector<RayQuery>* recorded_rays_ = nullptr;
-  mutable WorkTime work_time_;  // castRay is const; its timing is not the world's state
+  WorkTime work_time_;  // rays_s written where the rays are cast
+  // Last: its thread reads the scenery, so it stops before the rest goes.
+  RayQueue rays_;
 };
 
 }  // namespace rowsim::world

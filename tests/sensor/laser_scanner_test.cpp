@@ -364,3 +364,72 @@ TEST(LaserScanner, NoiseHasTheStatedStandardDeviation) {
 
 }  // namespace
 }  // namespace rowsim::sensor
+
+namespace rowsim::sensor {
+namespace {
+
+// Answers each ray only when the scanner reads its answer, as a world
+// casting on a thread of its own may, and checks the reads come in order.
+class AnsweredLate : public RaySource {
+ public:
+  std::int64_t ask(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
+                   double max_m) override {
+    asked_.push_back({origin_W, direction_W, max_m});
+    return static_cast<std::int64_t>(asked_.size()) - 1;
+  }
+  RayAnswer answer(std::int64_t n) override {
+    EXPECT_GT(n, last_read_) << "answers read out of order";
+    last_read_ = n;
+    const Asked& a = asked_[static_cast<std::size_t>(n)];
+    return flatGround(a.origin_W, a.direction_W, a.max_m);
+  }
+  std::int64_t read() const { return last_read_ + 1; }
+
+ private:
+  struct Asked {
+    Eigen::Vector3d origin_W, direction_W;
+    double max_m;
+  };
+  std::vector<Asked> asked_;
+  std::int64_t last_read_ = -1;
+};
+
+TEST(LaserScanner, RaysAnsweredAtTheFacesEndGiveTheSameScansNoiseAndAll) {
+  // The range noise is drawn when a sample's answer is read: in the
+  // samples' order whenever that is, so the scans are the same bit for bit.
+  LaserParams noisy = noiselessLaser();
+  noisy.range_noise_m = 0.002;
+  LaserScanner at_once(noisy, 42), late(noisy, 42);
+  AnsweredLate rays;
+  int compared = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double t0 = i * kStep_s, t1 = (i + 1) * kStep_s;
+    const auto a =
+        at_once.advance(t0, t1, poseAt(0.3 * t0), poseAt(0.3 * t1), flatGround, noTarget);
+    const auto b = late.advance(t0, t1, poseAt(0.3 * t0), poseAt(0.3 * t1), rays, noTarget);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t f = 0; f < a.size(); ++f) {
+      ASSERT_EQ(a[f].samples.size(), b[f].samples.size());
+      for (std::size_t k = 0; k < a[f].samples.size(); ++k) {
+        EXPECT_EQ(a[f].samples[k].range_m, b[f].samples[k].range_m);
+        EXPECT_EQ(a[f].samples[k].valid, b[f].samples[k].valid);
+        EXPECT_EQ(a[f].samples[k].hit_W, b[f].samples[k].hit_W);
+        ++compared;
+      }
+    }
+    // Halfway through a face, its rays are still unread until settle().
+    if (i == 330) {  // t = 0.331 s, 63 % through face 4, in its window
+      const std::int64_t before = rays.read();
+      late.settle(rays);
+      EXPECT_GT(rays.read(), before);
+      EXPECT_EQ(late.current().samples.size(), at_once.current().samples.size());
+      for (std::size_t k = 0; k < late.current().samples.size(); ++k) {
+        EXPECT_EQ(late.current().samples[k].range_m, at_once.current().samples[k].range_m);
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
+}
+
+}  // namespace
+}  // namespace rowsim::sensor

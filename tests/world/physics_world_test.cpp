@@ -55,7 +55,7 @@ field::HeightGrid grooveField(double line_y_m) {
   return field::generateTerrain(spec, 1);
 }
 
-RayAnswer down(const PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
+RayAnswer down(PhysicsWorld& world, double x_m, double y_m, int mask = kLaserSees) {
   return world.castRay(Eigen::Vector3d(x_m, y_m, kRayHeight_m), Eigen::Vector3d(0, 0, -1),
                        kRayLength_m, mask);
 }
@@ -152,7 +152,7 @@ TEST(PhysicsWorld, KinematicBoardIsHitWhereItWasMoved) {
   world.step(0.001);
   EXPECT_NEAR(down(world, 0.0, 0.0).distance_m, kRayHeight_m + kGrooveDepth_m, kSinglePrecision_m);
   X_WM.translation() = Eigen::Vector3d(0.0, 0.075, 0.0);
-  PhysicsWorld::setKinematicPose(board, X_WM);
+  world.setKinematicPose(board, X_WM);
   world.step(0.001);
   EXPECT_NEAR(down(world, 0.0, 0.075).distance_m, kRayHeight_m + kGrooveDepth_m,
               kSinglePrecision_m);

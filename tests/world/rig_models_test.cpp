@@ -33,7 +33,7 @@ double vSurface_m(double d_m) {
   return -kVDepth_m * std::max(0.0, 1.0 - std::abs(d_m) / (0.5 * kVWidth_m));
 }
 
-RayAnswer down(const PhysicsWorld& world, double x_m, double y_m) {
+RayAnswer down(PhysicsWorld& world, double x_m, double y_m) {
   return world.castRay(Eigen::Vector3d(x_m, y_m, kRayHeight_m), Eigen::Vector3d(0, 0, -1),
                        kRayLength_m, kLaserSees);
 }
