@@ -103,7 +103,12 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads)
   laser_rays_ = std::make_unique<WorldRays>(world_, rays_);
   // A second CPU casts the laser's rays while this one steps the machine
   // (the thread starts with the first rays, after the set-up has forked).
-  if (threads > 1 && !stage_->sceneryMovesEachStep()) world_.castRaysOnThread();
+  if (threads > 1 && !stage_->sceneryMovesEachStep()) {
+    world_.castRaysOnThread();
+    // Paced to the wall clock, a controller on the implement's computer
+    // gets each face as it ends.
+    faces_may_wait_ = !scenario_.sim.realtime;
+  }
   controller_config_ = run::controllerConfig(scenario_);
   {
     const FaultContext context("controller " + control::controllerName(scenario_.controller) +
@@ -151,13 +156,37 @@ void Simulation::step() {
   const auto truth = [this](double t, const Eigen::Isometry3d& X_WS) {
     return stage_->targetRelative_m(t, X_WS);
   };
-  for (const sensor::Scan& scan : scanner_->advance(t0, t1, X_WS0, X_WS1, *laser_rays_, truth)) {
-    handleScan(scan);
+  scanner_->sweep(t0, t1, X_WS0, X_WS1, *laser_rays_, truth);
+  const double sensor_y_m = X_WS1.translation().y();
+  // A face that ended has its last rays cast while it waits.
+  if (face_ends_.size() < scanner_->endedFaces()) world_.flushRays();
+  while (face_ends_.size() < scanner_->endedFaces()) {
+    face_ends_.push_back({sensor_y_m,
+                          stage_->measuring(scanner_->endedFaceEnd_s(face_ends_.size())),
+                          trace_.size()});
   }
+  handleEndedFaces(false);
   stage_->afterStep(t0, t1, voltage_v_);
   recordTrace();
-  // The last face is in: a controller in another process is told goodbye.
-  if (finished()) controller_->finish();
+  if (finished()) {
+    handleEndedFaces(true);
+    // The last face is in: a controller in another process is told goodbye.
+    controller_->finish();
+  }
+}
+
+void Simulation::handleEndedFaces(bool all) {
+  while (scanner_->endedFaces() > 0) {
+    // The next step's valve takes the commands whose dead time has passed
+    // by its end, time_s() + dt; a step more of margin for rounding.
+    if (!all && faces_may_wait_ &&
+        scanner_->endedFaceEnd_s(0) + valve_params_.dead_time_s > time_s() + 2.0 * dt_s_) {
+      return;
+    }
+    const FaceEnd end = face_ends_.front();
+    face_ends_.pop_front();
+    handleScan(scanner_->takeEndedFace(*laser_rays_), end);
+  }
 }
 
 void Simulation::actuateSlide(double no_load_speed_m_s) {
@@ -167,7 +196,7 @@ void Simulation::actuateSlide(double no_load_speed_m_s) {
   world_.step(dt_s_);
 }
 
-void Simulation::handleScan(const sensor::Scan& scan) {
+void Simulation::handleScan(const sensor::Scan& scan, const FaceEnd& end) {
   rg_samples_.clear();
   int valid = 0;
   for (const auto& s : scan.samples) {
@@ -194,7 +223,7 @@ void Simulation::handleScan(const sensor::Scan& scan) {
   row.found = command.target_found != 0;
   row.detected_y_m = row.found ? command.target_y_m : 0.0;
   row.voltage_v = command.voltage_v;
-  row.in_run = stage_->measuring(scan.t_end_s);
+  row.in_run = end.in_run;
   row.truth_y_m = kNaN;
   if (row.found) {
     // Truth where the beam crossed the detected position: the sample whose
@@ -208,11 +237,16 @@ void Simulation::handleScan(const sensor::Scan& scan) {
         row.truth_y_m = s.truth_y_m;
       }
     }
-    detected_world_y_m_ = implement_->X_WS().translation().y() + row.detected_y_m;
+    detected_world_y_m_ = end.sensor_y_m + row.detected_y_m;
   } else {
     detected_world_y_m_ = kNaN;
   }
   faces_.push_back(row);
+  // The trace rows recorded while the face waited show its command.
+  for (std::size_t i = end.trace_row; i < trace_.size(); ++i) {
+    trace_[i].voltage_v = voltage_v_;
+    trace_[i].detected_y_m = detected_world_y_m_;
+  }
 }
 
 void Simulation::checkCommand(const rg_command& command, std::size_t face, double t_s) const {

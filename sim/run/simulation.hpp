@@ -14,11 +14,15 @@
 //      own time (in a field they are cast on a thread beside the physics)
 //   6. each face that ended, its rays answered, is handed to the controller;
 //      its voltage is commanded at the face's end time (the valve's dead
-//      time runs from then)
+//      time runs from then). With the rays on their own thread a face may
+//      wait for them, and the controller, as long as its command cannot
+//      have reached the spool: the records it changes are brought up to
+//      date then, so the results are the same bit for bit
 //   7. stage.afterStep (the field's stations, the rig's series), trace rows
 //      at the trace rate
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -79,7 +83,18 @@ class Simulation {
   world::PhysicsWorld& physics() { return world_; }
 
  private:
-  void handleScan(const sensor::Scan& scan);
+  // What a face's records take from the step its sweep ended in, kept
+  // while the face waits for its rays.
+  struct FaceEnd {
+    double sensor_y_m;      // the sensor's position then [m, world y]
+    bool in_run;            // stage_->measuring(the face's end)
+    std::size_t trace_row;  // the first trace row recorded since
+  };
+  // Hands the ended faces to the controller: all of them, or (`all` false,
+  // faces_may_wait_) those whose command could reach the spool in the next
+  // step.
+  void handleEndedFaces(bool all);
+  void handleScan(const sensor::Scan& scan, const FaceEnd& end);
   // One physics step with the valve's flow (its no-load piston speed
   // [m/s, +left]) into the cylinder and the cylinder's force on the slide.
   void actuateSlide(double no_load_speed_m_s);
@@ -99,6 +114,8 @@ class Simulation {
   std::unique_ptr<world::Implement> implement_;
   std::unique_ptr<sensor::RaySource> laser_rays_;  // the scanner's rays, through world_
   std::unique_ptr<sensor::LaserScanner> scanner_;
+  std::deque<FaceEnd> face_ends_;  // of the scanner's ended faces, oldest first
+  bool faces_may_wait_ = false;
   std::string controller_config_;
   std::unique_ptr<control::ControllerLink> controller_;
   hydraulics::ValveParams valve_params_;

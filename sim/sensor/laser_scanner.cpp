@@ -59,7 +59,6 @@ LaserScanner::LaserScanner(const LaserParams& params, std::uint64_t seed)
   current_.face = faceAt(params_.mirror, 0.0);
   current_.t_end_s = faceEnd_s(params_.mirror, current_.face);
   current_.samples.reserve(samples_per_face_);
-  pending_.reserve(samples_per_face_);
 }
 
 namespace {
@@ -89,27 +88,47 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
   return done;
 }
 
-void LaserScanner::settle(RaySource& rays) {
-  const std::size_t first = current_.samples.size() - pending_.size();
+void LaserScanner::completeThrough(std::int64_t face, RaySource& rays) {
   const double reach_m = castReach_m(params_);
-  for (std::size_t k = 0; k < pending_.size(); ++k) {
-    ScanSample& sample = current_.samples[first + k];
-    const RayAnswer answer = rays.answer(pending_[k].ray);
+  while (!pending_.empty() && pending_.front().face <= face) {
+    const PendingRay& pending = pending_.front();
+    Scan& scan = pending.face == current_.face
+                     ? current_
+                     : ended_[static_cast<std::size_t>(pending.face - ended_.front().face)];
+    ScanSample& sample = scan.samples[pending.sample];
+    const RayAnswer answer = rays.answer(pending.ray);
     const double noise_m = params_.range_noise_m * unit_normal_(noise_rng_);
     const double measured_m = answer.distance_m + noise_m;
     sample.valid =
         answer.hit && measured_m >= params_.range_min_m && measured_m <= params_.range_max_m;
     sample.range_m = sample.valid ? measured_m : 0.0;
     sample.hit_W =
-        sample.origin_W + pending_[k].direction_W * (answer.hit ? answer.distance_m : reach_m);
+        sample.origin_W + pending.direction_W * (answer.hit ? answer.distance_m : reach_m);
+    pending_.pop_front();
   }
-  pending_.clear();
+}
+
+void LaserScanner::settle(RaySource& rays) { completeThrough(current_.face, rays); }
+
+Scan LaserScanner::takeEndedFace(RaySource& rays) {
+  completeThrough(ended_.front().face, rays);
+  Scan scan = std::move(ended_.front());
+  ended_.pop_front();
+  return scan;
 }
 
 std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                                         const Eigen::Isometry3d& X_WS1, RaySource& rays,
                                         const TargetTruth& truth) {
+  sweep(t0_s, t1_s, X_WS0, X_WS1, rays, truth);
   std::vector<Scan> done;
+  while (!ended_.empty()) done.push_back(takeEndedFace(rays));
+  return done;
+}
+
+void LaserScanner::sweep(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
+                         const Eigen::Isometry3d& X_WS1, RaySource& rays,
+                         const TargetTruth& truth) {
   const double rate = params_.sample_rate_hz;
   // Sample i is taken at i / rate exactly, so no time error accumulates.
   const auto first = static_cast<std::int64_t>(std::floor(t0_s * rate)) + 1;
@@ -120,9 +139,8 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
 
   auto closeFacesBefore = [&](double t_s) {
     while (current_.t_end_s <= t_s) {
-      settle(rays);
-      done.push_back(std::move(current_));
-      const std::int64_t next = done.back().face + 1;
+      const std::int64_t next = current_.face + 1;
+      ended_.push_back(std::move(current_));
       current_ = Scan{};
       current_.face = next;
       current_.t_end_s = faceEnd_s(params_.mirror, next);
@@ -144,13 +162,13 @@ std::vector<Scan> LaserScanner::advance(double t0_s, double t1_s, const Eigen::I
     sample.angle_rad = beam.alpha_rad;
     sample.origin_W = X_WS * beam.origin_S;
     const Eigen::Vector3d direction_W = X_WS.linear() * beam.direction_S;
-    pending_.push_back({rays.ask(sample.origin_W, direction_W, reach_m), direction_W});
+    pending_.push_back({rays.ask(sample.origin_W, direction_W, reach_m), direction_W, current_.face,
+                        current_.samples.size()});
     sample.hit_W = sample.origin_W;
     sample.truth_y_m = truth(t_s, X_WS);
     current_.samples.push_back(sample);
   }
   closeFacesBefore(t1_s);
-  return done;
 }
 
 }  // namespace rowsim::sensor

@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <random>
 #include <vector>
@@ -80,8 +81,18 @@ class LaserScanner {
   LaserScanner(const LaserParams& params, std::uint64_t seed);
 
   // Asks the ray of every sample whose time lies in (t0_s, t1_s], the
-  // sensor pose interpolated between X_WS0 (at t0_s) and X_WS1 (at t1_s).
-  // Returns the scans whose faces ended by t1_s, oldest first, complete.
+  // sensor pose interpolated between X_WS0 (at t0_s) and X_WS1 (at t1_s);
+  // the faces whose sweep ended by t1_s join the ended faces.
+  void sweep(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
+             const Eigen::Isometry3d& X_WS1, RaySource& rays, const TargetTruth& truth);
+  // The faces whose sweep ended and that are not taken yet, oldest first
+  // (their samples complete only once taken).
+  std::size_t endedFaces() const { return ended_.size(); }
+  double endedFaceEnd_s(std::size_t i) const { return ended_[i].t_end_s; }
+  // The oldest ended face, complete (waiting for its rays' answers).
+  Scan takeEndedFace(RaySource& rays);
+
+  // sweep(), then every ended face taken, oldest first.
   std::vector<Scan> advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                             const Eigen::Isometry3d& X_WS1, RaySource& rays,
                             const TargetTruth& truth);
@@ -90,7 +101,8 @@ class LaserScanner {
   std::vector<Scan> advance(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                             const Eigen::Isometry3d& X_WS1, const RayCaster& cast,
                             const TargetTruth& truth);
-  // Completes the face in progress with the answers of its rays so far.
+  // Completes every sample asked so far, the ended faces' and the face in
+  // progress's, with their rays' answers.
   void settle(RaySource& rays);
 
   // The face being swept now (for rendering the scan in progress): its
@@ -104,13 +116,21 @@ class LaserScanner {
   std::size_t samples_per_face_;  // the most samples a face can take [-]
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  // Completes the samples asked, oldest first, up to those of `face`:
+  // their range noise is drawn in the order the samples were taken, so a
+  // scan does not depend on when its answers were read.
+  void completeThrough(std::int64_t face, RaySource& rays);
+
   Scan current_;
-  // The last samples of current_, whose rays are not answered yet.
+  std::deque<Scan> ended_;  // faces ended, not yet taken (consecutive, oldest first)
+  // The samples whose rays are not answered yet, in the order asked.
   struct PendingRay {
     std::int64_t ray;             // its number at the RaySource
     Eigen::Vector3d direction_W;  // unit, world frame
+    std::int64_t face;            // the sample's face (in ended_ or current_)
+    std::size_t sample;           // its index among the face's samples
   };
-  std::vector<PendingRay> pending_;
+  std::deque<PendingRay> pending_;
 };
 
 }  // namespace rowsim::sensor

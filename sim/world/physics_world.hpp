@@ -106,6 +106,8 @@ class PhysicsWorld {
   // Returns once every ray asked is answered (before what the scenery's
   // shapes read, a terrain grid, goes).
   void settleRays() { rays_.settle(); }
+  // Hands the rays asked so far to their thread now (RayQueue::flush).
+  void flushRays() { rays_.flush(); }
 
   // One fixed step of dt_s, passed to Bullet explicitly (one substep).
   void step(double dt_s);

@@ -1,5 +1,6 @@
 #include "sim/world/ray_queue.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -39,6 +40,10 @@ std::int64_t RayQueue::ask(const RayQuery& ray) {
   return asked_++;
 }
 
+void RayQueue::flush() {
+  if (own_thread_ && !outbox_.empty()) handOver();
+}
+
 void RayQueue::handOver() {
   bool wake = false;
   {
@@ -52,20 +57,24 @@ void RayQueue::handOver() {
   if (wake) work_ready_.notify_one();
 }
 
+void RayQueue::takeAnswered(std::int64_t count) {
+  if (taken_ >= count) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  caller_asleep_ = true;
+  answers_in_.wait(lock, [&] { return answered_count_ >= count; });
+  caller_asleep_ = false;
+  answers_.insert(answers_.end(), answered_.begin(), answered_.end());
+  taken_ += static_cast<std::int64_t>(answered_.size());
+  answered_.clear();
+}
+
 void RayQueue::collect(std::int64_t count) {
   if (first_answer_ + static_cast<std::int64_t>(answers_.size()) >= count) return;
-  if (taken_ < handed_) {
-    // The thread has these: wait for all of them, so that it is idle after.
-    std::unique_lock<std::mutex> lock(mutex_);
-    caller_asleep_ = true;
-    answers_in_.wait(lock, [this] { return answered_count_ >= handed_; });
-    caller_asleep_ = false;
-    answers_.insert(answers_.end(), answered_.begin(), answered_.end());
-    taken_ += static_cast<std::int64_t>(answered_.size());
-    answered_.clear();
-  }
-  // The thread is idle and takes nothing until the next hand-over: the rays
-  // not handed over are cast here rather than woken for.
+  takeAnswered(std::min(count, handed_));
+  if (count <= handed_) return;
+  // Every ray handed over is answered: the thread is idle and takes
+  // nothing until the next hand-over, so the rest are cast here rather
+  // than woken for.
   for (const RayQuery& ray : outbox_) answers_.push_back(cast_(ray));
   outbox_.clear();
 }

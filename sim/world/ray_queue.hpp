@@ -46,11 +46,17 @@ class RayQueue {
   RayAnswer answer(std::int64_t n);
   // Returns once every ray asked so far is answered.
   void settle();
+  // Hands the rays asked so far to the thread now, short of a batch (a
+  // face's last rays, which the next face's would take long to fill).
+  void flush();
 
  private:
   void handOver();
   // Takes answers until `count` rays in all are answered.
   void collect(std::int64_t count);
+  // Waits until the thread has answered `count` rays in all (at most those
+  // handed over) and takes its answers.
+  void takeAnswered(std::int64_t count);
   void run();
 
   std::function<RayAnswer(const RayQuery&)> cast_;

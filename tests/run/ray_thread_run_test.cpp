@@ -90,6 +90,20 @@ TEST(RaysOnASecondThread, AFieldRunIsTheSameBitForBit) {
   expectSame(one, runWith(s, 2, 0));
 }
 
+TEST(RaysOnASecondThread, FacesWaitingAsLongAsTheValvesDeadTimeChangeNothing) {
+  // A face waits for its rays and the controller until its command could
+  // reach the spool: with a long dead time, several faces wait at once and
+  // many trace rows are brought up to date; with none, no face waits.
+  for (const char* dead_time : {"hydraulics.dead_time_s=0.4", "hydraulics.dead_time_s=0"}) {
+    const scenario::Scenario s = test::shippedScenario(
+        "scenarios/field/soybean_1.0.yaml",
+        {"tractor.run_length_m=5", "field.length_m=14", "sim.trace_rate_hz=500", dead_time});
+    const Outputs one = runWith(s, 1, 0);
+    EXPECT_GT(one.faces.size(), 50u) << dead_time;
+    expectSame(one, runWith(s, 2, 0));
+  }
+}
+
 TEST(RaysOnASecondThread, ReadingTheScanInProgressChangesNothing) {
   // A renderer reads the face being swept between steps: the answers in
   // flight are waited for then, and what they are does not change.
