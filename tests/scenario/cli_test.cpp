@@ -224,6 +224,13 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   EXPECT_TRUE(std::filesystem::exists(serial / "bode.png"));
   EXPECT_TRUE(std::filesystem::exists(serial / "sweep.csv"));
   EXPECT_TRUE(std::filesystem::exists(serial / "report.html"));
+  // Cases run side by side share the CPUs: one thread each.
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(parallel / "cases")) {
+    EXPECT_EQ(readJson(entry.path() / "summary.json")["threads"].get<int>(), 1) << entry.path();
+    ++cases;
+  }
+  EXPECT_EQ(cases, static_cast<int>(b["cases"].size()));
 }
 
 // rowsim tune: the same candidates whatever the worker count (every
