@@ -41,7 +41,7 @@ CasePlan planCases(const std::vector<Case>& cases, nlohmann::json about) {
 std::vector<CaseResult> runCasesOn(const EngineOptions& options, const std::vector<Case>& cases,
                                    const std::filesystem::path& plan_dir, const std::string& name,
                                    bool quiet) {
-  if (!options.onSlurm()) return runCases(cases, options.jobs, quiet);
+  if (!options.onSlurm()) return runCases(cases, options.jobs, caseThreads(options.jobs), quiet);
   requireSlurmTools();
   const CasePlan plan = planCases(cases, nullptr);
   writeCasePlan(plan, plan_dir);

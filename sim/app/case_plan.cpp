@@ -104,7 +104,9 @@ void runPlannedTask(const CasePlan& plan, std::size_t task) {
   fs::current_path(plan.working_dir, ec);  // as the engine that planned it
   const auto [first, last] = plan.casesOfTask(task);
   for (std::size_t i = first; i < last; ++i) {
-    const CaseResult r = runCases({plan.cases[i]}, 1, true).front();
+    // A Slurm task is given one CPU (--cpus-per-task=1), whatever its
+    // affinity mask shows where the cluster does not bind tasks to theirs.
+    const CaseResult r = runCases({plan.cases[i]}, 1, 1, true).front();
     writeJsonAtomically({{"exit_code", r.exit_code}, {"log", r.log}}, resultFileOf(plan.cases[i]));
   }
 }

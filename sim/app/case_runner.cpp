@@ -119,7 +119,10 @@ CaseResult finishedCase(const Case& c, int exit_code, std::string log) {
   return r;
 }
 
-std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet) {
+int caseThreads(int jobs) { return jobs > 1 ? 1 : defaultRunThreads(); }
+
+std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int threads,
+                                 bool quiet) {
   const std::filesystem::path exe = selfExecutable();
   std::vector<CaseResult> results(cases.size());
   std::map<pid_t, std::size_t> running;
@@ -129,9 +132,6 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool 
   auto logOf = [&](std::size_t i) {
     return cases[i].out.parent_path() / ("." + cases[i].out.filename().string() + ".log");
   };
-  // Cases run side by side share the CPUs: then each takes one thread, and
-  // a case run alone the threads a run takes by itself.
-  const int threads = jobs > 1 ? 1 : defaultRunThreads();
   while (done < cases.size()) {
     while (next < cases.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       std::filesystem::create_directories(cases[next].out.parent_path());

@@ -32,8 +32,14 @@ std::filesystem::path selfExecutable();
 // when it wrote one (exit code 0 or 1).
 CaseResult finishedCase(const Case& c, int exit_code, std::string log);
 
-// Runs every case with at most `jobs` at once; prints progress lines on a
-// terminal unless quiet. Results are in the order of `cases`.
-std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, bool quiet);
+// The threads each case may use when `jobs` run at once on this machine:
+// side by side they share the CPUs, so one each; one at a time, what a run
+// takes by itself (rowsim run --threads).
+int caseThreads(int jobs);
+
+// Runs every case with at most `jobs` at once, each on `threads` threads
+// (rowsim run --threads); prints progress lines on a terminal unless
+// quiet. Results are in the order of `cases`.
+std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int threads, bool quiet);
 
 }  // namespace rowsim::app

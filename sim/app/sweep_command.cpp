@@ -423,7 +423,8 @@ int sweepCommand(const SweepRequest& request) {
     std::cerr << spec.name << ": " << cases.size() << " cases, " << request.engine.jobs
               << " at a time\n";
   }
-  const std::vector<CaseResult> results = runCases(cases, request.engine.jobs, request.quiet);
+  const std::vector<CaseResult> results =
+      runCases(cases, request.engine.jobs, caseThreads(request.engine.jobs), request.quiet);
   const int worst = writeSweepOutputs(spec, cases, results, folder.staging());
   folder.commit();
   if (!request.quiet) printSweepOutcome(folder.target());

@@ -43,8 +43,9 @@ compare() {
   python3 - "$1" "$2" <<'PY'
 import csv, json, pathlib, sys
 a, b = map(pathlib.Path, sys.argv[1:])
-# Wall-clock figures: the run's time and the controller link's round trips.
-TIMING = {"wall_time_s", "real_time_factor", "round_trip_max_us", "round_trip_mean_us"}
+# Wall-clock figures (the run's time, the controller link's round trips)
+# and the threads a run used, which change its time alone.
+TIMING = {"wall_time_s", "real_time_factor", "round_trip_max_us", "round_trip_mean_us", "threads"}
 def rows(p):
     with open(p, newline="") as f:
         return [{k: v for k, v in r.items() if k not in TIMING} for r in csv.DictReader(f)]
