@@ -1,8 +1,8 @@
 #pragma once
 // The laser's rays, asked in order and answered in order: cast at once, or
 // on a thread of their own while the caller's thread goes on stepping the
-// machine (a ray's answer is needed only when its face ends, some 80
-// physics steps later).
+// machine (a ray's answer is needed only when its face is handed to the
+// controller, tens of physics steps later).
 //
 // On the thread, rays are handed over in small batches (waking a sleeping
 // thread costs more than a ray), and the caller waits only for an answer it
@@ -38,8 +38,8 @@ class RayQueue {
   void castOnOwnThread();
 
   // Queues a ray and returns its number, counting from 0 in the order asked.
-  // The thread starts with the first ray (rowsim forks while a run is set
-  // up, and a process that forks should have one thread).
+  // The thread starts with the first batch handed over (rowsim forks while
+  // a run is set up, and a process that forks should have one thread).
   std::int64_t ask(const RayQuery& ray);
   // The answer to ray n (asked, and not older than the last answered before
   // it: answers are read in order), waiting for it if it is not in yet.
