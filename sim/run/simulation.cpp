@@ -102,7 +102,8 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads)
       laser, streamSeed(scenario_.sim.seed, Stream::kRangeNoise));
   laser_rays_ = std::make_unique<WorldRays>(world_, rays_);
   // A second CPU casts the laser's rays while this one steps the machine
-  // (the thread starts with the first rays, after the set-up has forked).
+  // (the thread starts with the first batch of rays, after the set-up has
+  // forked).
   if (threads > 1 && !stage_->sceneryMovesEachStep()) {
     world_.castRaysOnThread();
     // Paced to the wall clock, a controller on the implement's computer
