@@ -6,11 +6,12 @@ target_include_directories(rowsim_core INTERFACE ${PROJECT_SOURCE_DIR})
 
 # What rowsim asks of the operating system everywhere: interrupt handling,
 # interruptible waits, how a child ended, a function run in a forked child,
-# a worker thread, the CPUs this process may use.
+# a worker thread, the CPUs this process may use, glibc's malloc tunables.
 add_library(rowsim_os
   core/background_worker.cpp
   core/cpu_count.cpp
   core/interrupt.cpp
+  core/malloc_tunables.cpp
   core/interruptible_wait.cpp
   core/exit_status.cpp
   core/forked_call.cpp

@@ -18,6 +18,7 @@
 #include "sim/app/run_pipeline.hpp"
 #include "sim/app/transport_bench.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/malloc_tunables.hpp"
 #include "sim/run/field_scenery.hpp"
 #include "sim/run/field_specs.hpp"
 #include "sim/run/part_params.hpp"
@@ -327,6 +328,7 @@ int benchCommand(const BenchRequest& request) {
   std::printf("world set-up             %.3f s (terrain, plants, BVHs, settling)\n", best.setup_s);
   std::printf("threads                  %d%s\n", threads,
               threads > 1 ? " (the laser's rays cast on the second)" : "");
+  std::printf("malloc tunables          %s\n", mallocTunablesInEffect().c_str());
   std::printf("run (step loop)          %.3f s wall, real-time factor %.1f\n", best.loop_s,
               best.sim_time_s / best.loop_s);
   if (threads > 1) {

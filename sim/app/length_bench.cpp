@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "sim/core/malloc_tunables.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/world/tractor.hpp"
 
@@ -52,6 +53,7 @@ void benchLength(const scenario::Scenario& s, int threads) {
               s.name.c_str(), scenario::name(s.field.target).c_str(), s.tractor.speed_m_s,
               s.tractor.run_length_m, s.field.length_m);
   std::printf("world set-up             %.3f s\n", std::chrono::duration<double>(b - a).count());
+  std::printf("malloc tunables          %s\n", mallocTunablesInEffect().c_str());
   std::printf("run (step loop)          %.3f s wall for %.1f s simulated, real-time factor %.1f\n",
               loop_s, sim.time_s(), sim.time_s() / loop_s);
   if (last >= first + 2 * span) {

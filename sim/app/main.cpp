@@ -14,10 +14,12 @@
 #include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/interrupt.hpp"
+#include "sim/core/malloc_tunables.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 
 int main(int argc, char** argv) {
+  rowsim::startWithMallocTunables(argv);
   CLI::App app(
       "rowsim: physics-based co-simulation of automatic row guidance "
       "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");

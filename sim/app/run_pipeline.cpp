@@ -9,6 +9,7 @@
 #include "sim/core/cpu_count.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/interrupt.hpp"
+#include "sim/core/malloc_tunables.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/run/outputs.hpp"
 #include "sim/scenario/load.hpp"
@@ -75,6 +76,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
       s.source.empty() ? std::string("(built-in default)") : s.source.string();
   summary["seed"] = s.sim.seed;
   summary["threads"] = options.threads;
+  summary["malloc_tunables"] = mallocTunablesInEffect();
   summary["controller"] = sim.controllerSummary();
   summary["metrics"] = metrics;
   nlohmann::json sentences = nlohmann::json::array();

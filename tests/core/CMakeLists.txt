@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 add_executable(core_test forked_call_test.cpp executable_search_test.cpp
-  background_worker_test.cpp)
+  background_worker_test.cpp malloc_tunables_test.cpp)
 target_link_libraries(core_test PRIVATE rowsim_os rowsim_process GTest::gtest_main)
 gtest_discover_tests(core_test TEST_PREFIX core. PROPERTIES LABELS unit TIMEOUT 60)
 

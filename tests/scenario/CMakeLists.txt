@@ -17,7 +17,8 @@ endforeach()
 # Whole runs compared: determinism, rendering changes nothing, sweeps are
 # independent of the worker count, bad input is refused cleanly.
 add_executable(scenario_cli_test cli_test.cpp run_helpers.cpp)
-target_link_libraries(scenario_cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(scenario_cli_test PRIVATE rowsim_core GTest::gtest_main
+                                                 nlohmann_json::nlohmann_json)
 target_compile_definitions(scenario_cli_test PRIVATE
   ROWSIM_EXE="$<TARGET_FILE:rowsim>"
   ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

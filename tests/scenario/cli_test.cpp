@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "run_helpers.hpp"
+#include "sim/core/malloc_tunables.hpp"
 
 namespace rowsim::test {
 namespace {
@@ -297,6 +298,54 @@ TEST(Cli, BenchLengthReportsPeakMemoryAndTimePerMetreAtBothEnds) {
   const CommandResult short_run = runRowsim("bench --length-m 5");
   EXPECT_NE(short_run.exit_code, 0) << short_run.output;
   EXPECT_NE(short_run.output.find("--length-m"), std::string::npos) << short_run.output;
+}
+
+// Runs the short field run with GLIBC_TUNABLES set to `caller` (unset for
+// nullptr) and an exec: controller that first writes down what it was
+// given: rowsim's summary says which malloc tunables it ran with; the
+// controller's file, what its child saw.
+struct TunablesSeen {
+  std::string by_rowsim;
+  std::string by_child;
+};
+TunablesSeen runWithCallerTunables(const std::string& name, const char* caller) {
+  const auto out = freshDir(name);
+  const std::filesystem::path seen = out.string() + "_child_env.txt";
+  const std::string client =
+      std::string(ROWSIM_SOURCE_DIR) + "/controller/clients/python/rowguide_client.py";
+  const std::string controller = "'exec:sh -c \"printenv GLIBC_TUNABLES > " + seen.string() +
+                                 "; printenv ROWSIM_CALLER_GLIBC_TUNABLES >> " + seen.string() +
+                                 "; exec python3 " + client + "\"'";
+  if (caller != nullptr) {
+    ::setenv("GLIBC_TUNABLES", caller, 1);
+  } else {
+    ::unsetenv("GLIBC_TUNABLES");
+  }
+  const CommandResult r =
+      runRowsim(kShortRun + " --no-report --controller " + controller + " --out " + out.string());
+  ::unsetenv("GLIBC_TUNABLES");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  if (r.exit_code != 0) return {};
+  return {readJson(out / "summary.json")["malloc_tunables"].get<std::string>(), readFile(seen)};
+}
+
+TEST(Cli, RowsimRunsWithItsMallocTunablesAndItsChildrenWithTheCallers) {
+  const TunablesSeen unset = runWithCallerTunables("tunables_unset", nullptr);
+  const TunablesSeen other = runWithCallerTunables("tunables_other", "glibc.rtld.nns=4");
+  const TunablesSeen own = runWithCallerTunables("tunables_own", "glibc.malloc.arena_max=2");
+#ifdef ROWSIM_SANITIZED
+  // The sanitizers' allocator is not glibc's: rowsim starts once, as it is.
+  EXPECT_NE(unset.by_rowsim.find("sanitizer"), std::string::npos) << unset.by_rowsim;
+#else
+  EXPECT_EQ(unset.by_rowsim, kRowsimMallocTunables);
+  EXPECT_EQ(other.by_rowsim, std::string("glibc.rtld.nns=4:") + kRowsimMallocTunables);
+  EXPECT_EQ(own.by_rowsim, "glibc.malloc.arena_max=2");
+#endif
+  // A child gets the environment rowsim was given, and nothing of rowsim's
+  // second start.
+  EXPECT_EQ(unset.by_child, "");
+  EXPECT_EQ(other.by_child, "glibc.rtld.nns=4\n");
+  EXPECT_EQ(own.by_child, "glibc.malloc.arena_max=2\n");
 }
 
 TEST(Cli, AReplayedTrackIsDrivenAsRecorded) {
