@@ -4,8 +4,9 @@
 // on a worker thread; with glibc's defaults its first metres pay a page
 // fault for every 4 KB page the process has not touched yet, on the
 // worker's own arena. One arena (the main heap) grown in transparent huge
-// pages takes a quarter of the faults and 12 % less memory
-// (docs/performance.md, "Fields of any length").
+// pages takes fewer than half the faults, both starts counted, and 12 %
+// less memory on a 1 km row (docs/performance.md, "rowsim's own malloc
+// tunables").
 //
 // glibc reads its tunables from GLIBC_TUNABLES once, when a program
 // starts, so rowsim starts itself again with them (same process, same
