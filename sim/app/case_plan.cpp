@@ -42,6 +42,24 @@ void writeJsonAtomically(const nlohmann::json& json, const fs::path& file) {
   fs::rename(partial, file);
 }
 
+// The plan of a folder that was copied or moved from `made_for` to
+// plan.folder: its cases' outputs moved along with it.
+void moveCasesInto(CasePlan& plan, const fs::path& made_for, const fs::path& file) {
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    Case& c = plan.cases[i];
+    // A plan from before plans recorded their folder: its outputs must lie here.
+    const fs::path inside = c.out.lexically_relative(made_for.empty() ? plan.folder : made_for);
+    if (inside.empty() || inside.is_absolute() || *inside.begin() == "..") {
+      throw InputError(file, "this plan was made for " +
+                                 (made_for.empty() ? std::string("another folder")
+                                                   : made_for.string()) +
+                                 " and its case " + std::to_string(i) + " writes to " +
+                                 c.out.string() + ", outside it: run it from that folder");
+    }
+    c.out = plan.folder / inside;
+  }
+}
+
 }  // namespace
 
 std::size_t CasePlan::taskCount() const {
@@ -64,6 +82,7 @@ void writeCasePlan(const CasePlan& plan, const fs::path& dir) {
   nlohmann::json j;
   j["rowsim"] = plan.rowsim.string();
   j["working_dir"] = plan.working_dir.string();
+  j["folder"] = (plan.folder.empty() ? fs::absolute(dir) : plan.folder).lexically_normal().string();
   j["cases_per_task"] = plan.cases_per_task;
   j["cases"] = nlohmann::json::array();
   for (const Case& c : plan.cases) j["cases"].push_back(caseToJson(c));
@@ -84,6 +103,10 @@ CasePlan readCasePlan(const fs::path& dir) {
     plan.cases_per_task = std::max<std::size_t>(1, j.at("cases_per_task").get<std::size_t>());
     for (const auto& c : j.at("cases")) plan.cases.push_back(caseFromJson(c));
     plan.about = j.value("about", nlohmann::json());
+    plan.folder = fs::absolute(dir).lexically_normal();
+    const fs::path made_for =
+        j.contains("folder") ? fs::path(j.at("folder").get<std::string>()) : fs::path();
+    if (made_for != plan.folder) moveCasesInto(plan, made_for, file);
     return plan;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, std::string("unreadable case plan: ") + e.what());

@@ -4,9 +4,11 @@
 // them with the very code the local engine runs (runCases), and a later
 // process collects their results.
 //
-// DIR/cluster/plan.json holds everything a task needs as absolute paths:
-// the rowsim executable, each case's scenario, overrides and output folder,
-// and how many cases one task runs. A task that ran case i leaves its exit
+// DIR/cluster/plan.json holds everything a task needs: the rowsim
+// executable, each case's scenario (absolute), overrides and output folder,
+// and how many cases one task runs. It records the folder it was made for;
+// read from a copy of that folder (or a moved one), its cases' outputs are
+// taken to lie in the copy, so a copy never writes into the original. A task that ran case i leaves its exit
 // code and log in the hidden file beside the case's folder
 // (resultFileOf); a case without one did not finish.
 
@@ -23,6 +25,7 @@ struct CasePlan {
   std::filesystem::path rowsim;       // the executable the tasks run [absolute]
   std::filesystem::path working_dir;  // where relative paths in overrides resolve [absolute]
   std::vector<Case> cases;            // scenario and out absolute
+  std::filesystem::path folder;       // the folder the plan is made for [absolute]; empty: DIR
   std::size_t cases_per_task = 1;     // task k runs cases k*n .. k*n + n - 1
   nlohmann::json about;               // what the collector needs (e.g. the sweep's spec)
 
@@ -39,7 +42,9 @@ std::filesystem::path planFile(const std::filesystem::path& dir);
 std::size_t casesPerTask(std::size_t case_count, std::size_t max_tasks);
 
 void writeCasePlan(const CasePlan& plan, const std::filesystem::path& dir);
-// Throws InputError naming the file when `dir` holds no readable plan.
+// Throws InputError naming the file when `dir` holds no readable plan, or
+// when `dir` is not the plan's folder and a case's output lies outside that
+// folder (it cannot be moved along into `dir`).
 CasePlan readCasePlan(const std::filesystem::path& dir);
 
 // The hidden file with a finished case's exit code and log.

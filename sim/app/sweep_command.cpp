@@ -256,8 +256,19 @@ void printSweepOutcome(const std::filesystem::path& dir) {
   std::cout << "wrote " << dir.string() << "/sweep.csv and sweep.json\n";
 }
 
-// The folders a planned sweep's tasks write into after its folder exists.
-const std::vector<std::string> kTaskFolders = {"cases/", "cluster/"};
+// The folders a planned sweep's tasks write into after its folder exists,
+// and the names of what they write there: each case's output folder, its
+// result file and log (cases/); the plan, the array's task logs, the
+// collecting job's log (cluster/). Anything else there is a user's.
+const std::vector<OpenFolder> kTaskFolders = {
+    {"cases/",
+     {"[0-9]{3,}"},
+     {"\\.[0-9]{3,}\\.result\\.json", "\\.\\.[0-9]{3,}\\.result\\.json\\.partial-[0-9]+",
+      "\\.[0-9]{3,}\\.log"}},
+    {"cluster/",
+     {},
+     {"plan\\.json", "\\.plan\\.json\\.partial-[0-9]+", "task-[0-9]+_[0-9]+\\.out",
+      "rowsim-collect-[0-9]+\\.out"}}};
 
 // A Slurm sweep's results collected into its folder: written beside it
 // first, then moved in, then the folder sealed.
@@ -273,12 +284,18 @@ int collect(const std::filesystem::path& dir, bool quiet) {
   const std::vector<CaseResult> results = plannedResults(plan);
   const std::filesystem::path scratch = dir / ("cluster/.collect-" + std::to_string(::getpid()));
   std::filesystem::create_directories(scratch);
+  OutputFolder::writeStagingProof(scratch);
   const int worst = writeSweepOutputs(spec, plan.cases, results, scratch);
   for (const auto& entry : std::filesystem::directory_iterator(scratch)) {
+    if (entry.path().filename() == OutputFolder::stagingProofName()) continue;
     std::filesystem::rename(entry.path(), dir / entry.path().filename());
   }
-  std::filesystem::remove(scratch);
-  OutputFolder::seal(dir);
+  std::filesystem::remove_all(scratch);
+  for (const std::string& stranger : OutputFolder::seal(dir)) {
+    std::cerr << "collect: " << (dir / stranger).string()
+              << " is not rowsim's: left where it is and out of the folder's marker (rowsim will "
+                 "not replace this folder while it is there)\n";
+  }
   if (!quiet) printSweepOutcome(dir);
   return worst;
 }
@@ -322,6 +339,7 @@ int submitSweep(const SweepRequest& request, const SweepSpec& spec,
   requireSlurmTools();
   OutputFolder folder(out, "sweep");
   CasePlan plan = planCases(casesOf(spec, folder.target()), specToJson(spec));
+  plan.folder = folder.target();
   writeCasePlan(plan, folder.staging());
   std::filesystem::create_directories(folder.staging() / "cases");
   folder.commit(kTaskFolders);

@@ -76,5 +76,35 @@ TEST_F(CasePlanTest, ACaseWithoutAResultIsReportedAsNotFinished) {
   EXPECT_EQ(plannedResults(p)[0].exit_code, -1);
 }
 
+// `cp -a Z U2; rowsim sweep --resubmit-failed U2` must write into U2, never
+// into Z: a plan read from a copy of its folder has its cases moved along.
+TEST_F(CasePlanTest, APlanReadFromACopyOfItsFolderWritesIntoTheCopy) {
+  CasePlan p = plan(2, 1);
+  p.folder = dir_ / "Z";
+  for (std::size_t i = 0; i < p.cases.size(); ++i) {
+    p.cases[i].out = p.folder / "cases" / ("00" + std::to_string(i));
+  }
+  writeCasePlan(p, p.folder);
+  fs::copy(dir_ / "Z", dir_ / "U2", fs::copy_options::recursive);
+  const CasePlan copy = readCasePlan(dir_ / "U2");
+  EXPECT_EQ(copy.folder, dir_ / "U2");
+  EXPECT_EQ(copy.cases[1].out, dir_ / "U2" / "cases" / "001");
+  EXPECT_EQ(resultFileOf(copy.cases[1]).parent_path(), dir_ / "U2" / "cases");
+  EXPECT_EQ(readCasePlan(dir_ / "Z").cases[1].out, dir_ / "Z" / "cases" / "001");  // the original
+}
+
+TEST_F(CasePlanTest, ACopiedPlanWhoseCasesLieOutsideItsFolderIsRefused) {
+  CasePlan p = plan(1, 1);  // its case writes to dir_/cases/0, outside dir_/Z
+  p.folder = dir_ / "Z";
+  writeCasePlan(p, p.folder);
+  fs::copy(dir_ / "Z", dir_ / "U2", fs::copy_options::recursive);
+  try {
+    readCasePlan(dir_ / "U2");
+    FAIL() << "a copied plan that would write outside the copy was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside it"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace rowsim::app

@@ -100,6 +100,42 @@ grep -q "resubmitting case 2 (frequency_hz=0.2)" resubmit.out || { cat resubmit.
 [[ $(grep -c "^resubmitting" resubmit.out) -eq 1 ]] || { cat resubmit.out; exit 1; }
 compare local slurm
 
+# `cp -a Z U2; rowsim sweep --resubmit-failed U2` wrote into Z's cases: the
+# copy's plan now reruns the copy's missing case in the copy alone.
+cp -a slurm copied
+rm -rf copied/cases/001 copied/cases/.001.result.json
+before=$(find slurm -type f -printf '%p %T@\n' | sort | md5sum)
+"$rowsim" sweep --resubmit-failed copied --wait --quiet >resubmit_copy.out
+[[ -f copied/cases/001/summary.json ]] || { cat resubmit_copy.out; echo "the copy's case 1 was not rerun"; exit 1; }
+after=$(find slurm -type f -printf '%p %T@\n' | sort | md5sum)
+[[ "$before" == "$after" ]] || { echo "resubmitting a copy wrote into the original"; exit 1; }
+compare local copied
+echo "resubmit of a copied folder: ran in the copy, the original untouched"
+
+# A user's file in an unfinished Slurm sweep's cases/ is never deleted by a
+# later --out there, and the collecting job does not adopt it.
+"$rowsim" sweep "$sweep" --engine slurm --quiet --out unfinished >/dev/null
+echo n > unfinished/cases/notes.txt
+set +e
+"$rowsim" run --set tractor.run_length_m=4 --quiet --no-report --out unfinished 2>replace.err
+code=$?
+set -e
+[[ $code -eq 2 ]] || { echo "replacing an open sweep holding a user's file: exit $code"; exit 1; }
+grep -q "cases/notes.txt" replace.err || { cat replace.err; exit 1; }
+for _ in $(seq 300); do [[ -f unfinished/sweep.json ]] && break; sleep 1; done
+[[ -f unfinished/sweep.json ]] || { echo "the collecting job wrote no sweep.json"; exit 1; }
+sleep 2  # the collecting job seals the folder after writing sweep.json
+grep -q "notes.txt" unfinished/cluster/rowsim-collect-*.out || { cat unfinished/cluster/*; exit 1; }
+if grep -q "notes.txt" unfinished/.rowsim-output.json; then
+  echo "collect adopted the user's notes.txt"; exit 1
+fi
+set +e
+"$rowsim" run --set tractor.run_length_m=4 --quiet --no-report --out unfinished 2>replace.err
+code=$?
+set -e
+[[ $code -eq 2 && "$(cat unfinished/cases/notes.txt)" == n ]] || { cat replace.err; exit 1; }
+echo "a user's file in an open sweep: kept, named, not adopted"
+
 # rowsim tune on Slurm: one job array per candidate, the same tune.csv.
 "$rowsim" tune "$source_dir/tests/scenario/tiny_tune.yaml" -j 2 --out tune_local --quiet
 t3=$(now)

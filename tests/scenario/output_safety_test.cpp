@@ -224,7 +224,13 @@ TEST(OutputSafety, AKilledRunNeverLooksCompleteAndTheNextRunClearsIt) {
   std::vector<std::string> args = kLongRun;
   args.insert(args.end(), {"--out", out.string()});
   const Background b = spawnRowsim(args, out.string() + ".log");
-  ASSERT_TRUE(waitUntil([&] { return !partialsBelow(out.parent_path()).empty(); }));
+  // Killed once its staging folder carries the proof that it is rowsim's.
+  ASSERT_TRUE(waitUntil([&] {
+    for (const auto& p : partialsBelow(out.parent_path())) {
+      if (fs::exists(p / ".rowsim-staging.json")) return true;
+    }
+    return false;
+  }));
   ::kill(b.pid, SIGKILL);
   waitFor(b, std::chrono::seconds(60));
   EXPECT_FALSE(fs::exists(out));
@@ -232,6 +238,36 @@ TEST(OutputSafety, AKilledRunNeverLooksCompleteAndTheNextRunClearsIt) {
   const CommandResult r = runRowsim(kShortRun + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(partialsBelow(out.parent_path()).empty());  // ...the next run does
+}
+
+// `mkdir .out.partial-HOST.424242` by hand: named like a dead run's staging
+// folder, but without rowsim's proof, so the next run leaves it alone.
+TEST(OutputSafety, AFolderNamedLikeADeadRunsStagingFolderIsKept) {
+  const fs::path out = scratch("safety_named_like_staging");
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  const pid_t dead = ::fork();
+  if (dead == 0) _exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const fs::path users = out.parent_path() / (".out.partial-" + std::string(host) + "." +
+                                              std::to_string(dead));
+  fs::create_directories(users);
+  std::ofstream(users / "f") << "d";
+  const fs::path huge = out.parent_path() / (".out.partial-" + std::string(host) +
+                                             ".99999999999999999999");
+  fs::create_directories(huge);
+  const CommandResult r = runRowsim(kShortRun + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(readFile(users / "f"), "d");
+  EXPECT_TRUE(fs::is_directory(huge));
+}
+
+TEST(OutputSafety, AFailedRunLeavesNoParentFoldersItMade) {
+  const fs::path root = scratch("safety_failed_parents").parent_path();
+  const CommandResult r = runRowsim(kShortRun + " --controller " FAULT_PLUGIN_NAN " --out " +
+                                    (root / "new" / "a" / "o").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(root / "new")) << r.output;
 }
 
 TEST(PluginFaults, ANonFiniteVoltageIsExitTwoNamingThePlugin) {
