@@ -50,11 +50,11 @@ void moveCasesInto(CasePlan& plan, const fs::path& made_for, const fs::path& fil
     // A plan from before plans recorded their folder: its outputs must lie here.
     const fs::path inside = c.out.lexically_relative(made_for.empty() ? plan.folder : made_for);
     if (inside.empty() || inside.is_absolute() || *inside.begin() == "..") {
-      throw InputError(file, "this plan was made for " +
-                                 (made_for.empty() ? std::string("another folder")
-                                                   : made_for.string()) +
-                                 " and its case " + std::to_string(i) + " writes to " +
-                                 c.out.string() + ", outside it: run it from that folder");
+      throw InputError(file,
+                       "this plan was made for " +
+                           (made_for.empty() ? std::string("another folder") : made_for.string()) +
+                           " and its case " + std::to_string(i) + " writes to " + c.out.string() +
+                           ", outside it: run it from that folder");
     }
     c.out = plan.folder / inside;
   }

@@ -8,9 +8,9 @@
 // executable, each case's scenario (absolute), overrides and output folder,
 // and how many cases one task runs. It records the folder it was made for;
 // read from a copy of that folder (or a moved one), its cases' outputs are
-// taken to lie in the copy, so a copy never writes into the original. A task that ran case i leaves its exit
-// code and log in the hidden file beside the case's folder
-// (resultFileOf); a case without one did not finish.
+// taken to lie in the copy, so a copy never writes into the original. A task that ran case i leaves
+// its exit code and log in the hidden file beside the case's folder (resultFileOf); a case without
+// one did not finish.
 
 #include <cstddef>
 #include <filesystem>

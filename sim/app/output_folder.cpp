@@ -168,7 +168,7 @@ std::vector<std::string> strangersIn(const fs::path& folder, const nlohmann::jso
   }
   const std::vector<OpenRule> rules = openRules(manifest);
   std::map<std::string, std::optional<std::set<std::string>>> nested;  // "cases/001/" -> strangers
-  std::map<std::string, bool> staging;                                  // "cases/.x.partial-…/"
+  std::map<std::string, bool> staging;                                 // "cases/.x.partial-…/"
   std::vector<std::string> strangers;
   for (const std::string& entry : listEntries(folder)) {
     if (written.count(entry) != 0) continue;
@@ -228,7 +228,8 @@ std::string whyNotReplaceable(const fs::path& target) {
   }
   const std::vector<std::string> strangers = strangersIn(target, manifest);
   if (!strangers.empty()) {
-    return "holds '" + strangers.front() + "', which rowsim did not write there; move it away first";
+    return "holds '" + strangers.front() +
+           "', which rowsim did not write there; move it away first";
   }
   return "";
 }
@@ -405,7 +406,8 @@ void OutputFolder::commit(const std::vector<OpenFolder>& open) {
   const int exchange_errno = errno;
   if (exchange_errno != EINVAL && exchange_errno != ENOSYS) {
     fs::remove(new_proof, ec);  // the older output as it was
-    throw std::runtime_error(target_.string() + ": cannot replace: " + std::strerror(exchange_errno));
+    throw std::runtime_error(target_.string() +
+                             ": cannot replace: " + std::strerror(exchange_errno));
   }
   // A file system without atomic exchange: move the old folder aside first,
   // so a crash leaves the older output complete beside a partial one (and

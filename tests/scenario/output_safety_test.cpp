@@ -249,12 +249,12 @@ TEST(OutputSafety, AFolderNamedLikeADeadRunsStagingFolderIsKept) {
   const pid_t dead = ::fork();
   if (dead == 0) _exit(0);
   ::waitpid(dead, nullptr, 0);
-  const fs::path users = out.parent_path() / (".out.partial-" + std::string(host) + "." +
-                                              std::to_string(dead));
+  const fs::path users =
+      out.parent_path() / (".out.partial-" + std::string(host) + "." + std::to_string(dead));
   fs::create_directories(users);
   std::ofstream(users / "f") << "d";
-  const fs::path huge = out.parent_path() / (".out.partial-" + std::string(host) +
-                                             ".99999999999999999999");
+  const fs::path huge =
+      out.parent_path() / (".out.partial-" + std::string(host) + ".99999999999999999999");
   fs::create_directories(huge);
   const CommandResult r = runRowsim(kShortRun + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
