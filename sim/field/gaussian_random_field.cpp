@@ -98,4 +98,24 @@ std::vector<float> gaussianRandomField(const SampleWindow& window, double spacin
   return field;
 }
 
+std::vector<float> gaussianRandomProcess(std::int64_t ix0, int n, double spacing_m, double rms_m,
+                                         double correlation_length_m, std::uint64_t seed) {
+  const std::size_t count = static_cast<std::size_t>(n);
+  std::vector<float> process(count, 0.0f);
+  if (rms_m == 0.0) return process;
+  const double sigma_cells = 0.5 * correlation_length_m / spacing_m;
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma_cells));
+  const std::vector<float> kernel = gaussianKernel(sigma_cells, radius);
+  std::vector<float> noise(count + kernel.size() - 1);
+  noiseRow(seed, 0, ix0 - radius, noise);
+  for (std::size_t k = 0; k < kernel.size(); ++k) {
+    const float w = kernel[k];
+    const float* in = &noise[k];
+    for (std::size_t i = 0; i < count; ++i) process[i] += w * in[i];
+  }
+  const float scale = static_cast<float>(rms_m);
+  for (float& v : process) v *= scale;
+  return process;
+}
+
 }  // namespace rowsim::field

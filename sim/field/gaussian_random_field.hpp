@@ -42,4 +42,16 @@ struct SampleWindow {
 std::vector<float> gaussianRandomField(const SampleWindow& window, double spacing_m, double rms_m,
                                        double correlation_length_m, std::uint64_t seed);
 
+// Samples ix0 .. ix0 + n - 1 of one zero-mean stationary Gaussian random
+// process along a line, samples `spacing_m` apart [m]: the same Gaussian
+// autocorrelation C(r) = rms^2 exp(-r^2 / correlation_length^2), by the same
+// counter-based white noise convolved with the same kernel along one axis,
+// so that any two windows agree bit for bit where they overlap. Cost: n + 2
+// radius normal draws and n (2 radius + 1) multiply-adds, radius =
+// ceil(1.5 correlation_length / spacing): how a groove's shape varies along
+// the row over metres without a field's cost per row. Requires n >= 1,
+// spacing_m > 0, rms_m >= 0, correlation_length_m > 0.
+std::vector<float> gaussianRandomProcess(std::int64_t ix0, int n, double spacing_m, double rms_m,
+                                         double correlation_length_m, std::uint64_t seed);
+
 }  // namespace rowsim::field

@@ -35,6 +35,24 @@ struct TerrainSpec {
   // down linearly from full at the rim to this fraction at the bottom, so the
   // surface stays continuous at the rim [1, within [0, 1]].
   double groove_roughness_fraction = 0.25;
+  // The groove as the disc leaves it in rotary-harrowed soil (a ragged
+  // groove; docs/models.md, "The groove in the field"). Each is a Gaussian
+  // random process along x, drawn per column from the terrain's seed so that
+  // tiles agree with the whole field; all zero: one clean V.
+  //  - crumble: each rim breaks off (or a clod stands in it) independently,
+  //    widening or narrowing that side's half-width [m, RMS >= 0], with the
+  //    clods' correlation length along the row [m, >= spacing_m if used];
+  double groove_crumble_rms_m = 0.0;
+  double groove_crumble_correlation_m = 0.06;
+  //  - shift: loose soil slumped from one wall and the walls' lean move the
+  //    whole cross-section (apex and rims) off the disc's path, the target
+  //    line [m, RMS >= 0], over a correlation length along the row [m];
+  double groove_shift_rms_m = 0.0;
+  double groove_shift_correlation_m = 1.0;
+  //  - fill: loose soil fallen to the bottom raises it flat by the process's
+  //    magnitude (at most 80 % of the depth) [m, RMS >= 0], correlated over
+  //    the crumble's length.
+  double groove_fill_rms_m = 0.0;
 
   TargetLine line;  // the groove's centre line
 

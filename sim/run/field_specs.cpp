@@ -97,6 +97,11 @@ FieldSpecs fieldSpecs(const scenario::Scenario& s) {
   terrain.groove = groove;
   terrain.groove_width_m = mmToM(s.field.groove_width_mm);
   terrain.groove_depth_m = mmToM(s.field.groove_depth_mm);
+  terrain.groove_crumble_rms_m = mmToM(s.field.groove_crumble_mm);
+  terrain.groove_crumble_correlation_m = mmToM(s.field.groove_crumble_correlation_mm);
+  terrain.groove_shift_rms_m = mmToM(s.field.groove_shift_mm);
+  terrain.groove_shift_correlation_m = s.field.groove_shift_correlation_m;
+  terrain.groove_fill_rms_m = mmToM(s.field.groove_fill_mm);
   terrain.line = specs.line;
   if (!s.field.terrain.empty()) {
     terrain.measured = std::make_shared<field::ElevationModel>(field::readElevationRaster(

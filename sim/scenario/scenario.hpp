@@ -53,8 +53,19 @@ struct FieldParams {
   double roughness_correlation_mm = 60;  // harrowed soil correlation length [mm]
   double groove_width_mm = 60;           // V-groove opening [mm]
   double groove_depth_mm = 70;           // V-groove depth [mm]
-  double meander_amplitude_mm = 0;       // target line meander amplitude [mm]
-  double meander_wavelength_m = 12;      // target line meander wavelength [m]
+  // The ragged groove (sim/field/terrain.hpp, docs/models.md): RMS of each
+  // rim's break-off [mm] and its correlation along the row [mm]; RMS of the
+  // cross-section's shift off the disc's path [mm] and its correlation [m];
+  // RMS of the loose soil fallen to the bottom [mm].
+  // Defaults: docs/calibration.md (crumble and fill class figures of
+  // rotary-harrowed clods; the shift and its correlation fitted to table 6.3).
+  double groove_crumble_mm = 8;
+  double groove_crumble_correlation_mm = 60;
+  double groove_shift_mm = 10;
+  double groove_shift_correlation_m = 3.0;
+  double groove_fill_mm = 5;
+  double meander_amplitude_mm = 0;   // target line meander amplitude [mm]
+  double meander_wavelength_m = 12;  // target line meander wavelength [m]
   std::string line_csv;  // surveyed target line: CSV (x_m, y_m) [m, world]; replaces the meander
   double row_spacing_mm = 600;          // soybean row spacing [mm]
   int row_count = 3;                    // rows: the target row and its neighbours

@@ -110,5 +110,33 @@ TEST(GaussianRandomField, AnyTwoWindowsAgreeBitForBitWhereTheyOverlap) {
   }
 }
 
+// The groove's processes along the row: the same Gaussian model along one
+// line. 40 000 samples of a 0.1 m correlation at 5 mm hold about 2000
+// correlation lengths, so the sample RMS is within 5 % and the sample
+// correlation within 0.08 (about three standard errors each).
+TEST(GaussianRandomProcess, HasTheRmsAndTheGaussianCorrelation) {
+  const double spacing_m = 0.005, rms_m = 0.010, correlation_m = 0.1;
+  const std::vector<float> v = gaussianRandomProcess(0, 40000, spacing_m, rms_m, correlation_m, 7);
+  double sum = 0.0, sum2 = 0.0;
+  for (const float x : v) sum += x, sum2 += static_cast<double>(x) * x;
+  const double mean = sum / v.size();
+  EXPECT_NEAR(std::sqrt(sum2 / v.size() - mean * mean), rms_m, 0.05 * rms_m);
+  // At one correlation length the correlation falls to 1/e (0.37).
+  const std::size_t lag = static_cast<std::size_t>(correlation_m / spacing_m);
+  double c = 0.0;
+  for (std::size_t i = 0; i + lag < v.size(); ++i) c += (v[i] - mean) * (v[i + lag] - mean);
+  c /= static_cast<double>(v.size() - lag);
+  EXPECT_NEAR(c / (sum2 / v.size() - mean * mean), std::exp(-1.0), 0.08);
+}
+
+TEST(GaussianRandomProcess, AnyTwoWindowsAgreeBitForBitWhereTheyOverlap) {
+  const std::vector<float> whole = gaussianRandomProcess(-300, 2000, 0.005, 0.01, 0.5, 3);
+  const std::vector<float> part = gaussianRandomProcess(450, 700, 0.005, 0.01, 0.5, 3);
+  for (std::size_t i = 0; i < part.size(); ++i) ASSERT_EQ(part[i], whole[i + 750]) << i;
+  EXPECT_NE(gaussianRandomProcess(0, 10, 0.005, 0.01, 0.5, 4)[5],
+            gaussianRandomProcess(0, 10, 0.005, 0.01, 0.5, 3)[5]);
+  for (const float x : gaussianRandomProcess(0, 10, 0.005, 0.0, 0.5, 3)) EXPECT_EQ(x, 0.0f);
+}
+
 }  // namespace
 }  // namespace rowsim::field

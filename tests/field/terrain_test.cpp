@@ -175,6 +175,73 @@ TEST(GenerateTerrain, SameSeedSameTerrainOtherSeedOtherTerrain) {
   EXPECT_NE(a.z_m, generateTerrain(spec, 2025).z_m);
 }
 
+// The ragged groove: the cross-section's shift alone moves the whole V
+// (apex and rims) off the line, by the process's RMS over a long row; the
+// V keeps its depth and width.
+TEST(RaggedGroove, AShiftMovesTheWholeVOffTheLine) {
+  TerrainSpec spec = smoothStraightGroove();
+  spec.x_max_m = 60.0;
+  spec.groove_shift_rms_m = 0.010;
+  spec.groove_shift_correlation_m = 0.5;
+  const HeightGrid grid = generateTerrain(spec, 5);
+  double sum2 = 0.0;
+  int columns = 0;
+  for (int ix = 0; ix < grid.nx; ix += 10) {
+    const auto [low_y_m, high_y_m] = crossings(grid, ix, -0.035);  // half depth
+    const double centre_m = 0.5 * (low_y_m + high_y_m);
+    // Half depth of a 60 mm V lies 15 mm either side of its apex; samples
+    // 5 mm apart interpolate a V's straight walls exactly.
+    EXPECT_NEAR(high_y_m - low_y_m, 0.030, 1e-6) << ix;
+    sum2 += centre_m * centre_m;
+    ++columns;
+  }
+  // 60 m hold ~120 correlation lengths: the RMS within 15 %.
+  EXPECT_NEAR(std::sqrt(sum2 / columns), 0.010, 0.0015);
+  EXPECT_NEAR(grid.minZ(), -0.070, 0.0025);  // the apex between samples: at most 5 mm x 70/30
+}
+
+// A rim that crumbles widens its side alone: the hand calculation of a
+// V with half-widths a_L and a_R crossing depth h at a (1 - h / d) each side.
+TEST(RaggedGroove, CrumbledRimsMakeTheVAsymmetricAndFillRaisesItsBottom) {
+  TerrainSpec spec = smoothStraightGroove();
+  spec.groove_crumble_rms_m = 0.006;
+  spec.groove_crumble_correlation_m = 0.06;
+  spec.groove_fill_rms_m = 0.010;
+  const HeightGrid grid = generateTerrain(spec, 2);
+  double widest_m = 0.0, narrowest_m = 1.0, highest_bottom_m = -1.0;
+  for (int ix = 0; ix < grid.nx; ++ix) {
+    const auto [low_y_m, high_y_m] = crossings(grid, ix, -0.010);
+    widest_m = std::max(widest_m, high_y_m - low_y_m);
+    narrowest_m = std::min(narrowest_m, high_y_m - low_y_m);
+    double bottom_m = 0.0;
+    for (int iy = 0; iy < grid.ny; ++iy) bottom_m = std::min(bottom_m, sampleAt(grid, ix, iy));
+    highest_bottom_m = std::max(highest_bottom_m, bottom_m);
+    EXPECT_GE(bottom_m, -0.070 - kFloatTolerance_m);
+    EXPECT_LE(bottom_m, -0.2 * 0.070 + kFloatTolerance_m);  // fill stops at 80 % of the depth
+  }
+  // Nominal width at 10 mm depth: 60 x 6/7 = 51 mm; crumbling of 6 mm RMS
+  // a side spreads it by several millimetres both ways over 800 columns.
+  EXPECT_GT(widest_m, 0.051 + 0.010);
+  EXPECT_LT(narrowest_m, 0.051 - 0.010);
+  EXPECT_GT(highest_bottom_m, -0.070 + 0.015);  // somewhere the fill stands over 15 mm
+}
+
+TEST(RaggedGroove, TilesAgreeWithTheWholeField) {
+  TerrainSpec spec = smallPlot();
+  spec.groove = true;
+  spec.groove_crumble_rms_m = 0.008;
+  spec.groove_shift_rms_m = 0.010;
+  spec.groove_shift_correlation_m = 3.0;
+  spec.groove_fill_rms_m = 0.005;
+  const HeightGrid whole = generateTerrain(spec, 9);
+  const HeightGrid tile = generateTerrainColumns(spec, 9, 300, 200);
+  for (int iy = 0; iy < whole.ny; ++iy) {
+    for (int ix = 0; ix < tile.nx; ++ix) {
+      ASSERT_EQ(sampleAt(tile, ix, iy), sampleAt(whole, ix + 300, iy)) << ix << " " << iy;
+    }
+  }
+}
+
 TEST(GenerateTerrain, MinAndMaxSpanTheGroove) {
   const HeightGrid grid = generateTerrain(smoothStraightGroove(), 1);
   EXPECT_NEAR(grid.minZ(), -0.070, kFloatTolerance_m);
@@ -216,6 +283,13 @@ TEST(GenerateTerrain, RejectsABadSpecNamingTheField) {
   spec = smallPlot();
   spec.groove_roughness_fraction = 1.5;
   expectRejected(spec, "TerrainSpec.groove_roughness_fraction");
+  spec = smallPlot();
+  spec.groove_shift_rms_m = -0.001;
+  expectRejected(spec, "TerrainSpec.groove_shift_rms_m");
+  spec = smallPlot();
+  spec.groove_crumble_rms_m = 0.005;
+  spec.groove_crumble_correlation_m = 0.001;
+  expectRejected(spec, "TerrainSpec.groove_crumble_correlation_m");
   spec = smallPlot();
   spec.line.meander_wavelength_m = -1.0;
   expectRejected(spec, "TerrainSpec.line.meander_wavelength_m");

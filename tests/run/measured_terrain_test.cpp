@@ -67,9 +67,14 @@ class MeasuredTerrain : public test::TempFolderTest {
     test::writeGeoTiff(dem_, tiff);
   }
 
-  // The groove at 1 m/s on the survey, then `more` overrides.
+  // The groove at 1 m/s on the survey, then `more` overrides: a clean V
+  // (no ragged groove), so that its depth and the lean's bias are the hand
+  // figures below.
   scenario::Scenario groove(const std::vector<std::string>& more) const {
     std::vector<std::string> overrides = {
+        "field.groove_shift_mm=0",
+        "field.groove_crumble_mm=0",
+        "field.groove_fill_mm=0",
         "field.terrain=" + dem_.string(),
         "field.terrain_origin_x_m=" + std::to_string(kOriginEast_m),
         "field.terrain_origin_y_m=" + std::to_string(kOriginNorth_m),

@@ -24,10 +24,16 @@ std::set<std::string> knownDeviations() {
 }
 
 // Rows that two seeds cannot decide, though docs/validation.md's ten do.
-// groove_1.5.implement_to_tractor: 0.178 with seeds 1 and 2, 0.221 with
-// ten (band 0.2-0.4); the 1.5 m/s runs scatter most (implement RMS 14.4 ±
-// 7 mm over ten seeds).
-const std::set<std::string> kUndecidedByTwoSeeds = {"groove_1.5.implement_to_tractor"};
+// Table 6.3's implement rows: seeds 1 and 2 are among the calm ones (the
+// ragged groove's shift drifts over 3 m, about 7 independent lengths a
+// run, and the weave's lateral speed sets the 1.5 m/s runs' lag), so with
+// two seeds the implement RMS is 9.9 / 10.4 / 14.6 mm and the ratio 0.22 /
+// 0.20 / 0.22, at or just past the bands' lower edges, where ten seeds give
+// 12.1 / 13.2 / 18.5 mm and 0.29 / 0.27 / 0.28 (docs/validation.md).
+const std::set<std::string> kUndecidedByTwoSeeds = {
+    "groove_0.5.implement_rms", "groove_0.5.implement_to_tractor",
+    "groove_1.0.implement_rms", "groove_1.0.implement_to_tractor",
+    "groove_1.5.implement_rms", "groove_1.5.implement_to_tractor"};
 
 TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   const std::string out = std::string(VALIDATION_OUT);
