@@ -19,9 +19,10 @@ extern "C" void recordSignal(int signal_number) {
 }  // namespace
 
 Interrupted::Interrupted(int signal_number)
-    : std::runtime_error(std::string("interrupted by ") + (signal_number == SIGINT ? "SIGINT"
-                                                           : signal_number == SIGTERM
-                                                               ? "SIGTERM"
+    : std::runtime_error(std::string("interrupted by ") + (signal_number == SIGINT    ? "SIGINT"
+                                                           : signal_number == SIGTERM ? "SIGTERM"
+                                                           : signal_number == SIGHUP
+                                                               ? "SIGHUP"
                                                                : strsignal(signal_number))),
       signal_(signal_number) {}
 
@@ -33,6 +34,13 @@ void installInterruptHandlers() {
     action.sa_flags = 0;  // no SA_RESTART: a blocking read returns EINTR and sees the flag
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+    // A closed terminal or ssh session ends a run as SIGTERM does (its
+    // staging folder removed, its cases stopped), unless the caller chose
+    // to ignore hang-ups (nohup): that choice stays.
+    struct sigaction hangup {};
+    if (sigaction(SIGHUP, nullptr, &hangup) == 0 && hangup.sa_handler != SIG_IGN) {
+      sigaction(SIGHUP, &action, nullptr);
+    }
     return true;
   }();
   (void)installed;

@@ -1,5 +1,6 @@
 #pragma once
-// SIGINT and SIGTERM end a run cleanly: the handler only records the signal
+// SIGINT, SIGTERM and SIGHUP (unless ignored, as under nohup) end a run
+// cleanly: the handler only records the signal
 // (async-signal-safe); the step loop and every blocking wait poll it and
 // throw Interrupted, so destructors remove partial output folders and stop
 // child processes before rowsim exits with 128 + the signal's number.
@@ -13,7 +14,7 @@ class Interrupted : public std::runtime_error {
  public:
   explicit Interrupted(int signal_number);
   int signalNumber() const { return signal_; }
-  int exitCode() const { return 128 + signal_; }  // 130 for SIGINT, 143 for SIGTERM
+  int exitCode() const { return 128 + signal_; }  // 130 SIGINT, 143 SIGTERM, 129 SIGHUP
 
  private:
   int signal_;

@@ -196,6 +196,11 @@ TEST(OutputSafety, SigtermStopsARunAndRemovesItsPartialFolder) {
   expectInterruptedRunLeavesNothing(SIGTERM, 143, "safety_sigterm");
 }
 
+// A closed terminal or ssh session: as SIGTERM, with SIGHUP's own code.
+TEST(OutputSafety, SighupStopsARunAndRemovesItsPartialFolder) {
+  expectInterruptedRunLeavesNothing(SIGHUP, 129, "safety_sighup");
+}
+
 TEST(OutputSafety, SigtermStopsASweepAndItsCases) {
   const fs::path out = scratch("safety_sweep_sigterm");
   const Background b =
