@@ -347,8 +347,20 @@ nlohmann::json readMarker(const fs::path& folder) {
 
 }  // namespace
 
-std::vector<std::string> OutputFolder::seal(const fs::path& folder) {
+std::vector<std::string> OutputFolder::seal(const fs::path& folder,
+                                            const std::vector<std::string>& added) {
   nlohmann::json manifest = readMarker(folder);
+  for (const std::string& name : added) {
+    const fs::path path = folder / name;
+    std::error_code ec;
+    if (fs::symlink_status(path, ec).type() != fs::file_type::directory) {
+      manifest["entries"].push_back(name);
+      continue;
+    }
+    manifest["entries"].push_back(name + "/");
+    for (const std::string& inner : listEntries(path))
+      manifest["entries"].push_back(name + "/" + inner);
+  }
   const std::vector<std::string> strangers = strangersIn(folder, manifest);
   std::set<std::string> entries = listEntries(folder);
   entries.erase(markerName());

@@ -59,9 +59,12 @@ class OutputFolder {
   void commit(const std::vector<OpenFolder>& open = {});
 
   // A committed folder's marker rewritten to list what it holds now and to
-  // have no open folders (sealed). Returns the strangers found in its open
-  // folders (relative paths), which the marker does not list.
-  static std::vector<std::string> seal(const std::filesystem::path& folder);
+  // have no open folders (sealed). `added`: what the caller (rowsim) has
+  // just put into the folder (relative paths; a folder with all it holds).
+  // Returns the strangers found (relative paths), which the marker does not
+  // list.
+  static std::vector<std::string> seal(const std::filesystem::path& folder,
+                                       const std::vector<std::string>& added = {});
   // A committed folder's marker given the open folders `open` again.
   static void reopen(const std::filesystem::path& folder, const std::vector<OpenFolder>& open);
 

@@ -286,12 +286,14 @@ int collect(const std::filesystem::path& dir, bool quiet) {
   std::filesystem::create_directories(scratch);
   OutputFolder::writeStagingProof(scratch);
   const int worst = writeSweepOutputs(spec, plan.cases, results, scratch);
+  std::vector<std::string> collected;  // the sweep's outputs, moved into the folder
   for (const auto& entry : std::filesystem::directory_iterator(scratch)) {
     if (entry.path().filename() == OutputFolder::stagingProofName()) continue;
     std::filesystem::rename(entry.path(), dir / entry.path().filename());
+    collected.push_back(entry.path().filename().string());
   }
   std::filesystem::remove_all(scratch);
-  for (const std::string& stranger : OutputFolder::seal(dir)) {
+  for (const std::string& stranger : OutputFolder::seal(dir, collected)) {
     std::cerr << "collect: " << (dir / stranger).string()
               << " is not rowsim's: left where it is and out of the folder's marker (rowsim will "
                  "not replace this folder while it is there)\n";

@@ -332,7 +332,11 @@ TEST_F(OutputFolderTest, AStrangerInAnOpenFolderIsKeptAndNotAdopted) {
   fs::create_directories(target / "cluster" / "my_logs");
   writeFile(target / "cluster" / "my_logs" / "a", "a");
   writeFile(target / "cluster" / "task-1_0.out", "");
-  const std::vector<std::string> strangers = OutputFolder::seal(target);
+  // What the collector itself adds as it seals (sweep.csv) is rowsim's.
+  writeFile(target / "sweep.csv", "case");
+  fs::create_directories(target / "plots");
+  writeFile(target / "plots" / "bode.png", "png");
+  const std::vector<std::string> strangers = OutputFolder::seal(target, {"sweep.csv", "plots"});
   EXPECT_EQ(std::set<std::string>(strangers.begin(), strangers.end()),
             (std::set<std::string>{"cases/notes.txt", "cases/000/mine.csv", "cluster/my_logs/",
                                    "cluster/my_logs/a"}));
@@ -340,6 +344,7 @@ TEST_F(OutputFolderTest, AStrangerInAnOpenFolderIsKeptAndNotAdopted) {
   EXPECT_EQ(readFile(target / "cases" / "notes.txt"), "n");
   for (const std::string& s : strangers) fs::remove_all(target / s);
   EXPECT_NO_THROW(OutputFolder(target, "run"));  // once they are moved away
+  EXPECT_EQ(readFile(target / "plots" / "bode.png"), "png");
 }
 
 // A case still running (its staging folder, with its proof) is the task's.

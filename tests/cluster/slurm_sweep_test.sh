@@ -126,6 +126,10 @@ for _ in $(seq 300); do [[ -f unfinished/sweep.json ]] && break; sleep 1; done
 [[ -f unfinished/sweep.json ]] || { echo "the collecting job wrote no sweep.json"; exit 1; }
 sleep 2  # the collecting job seals the folder after writing sweep.json
 grep -q "notes.txt" unfinished/cluster/rowsim-collect-*.out || { cat unfinished/cluster/*; exit 1; }
+grep -q '"sweep.csv"' unfinished/.rowsim-output.json || { echo "collect left its own sweep.csv out of the marker"; exit 1; }
+if grep -c "is not rowsim's" unfinished/cluster/rowsim-collect-*.out | grep -qv '^1$'; then
+  echo "collect named more than the user's file:"; cat unfinished/cluster/rowsim-collect-*.out; exit 1
+fi
 if grep -q "notes.txt" unfinished/.rowsim-output.json; then
   echo "collect adopted the user's notes.txt"; exit 1
 fi
