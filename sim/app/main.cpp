@@ -3,6 +3,9 @@
 // Slurm task's), tune, validate, bench, model-check, keys, metrics.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "sim/app/bench_command.hpp"
@@ -18,7 +21,32 @@
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+// `code`, unless what rowsim printed to standard output (a summary, a
+// table the user redirected to a file) did not all reach it: a full disk
+// (`rowsim keys > /dev/full`) is a failed write, exit 2, never success.
+int checkedExit(int code) {
+  std::cout.flush();
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0 && std::ferror(stdout) == 0 && std::cout.good();
+  if (flushed) return code;
+  const int error = errno;
+  std::cerr << "rowsim: error: writing to standard output failed"
+            << (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string())
+            << "; what was printed is incomplete\n";
+  return 2;
+}
+
+int runCommandLine(int argc, char** argv);
+
+}  // namespace
+
+int main(int argc, char** argv) { return checkedExit(runCommandLine(argc, argv)); }
+
+namespace {
+
+int runCommandLine(int argc, char** argv) {
   rowsim::startWithMallocTunables(argv);
   CLI::App app(
       "rowsim: physics-based co-simulation of automatic row guidance "
@@ -84,3 +112,5 @@ int main(int argc, char** argv) {
   }
   return 2;
 }
+
+}  // namespace

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "sim/model/robot_description.hpp"
@@ -93,8 +94,15 @@ int modelCheckCommand(const ModelCheckRequest& request) {
                              : scenario::loadScenario(request.scenario_file);
   for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
   scenario::validateScenario(s);
-  const model::RobotDescription urdf =
-      model::loadRobotDescription(s.resolve(request.urdf), s.packageFolders());
+  // A path on the command line is the user's, from the working folder; only
+  // one that is not there is looked up as a scenario's would be (the
+  // shipped models).
+  const std::filesystem::path given(request.urdf);
+  std::error_code ec;
+  const std::filesystem::path file = given.is_relative() && std::filesystem::exists(given, ec)
+                                         ? std::filesystem::absolute(given)
+                                         : s.resolve(request.urdf);
+  const model::RobotDescription urdf = model::loadRobotDescription(file, s.packageFolders());
   std::printf("%s: robot '%s', %zu links, %zu joints, root '%s' (urdfdom's checks passed)\n",
               urdf.source.string().c_str(), urdf.name.c_str(), urdf.links.size(),
               urdf.joints.size(), urdf.root_link.c_str());

@@ -63,4 +63,11 @@ double CubicSpline::slopeAt(double x) const {
          ((1.0 - 3.0 * a * a) * curvature_[i] + (3.0 * b * b - 1.0) * curvature_[i + 1]) * h / 6.0;
 }
 
+double CubicSpline::secondDerivativeAt(double x) const {
+  if (x < x_.front() || x > x_.back()) return 0.0;
+  const std::size_t i = intervalOf(x);
+  const double a = (x_[i + 1] - x) / (x_[i + 1] - x_[i]);
+  return a * curvature_[i] + (1.0 - a) * curvature_[i + 1];
+}
+
 }  // namespace rowsim::field

@@ -15,8 +15,10 @@ class CubicSpline {
 
   double valueAt(double x) const;  // y at x [unit of y]
   double slopeAt(double x) const;  // dy/dx at x [unit of y per unit of x]
+  // d2y/dx2 at x, linear between the knots, 0 beyond the ends [unit of y per unit of x^2].
+  double secondDerivativeAt(double x) const;
 
-  const std::vector<double>& knotsX() const { return x_; }
+  const std::vector<double>& knotsX() const { return x_; }  // the points' x, ascending
 
  private:
   // The interval [x_i, x_i+1] holding x (the first or last beyond the ends).

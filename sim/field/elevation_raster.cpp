@@ -14,6 +14,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/core/file_kind.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/units.hpp"
 
@@ -84,13 +85,19 @@ std::string range(double lo, double hi) {
   return out.str();
 }
 
+// Heights of land on Earth [m]: the Dead Sea shore lies 430 m below sea
+// level, Everest's summit 8849 m above it; a pixel beyond is no field's.
+constexpr double kLowestLand_m = -500.0;
+constexpr double kHighestLand_m = 9000.0;
+
 }  // namespace
 
 ElevationModel readElevationRaster(const std::filesystem::path& file, const std::string& key,
                                    const RowPlacement& placement, const WorldRectangle& field) {
   const auto fail = [&](const std::string& what) { throw InputError(file, key + ": " + what); };
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) fail("no such file");
+  if (const std::string problem = notARegularFile(file); !problem.empty()) {
+    fail(problem);
+  }
 
   const QuietGdal gdal;
   const Dataset dataset(
@@ -243,8 +250,11 @@ ElevationModel readElevationRaster(const std::filesystem::path& file, const std:
   std::vector<std::size_t> missing;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const bool is_nodata = has_nodata != 0 && raw[i] == nodata;
-    if (!is_nodata && std::isfinite(raw[i])) {
-      raw[i] = raw[i] * scale + offset;
+    const double height_m = raw[i] * scale + offset;
+    const bool is_height = !is_nodata && std::isfinite(height_m);
+    const bool on_earth = height_m >= kLowestLand_m && height_m <= kHighestLand_m;
+    if (is_height && on_earth) {
+      raw[i] = height_m;
       continue;
     }
     const int column = first_column + static_cast<int>(i % static_cast<std::size_t>(columns));
@@ -255,10 +265,16 @@ ElevationModel readElevationRaster(const std::filesystem::path& file, const std:
       const auto [east, north] = apply(world_to_crs, x_m, y_m);
       std::ostringstream problem;
       problem.precision(12);
-      problem << "has no data (" << (is_nodata ? "its nodata value" : "not a number")
-              << ") at pixel column " << column << ", row " << row << " (easting " << east
+      if (is_height) {
+        problem << "has a height of " << height_m << " m";
+      } else {
+        problem << "has no data (" << (is_nodata ? "its nodata value" : "not a number") << ")";
+      }
+      problem << " at pixel column " << column << ", row " << row << " (easting " << east
               << ", northing " << north << "; world x " << x_m << " m, y " << y_m
-              << " m), under the field: fill the hole first (gdal_fillnodata.py)";
+              << " m), under the field: "
+              << (is_height ? "land lies between -500 and 9000 m (a wrong scale, or a bad pixel?)"
+                            : "fill the hole first (gdal_fillnodata.py)");
       fail(problem.str());
     }
     missing.push_back(i);

@@ -1,5 +1,6 @@
 #include "sim/model/mesh_path.hpp"
 
+#include "sim/core/file_kind.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 
@@ -15,8 +16,16 @@ std::filesystem::path resolvePackageUri(const std::string& uri_rest,
   const auto slash = uri_rest.find('/');
   const std::string package = uri_rest.substr(0, slash);
   const std::string rest = slash == std::string::npos ? "" : uri_rest.substr(slash + 1);
-  if (package.empty() || rest.empty()) {
+  if (package.empty() || rest.empty() || package == "." || package == "..") {
     throw InputError(urdf_file, where + " is not package://PACKAGE/PATH");
+  }
+  // The path stays inside its package: package://p/../../../../etc/passwd
+  // is no mesh of p's.
+  const std::filesystem::path inside = std::filesystem::path(rest).lexically_normal();
+  if (inside.is_absolute() || inside.empty() || *inside.begin() == "..") {
+    throw InputError(urdf_file, where + " leaves its package '" + package +
+                                    "' ('..' above the package's folder); a package:// path "
+                                    "stays inside its package");
   }
   if (packages.empty()) {
     throw InputError(urdf_file, where +
@@ -28,7 +37,7 @@ std::filesystem::path resolvePackageUri(const std::string& uri_rest,
   for (const std::filesystem::path& folder : packages) {
     std::error_code lookup;
     if (std::filesystem::is_directory(folder / package, lookup)) {
-      return (folder / package / rest).lexically_normal();
+      return (folder / package / inside).lexically_normal();
     }
     looked_in += (looked_in.empty() ? "" : ", ") + folder.string();
   }
@@ -60,12 +69,16 @@ std::filesystem::path resolveMeshFile(const std::string& filename,
     if (path_text.empty()) throw InputError(urdf_file, where + " has an empty file name");
     mesh_file = (std::filesystem::absolute(urdf_file).parent_path() / path_text).lexically_normal();
   }
-  std::error_code lookup;  // set for a name the system cannot look up, e.g. one too long
-  if (!std::filesystem::is_regular_file(mesh_file, lookup)) {
-    throw InputError(urdf_file, where + ": no such file '" + mesh_file.string() +
-                                    "' (paths are relative to the URDF's folder, package:// "
-                                    "URIs to models.package_path)" +
-                                    (lookup ? ": " + lookup.message() : std::string()));
+  if (const std::string problem = notARegularFile(mesh_file); !problem.empty()) {
+    // A name the system cannot look up (one too long) is a missing file too.
+    const bool missing = problem == "no such file" || problem.rfind("cannot be examined", 0) == 0;
+    throw InputError(urdf_file,
+                     where +
+                         (missing ? ": no such file '" + mesh_file.string() + "'"
+                                  : ": '" + mesh_file.string() + "' " + problem) +
+                         " (paths are relative to the URDF's folder, package:// "
+                         "URIs to models.package_path)" +
+                         (missing && problem != "no such file" ? ": " + problem : std::string()));
   }
   // Loaded once here, so that a corrupt mesh fails every run, not only a
   // rendered one (the meshes are small).

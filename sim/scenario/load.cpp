@@ -19,6 +19,7 @@
 #include "sim/core/name_list.hpp"
 #include "sim/core/seed_text.hpp"
 #include "sim/core/units.hpp"
+#include "sim/field/cubic_spline.hpp"
 #include "sim/field/elevation_raster.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/schema.hpp"
@@ -84,18 +85,68 @@ const std::string& scalarOf(const YAML::Node& node, const std::string& where, co
   return node.Scalar();
 }
 
-double number(const YAML::Node& node, const std::string& where, const KeySpec& spec) {
+// A number or a truth value is written plainly: a quoted scalar ("60") or
+// one tagged !!str is text, as YAML itself reads it, whatever it spells.
+const std::string& plainScalarOf(const YAML::Node& node, const std::string& where,
+                                 const KeySpec& spec) {
   const std::string& text = scalarOf(node, where, spec);
+  if (node.Tag() != "?") {
+    fail(where, spec, "'" + text + "' is written as text (quoted, or tagged " + node.Tag() + ")");
+  }
+  return text;
+}
+
+// `value` with as many digits as it takes to tell it from its neighbours
+// (1.0000000000000002 is not 1).
+std::string exactText(double value) {
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream out;
+    out << std::setprecision(digits) << value;
+    if (std::stod(out.str()) == value) return out.str();
+  }
+  std::ostringstream out;
+  out << std::setprecision(17) << value;
+  return out.str();
+}
+
+double number(const YAML::Node& node, const std::string& where, const KeySpec& spec) {
+  const std::string& text = plainScalarOf(node, where, spec);
   double value = 0;
   if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
     fail(where, spec, "'" + text + "' is not a number");
   }
-  if (value < spec.min || value > spec.max) {
-    std::ostringstream got;
-    got << value << " is out of range";
-    fail(where, spec, got.str());
-  }
+  if (value < spec.min || value > spec.max)
+    fail(where, spec, exactText(value) + " is out of range");
   return value;
+}
+
+// The text keys that hold a list, and what separates its items when the
+// list is written as one text ("front_left_wheel, front_right_wheel, …");
+// a scenario file may write them as a YAML sequence instead.
+const char* listSeparator(const std::string& key) {
+  if (key == "tractor.wheel_links" || key == "tractor.steered_wheels" ||
+      key == "tractor.hitch_xyz_m") {
+    return ",";
+  }
+  if (key == "models.package_path") return ":";
+  return nullptr;
+}
+
+// A YAML sequence of plain items given to a list-valued text key, as the
+// text the key reads.
+std::string joinedList(const YAML::Node& node, const std::string& where, const KeySpec& spec,
+                       const std::string& separator) {
+  if (node.size() == 0) fail(where, spec, "an empty list");
+  std::string joined;
+  for (const YAML::Node& item : node) {
+    if (!item.IsScalar()) fail(where, spec, "a list holding " + shapeOf(item));
+    const std::string& text = item.Scalar();
+    if (text.empty() || text.find(separator) != std::string::npos) {
+      fail(where, spec, "a list item '" + text + "' (empty, or holding '" + separator + "')");
+    }
+    joined += (joined.empty() ? "" : separator) + text;
+  }
+  return joined;
 }
 
 void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std::string& where) {
@@ -110,11 +161,14 @@ void assign(Scenario& s, const KeySpec& spec, const YAML::Node& node, const std:
           }
         } else if constexpr (std::is_same_v<T, bool>) {
           bool b = false;
-          const std::string& text = scalarOf(node, where, spec);
+          const std::string& text = plainScalarOf(node, where, spec);
           if (!YAML::convert<bool>::decode(node, b)) fail(where, spec, "'" + text + "'");
           *value = b;
         } else if constexpr (std::is_same_v<T, std::string> || std::is_enum_v<T>) {
-          const std::string& text = scalarOf(node, where, spec);
+          const char* separator = listSeparator(spec.key);
+          const std::string text = separator != nullptr && node.IsSequence()
+                                       ? joinedList(node, where, spec, separator)
+                                       : scalarOf(node, where, spec);
           const std::string problem = textProblem(text);
           if (!problem.empty()) fail(where, spec, "the text " + problem);
           if (std::string(spec.key) == "name") {
@@ -414,6 +468,57 @@ void checkSurveyedPlants(const Scenario& s) {
   }
 }
 
+// A row runs along the field: at most this slope from its x axis [-] (27 deg).
+constexpr double kMaxRowSlope = 0.5;
+// A compact tractor turns no tighter than this [m] (a 30-35 PS class's
+// turning radius is 2.5-3 m).
+constexpr double kMinRowTurningRadius_m = 2.5;
+// The curve between surveyed points is checked this often along x [m].
+constexpr double kCurveCheckStep_m = 0.05;
+
+// The spline through the surveyed points, checked between them as well:
+// two points 1 cm apart can swing it metres off the field. Along the field
+// it must keep the wheels on the terrain, run within kMaxRowSlope of x and
+// bend no tighter than kMinRowTurningRadius_m. Names the points around the
+// first place it does not.
+void checkSurveyedCurve(const Scenario& s, const std::filesystem::path& file,
+                        const InterpolationTable& line) {
+  const field::CubicSpline spline(line.x, line.y);
+  for (std::size_t i = 0; i + 1 < line.x.size(); ++i) {
+    const double from_m = std::max(line.x[i], 0.0);
+    const double to_m = std::min(line.x[i + 1], s.field.length_m);
+    if (!(to_m >= from_m)) continue;  // this stretch lies beyond the field
+    const auto steps = static_cast<std::size_t>(std::ceil((to_m - from_m) / kCurveCheckStep_m));
+    for (std::size_t k = 0; k <= std::max<std::size_t>(steps, 1); ++k) {
+      const double x_m = from_m + (to_m - from_m) * static_cast<double>(k) /
+                                      static_cast<double>(std::max<std::size_t>(steps, 1));
+      const double y_m = spline.valueAt(x_m);
+      const double slope = spline.slopeAt(x_m);
+      const double radius_m =
+          std::pow(1.0 + slope * slope, 1.5) / std::abs(spline.secondDerivativeAt(x_m));
+      std::ostringstream row;
+      row << std::setprecision(17) << "field.line_csv: the spline between the surveyed points "
+          << i + 1 << " and " << i + 2 << " (x_m " << line.x[i] << " and " << line.x[i + 1] << ")"
+          << std::setprecision(6);
+      std::ostringstream problem;
+      if (!std::isfinite(y_m) || !std::isfinite(slope)) {
+        problem << " is not finite at x_m " << x_m;
+      } else if (std::abs(slope) > kMaxRowSlope) {
+        problem << " runs at a slope of " << slope << " at x_m " << x_m << " (y_m " << y_m
+                << "); a row runs along the field, at most " << kMaxRowSlope
+                << " (27 deg) from its x axis: are two points too close?";
+      } else if (radius_m < kMinRowTurningRadius_m) {
+        problem << " bends on a radius of " << radius_m << " m at x_m " << x_m
+                << "; a tractor turns no tighter than " << kMinRowTurningRadius_m
+                << " m: are two points too close?";
+      }
+      if (!problem.str().empty()) throw InputError(file, row.str() + problem.str());
+      requireWheelsOnField(s, file, row.str() + " at x_m " + std::to_string(x_m), y_m,
+                           "the field's centre line (y = 0)");
+    }
+  }
+}
+
 // The surveyed line must span the field and keep the tractor's wheels on
 // the terrain, which is centred on y = 0 (checked at the surveyed points;
 // the spline between them follows them closely).
@@ -437,6 +542,7 @@ void checkSurveyedLine(const Scenario& s) {
     row << "field.line_csv: y_m " << line.y[i] << " at x_m " << line.x[i];
     requireWheelsOnField(s, file, row.str(), line.y[i], "the field's centre line (y = 0)");
   }
+  checkSurveyedCurve(s, file, line);
 }
 
 // A measured terrain must be a raster in metres covering the whole field:
@@ -532,6 +638,16 @@ std::optional<int> lineOfSecondDocument(const std::string& text) {
 
 YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
   const std::string text = readInputFile(file, "a " + what + " file (YAML)");
+  const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  if (text.size() >= 2 &&
+      ((byte(0) == 0xFF && byte(1) == 0xFE) || (byte(0) == 0xFE && byte(1) == 0xFF))) {
+    throw InputError(file, "is UTF-16 text (it begins with a UTF-16 byte-order mark); a " + what +
+                               " file is UTF-8: save it as UTF-8");
+  }
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    throw InputError(file, "holds a NUL byte at offset " + std::to_string(nul) +
+                               " (UTF-16 or binary data?); a " + what + " file is UTF-8 text");
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(file, "the " + what + " file is empty");
   }

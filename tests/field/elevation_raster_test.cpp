@@ -99,6 +99,24 @@ TEST_F(ElevationRaster, ARotatedRasterIsPlacedByItsGeotransform) {
   EXPECT_NEAR(dem.height_m(0.0, 1.0), -0.01, 1e-4);
 }
 
+// One pixel of 1e308 m under the field gave an implement RMS of 228 mm:
+// heights beyond the Earth's land (-500 to 9000 m) are refused by pixel.
+TEST_F(ElevationRaster, AHeightNoLandHasUnderTheFieldIsRefusedByPixel) {
+  test::GeoTiff tiff = planeTiff();
+  tiff.height_m = [](double east_m, double north_m) {
+    const double x_m = 10.0;
+    const double east_at_m = kOriginEast_m + x_m * std::sin(kHeading_deg * kRadPerDeg);
+    const double north_at_m = kOriginNorth_m + x_m * std::cos(kHeading_deg * kRadPerDeg);
+    return std::hypot(east_m - east_at_m, north_m - north_at_m) < 0.2 ? 1e6
+                                                                      : plane_m(east_m, north_m);
+  };
+  const std::string error = errorOf(writeTiff(tiff));
+  EXPECT_NE(error.find("field.terrain: has a height of 1000000 m at pixel column"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("between -500 and 9000 m"), std::string::npos) << error;
+}
+
 TEST_F(ElevationRaster, NodataAwayFromTheFieldIsHarmlessAndUnderItIsRefused) {
   test::GeoTiff tiff = planeTiff();
   tiff.nodata = -9999.0;

@@ -255,6 +255,31 @@ TEST_F(LoadRobotDescription, PackageUriMeshResolvesOnThePackagePathFirstFolderFi
   EXPECT_EQ(robot.link("body").visuals.at(0).mesh_file, in_second);
 }
 
+// package://p/../../../../etc/passwd was read as a mesh.
+TEST_F(LoadRobotDescription, APackageUriThatLeavesItsPackageIsRefused) {
+  fs::create_directories(dir_ / "src" / "p");
+  const fs::path file = writeRobot(R"(
+    <link name="body"><visual>
+      <geometry><mesh filename="package://p/../../../../etc/passwd"/></geometry>
+    </visual></link>)");
+  try {
+    loadRobotDescription(file, {dir_ / "src"});
+    FAIL() << "a package:// path above its package was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(std::string(e.what()), HasSubstr("leaves its package 'p'"));
+  }
+}
+
+// A folder named as a mesh is said to be a folder, not reported missing.
+TEST_F(LoadRobotDescription, AFolderGivenAsAMeshIsSaidToBeOne) {
+  fs::create_directories(dir_ / "meshes" / "bonnet.obj");
+  const fs::path file = writeRobot(R"(
+    <link name="body"><visual>
+      <geometry><mesh filename="meshes/bonnet.obj"/></geometry>
+    </visual></link>)");
+  EXPECT_THAT(loadError(file), HasSubstr("is a directory, not a regular file"));
+}
+
 TEST_F(LoadRobotDescription, PackageUriWithoutAPackagePathNamesTheKey) {
   const fs::path file = writeRobot(R"(
     <link name="body"><visual>

@@ -75,6 +75,31 @@ TEST(Cli, ARosPackageTractorRunsOnItsPackagePathAndNotWithout) {
   EXPECT_FALSE(std::filesystem::exists(refused));
 }
 
+// A write that fails (a full disk) is never exit 0: `rowsim keys >
+// /dev/full` exited 0 having printed nothing.
+TEST(Cli, AFailedWriteToStandardOutputIsExitTwo) {
+  EXPECT_EQ(runRowsim("keys >/dev/full").exit_code, 2);
+  EXPECT_EQ(runRowsim("metrics >/dev/full").exit_code, 2);
+  EXPECT_EQ(runRowsim("keys >/dev/null").exit_code, 0);
+}
+
+// `rowsim model-check t.urdf` looked in the source tree, not the working
+// folder: a relative path on the command line is the user's.
+TEST(Cli, ModelCheckReadsARelativePathFromTheWorkingFolder) {
+  const std::filesystem::path dir = freshDir("model_check_relative");
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::string(ROWSIM_SOURCE_DIR) + "/models/tractor/kubota_zl1_33.urdf",
+                             dir / "my_tractor.urdf");
+  std::filesystem::copy(std::string(ROWSIM_SOURCE_DIR) + "/models/tractor/meshes", dir / "meshes",
+                        std::filesystem::copy_options::recursive);
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const CommandResult r = runRowsim("model-check my_tractor.urdf");
+  std::filesystem::current_path(before);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find((dir / "my_tractor.urdf").string()), std::string::npos) << r.output;
+}
+
 TEST(Cli, ModelCheckPrintsTheRolesItFindsAndRefusesWhatARunWould) {
   // The shipped tractor: its wheels and hitch as docs/models.md gives them.
   const CommandResult tractor = runRowsim("model-check " + std::string(ROWSIM_SOURCE_DIR) +

@@ -188,6 +188,53 @@ TEST_F(ScenarioFile, NonIntegerForAnIntegerKeyIsAnError) {
   EXPECT_EQ(loadScenario(write("whole.yaml", "field.row_count: 5.0\n")).field.row_count, 5);
 }
 
+// "60", "true" and !!str 0.1 are text in YAML: refused where a number or a
+// truth value belongs, as the schema's type errors.
+TEST_F(ScenarioFile, ANumberOrATruthValueWrittenAsTextIsAnError) {
+  EXPECT_THAT(loadError("tractor:\n  speed_m_s: \"1.5\"\n", "quoted.yaml"),
+              AllOf(HasSubstr("quoted.yaml:2"), HasSubstr("tractor.speed_m_s"),
+                    HasSubstr("'1.5' is written as text"), HasSubstr("expected a number")));
+  EXPECT_THAT(loadError("controller.deadband_mm: !!str 10\n", "tagged.yaml"),
+              AllOf(HasSubstr("controller.deadband_mm"), HasSubstr("written as text")));
+  EXPECT_THAT(
+      loadError("sim.realtime: 'true'\n", "bool.yaml"),
+      AllOf(HasSubstr("sim.realtime"), HasSubstr("written as text"), HasSubstr("true or false")));
+  EXPECT_EQ(loadScenario(write("plain.yaml", "tractor.speed_m_s: 1.5\n")).tractor.speed_m_s, 1.5);
+}
+
+// 1.0000000000000002 was reported as "1 is out of range [0, 1]".
+TEST_F(ScenarioFile, AValueJustOutOfRangeIsPrintedWithTheDigitsThatShowWhy) {
+  EXPECT_THAT(loadError("field.plant_stage_spread: 1.0000000000000002\n", "edge.yaml"),
+              HasSubstr("1.0000000000000002 is out of range"));
+}
+
+TEST_F(ScenarioFile, AUtf16FileIsRefusedAsNotUtf8) {
+  const fs::path file = dir_ / "utf16.yaml";
+  std::ofstream(file, std::ios::binary) << std::string("\xFF\xFEt\0r\0:\0", 8);
+  try {
+    loadScenario(file);
+    FAIL() << "a UTF-16 scenario was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(std::string(e.what()), AllOf(HasSubstr("utf16.yaml"), HasSubstr("UTF-16")));
+  }
+}
+
+// A list-valued key written as a YAML list, as well as the text it reads.
+TEST_F(ScenarioFile, AListValuedKeyTakesAYamlSequence) {
+  const Scenario s = loadScenario(write("lists.yaml",
+                                        "tractor:\n"
+                                        "  hitch_xyz_m: [-0.65, 0.0, -0.10]\n"
+                                        "  wheel_links: [a, b, c, d]\n"
+                                        "models:\n"
+                                        "  package_path: [/x, /y]\n"));
+  EXPECT_EQ(s.tractor.hitch_xyz_m, "-0.65,0.0,-0.10");
+  EXPECT_EQ(s.tractor.wheel_links, "a,b,c,d");
+  EXPECT_EQ(s.models.package_path, "/x:/y");
+  EXPECT_THAT(loadError("tractor.wheel_links: []\n", "empty.yaml"), HasSubstr("an empty list"));
+  EXPECT_THAT(loadError("tractor.speed_m_s: [1, 2]\n", "one.yaml"),
+              HasSubstr("a list where one value belongs"));
+}
+
 TEST_F(ScenarioFile, OutOfRangeValueNamesTheRange) {
   const std::string message = loadError("tractor:\n  speed_m_s: 10\n", "range.yaml");
   EXPECT_THAT(message,

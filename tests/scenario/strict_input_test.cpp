@@ -156,6 +156,18 @@ INSTANTIATE_TEST_SUITE_P(
         StrictCase{"line_off_field",
                    "run --set field.line_csv=" + kBad + "/off_field_line.csv",
                    {"off_field_line.csv", "field.line_csv", "off the field", "field.width_m"}},
+        // Checked between its points: two points 1 cm apart swung the tractor
+        // 8.5 m off a 2.4 m field; x_m of +-1e308 made the spline not finite.
+        StrictCase{
+            "line_near_duplicate_points",
+            "run --set field.line_csv=" + kBad + "/near_duplicate_line.csv",
+            {"near_duplicate_line.csv", "field.line_csv", "surveyed points", "slope", "too close"}},
+        StrictCase{"line_huge_x",
+                   "run --set field.line_csv=" + kBad + "/huge_line.csv",
+                   {"huge_line.csv", "field.line_csv", "not finite"}},
+        StrictCase{"line_sharper_than_a_tractor_turns",
+                   "run --set field.line_csv=" + kBad + "/sharp_line.csv",
+                   {"sharp_line.csv", "field.line_csv", "surveyed points", "slope"}},
         StrictCase{"line_missing",
                    "run --set field.line_csv=" + kBad + "/no_such_line.csv",
                    {"no_such_line.csv"}},
