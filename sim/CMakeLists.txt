@@ -61,6 +61,7 @@ endif()
 add_library(rowsim_app
   app/run_command.cpp
   app/run_pipeline.cpp
+  app/watched_run.cpp
   app/expectations.cpp
   app/output_folder.cpp
   app/progress.cpp

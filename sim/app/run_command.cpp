@@ -8,6 +8,7 @@
 #include "render/reports/run/run_report.hpp"
 #include "sim/app/metrics_table.hpp"
 #include "sim/app/run_pipeline.hpp"
+#include "sim/app/watched_run.hpp"
 #include "sim/control/controller_spec.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seed_text.hpp"
@@ -57,12 +58,10 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
       ->check(CLI::Range(1, 2));
 }
 
-int runCommand(const RunRequest& request) {
-  const scenario::Scenario s = prepareScenario(request);
-  if (s.render.enabled) render::checkRenderSettings(s);
-  const std::filesystem::path out = request.out_dir.empty()
-                                        ? std::filesystem::path("out") / s.name
-                                        : std::filesystem::path(request.out_dir);
+namespace {
+
+int runScenario(const RunRequest& request, const scenario::Scenario& s,
+                const std::filesystem::path& out) {
   RunOptions options;
   options.quiet = request.quiet;
   options.report = !request.no_report;
@@ -77,6 +76,24 @@ int runCommand(const RunRequest& request) {
     std::cerr << "expectation failed: " << failure.sentence() << "\n";
   }
   return outcome.failed.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int runCommand(const RunRequest& request) {
+  const scenario::Scenario s = prepareScenario(request);
+  if (s.render.enabled) render::checkRenderSettings(s);
+  const std::filesystem::path out = request.out_dir.empty()
+                                        ? std::filesystem::path("out") / s.name
+                                        : std::filesystem::path(request.out_dir);
+  // A plugin rowsim did not build runs in rowsim's own process: the run is
+  // watched from outside it, so that no way the plugin ends the process
+  // passes for success (docs/safety.md).
+  const bool third_party_plugin =
+      s.controller.transport == "in-process" && !s.controller.library.empty();
+  if (!third_party_plugin) return runScenario(request, s, out);
+  return runWatched(control::controllerName(s.controller), out,
+                    [&] { return runScenario(request, s, out); });
 }
 
 }  // namespace rowsim::app

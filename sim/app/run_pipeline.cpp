@@ -6,6 +6,7 @@
 
 #include "sim/app/output_folder.hpp"
 #include "sim/app/progress.hpp"
+#include "sim/app/watched_run.hpp"
 #include "sim/core/cpu_count.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/interrupt.hpp"
@@ -29,7 +30,7 @@ int defaultRunThreads() { return std::min(cpusAvailable(), 2); }
 RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
                       const RunOptions& options) {
   OutputFolder folder(out_dir, "run");
-  const PendingResults pending("run " + s.name);
+  PendingResults pending("run " + s.name);
   run::Simulation sim(s, options.threads);
   std::vector<std::unique_ptr<run::RunObserver>> observers;
   if (options.observers) observers = options.observers(sim, folder.staging());
@@ -102,6 +103,8 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   run::writeJson(summary, dir / "summary.json");
   throwIfInterrupted();  // a signal during the report: still nothing complete
   folder.commit();
+  pending.written();
+  reportCommitted(outcome.failed.empty() ? 0 : 1);
   outcome.folder = folder.target();
   return outcome;
 }

@@ -103,4 +103,6 @@ PendingResults::PendingResults(const std::string& what) {
 
 PendingResults::~PendingResults() { g_has_pending.store(false); }
 
+void PendingResults::written() { g_has_pending.store(false); }
+
 }  // namespace rowsim

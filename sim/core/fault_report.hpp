@@ -29,6 +29,9 @@ class PendingResults {
  public:
   explicit PendingResults(const std::string& what);  // e.g. "run soybean_1.0"
   ~PendingResults();
+  // The results are written (committed): from here on an exit or a crash
+  // (a plugin's destructor) no longer means they are missing.
+  void written();
   PendingResults(const PendingResults&) = delete;
   PendingResults& operator=(const PendingResults&) = delete;
 };

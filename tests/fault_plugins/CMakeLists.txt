@@ -1,7 +1,8 @@
-# ABI v1 controller plugins that misbehave at face 3, one per fault
+# ABI v1 controller plugins that misbehave at face 3 (or when made or
+# destroyed), one per fault
 # (fault_plugin.c): libfault_plugin_<fault>.so in this build folder. Built
 # without sanitizers, so a null store is a real SIGSEGV in every build.
-foreach(fault segfault abort hang exit nan)
+foreach(fault segfault abort hang exit nan quick_exit create_exit destroy_crash)
   add_library(fault_plugin_${fault} MODULE fault_plugin.c)
   string(TOUPPER ${fault} fault_upper)
   target_compile_definitions(fault_plugin_${fault} PRIVATE ROWSIM_FAULT=FAULT_${fault_upper})

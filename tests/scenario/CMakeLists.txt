@@ -54,7 +54,10 @@ target_compile_definitions(scenario_safety_test PRIVATE
   SCENARIO_OUT_DIR="${scenario_out}"
   FAULT_PLUGIN_NAN="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_nan.so"
   FAULT_PLUGIN_EXIT="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_exit.so"
-  FAULT_PLUGIN_CRASH="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_segfault.so")
+  FAULT_PLUGIN_CRASH="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_segfault.so"
+  FAULT_PLUGIN_QUICK_EXIT="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_quick_exit.so"
+  FAULT_PLUGIN_CREATE_EXIT="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_create_exit.so"
+  FAULT_PLUGIN_DESTROY_CRASH="${ROWSIM_FAULT_PLUGIN_DIR}/libfault_plugin_destroy_crash.so")
 add_dependencies(scenario_safety_test rowsim ${ROWSIM_FAULT_PLUGINS})
 gtest_discover_tests(scenario_safety_test TEST_PREFIX scenario.safety.
                      PROPERTIES LABELS scenario TIMEOUT 120)

@@ -309,14 +309,44 @@ TEST(PluginFaults, ACrashInsideAPluginNamesItAndLeavesNothingComplete) {
   EXPECT_TRUE(contains(log, "SEGV")) << log;
   EXPECT_NE(status, 0);
 #else
-  ASSERT_TRUE(WIFSIGNALED(status)) << log;
-  EXPECT_EQ(WTERMSIG(status), SIGSEGV);
+  // The run's process died by the signal; rowsim, watching it, exits 2.
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << log;
   EXPECT_TRUE(contains(log, "crashed with SIGSEGV inside controller " FAULT_PLUGIN_CRASH)) << log;
 #endif
   EXPECT_FALSE(fs::exists(out));
   // What the crash left behind is cleared by the next run to the same place.
   ASSERT_EQ(runRowsim(kShortRun + " --out " + out.string()).exit_code, 0);
   EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
+}
+
+// `_exit(0)` in rg_step or rg_create ended rowsim with exit 0 and no
+// results: a CI gate passed.
+TEST(PluginFaults, QuickExitInsideAPluginIsExitTwoNamingIt) {
+  for (const char* plugin : {FAULT_PLUGIN_QUICK_EXIT, FAULT_PLUGIN_CREATE_EXIT}) {
+    const fs::path out =
+        scratch(std::string("safety_quick_exit_") + fs::path(plugin).stem().string());
+    const CommandResult r =
+        runRowsim(kShortRun + " --controller " + plugin + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, std::string("controller ") + plugin)) << r.output;
+    EXPECT_TRUE(contains(r.output, "before its results were written")) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
+  }
+}
+
+// A crash in rg_destroy, after the results were committed, said no results
+// were written and exited 139 with the output complete.
+TEST(PluginFaults, ACrashAfterTheResultsKeepsThemAndSaysSo) {
+  const fs::path out = scratch("safety_destroy_crash");
+  const CommandResult r =
+      runRowsim(kShortRun + " --controller " FAULT_PLUGIN_DESTROY_CRASH " --out " + out.string());
+  // (Under AddressSanitizer too: it reports the crash, rowsim's watcher decides.)
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "after its results were complete")) << r.output;
+  EXPECT_FALSE(contains(r.output, "no results were written")) << r.output;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
 
 }  // namespace
