@@ -109,8 +109,7 @@ int runWatched(const std::string& controller, const std::filesystem::path& out,
                                  : std::string("signal ") + strsignal(WTERMSIG(status));
   if (committed) {
     std::cerr << "rowsim: controller " << controller << " ended the run's process (" << how
-              << ") after its results were complete in " << out.string()
-              << ": they are kept\n";
+              << ") after its results were complete in " << out.string() << ": they are kept\n";
     return reported;
   }
   // The child's own crash or exit report has said what ran; an exit status
