@@ -66,10 +66,20 @@ class ByteReader {
     std::memcpy(out, data_ + offset_, count);
     offset_ += count;
   }
+  // u32 byte count, then the bytes: UTF-8 without NUL, checked as it
+  // arrives, so no peer's string reaches a log or a JSON file unchecked.
   std::string text() {
     const std::uint32_t count = u32();
     require(count);
     std::string value(reinterpret_cast<const char*>(data_ + offset_), count);
+    const std::size_t bad = first_bad_utf8(value);
+    if (bad != std::string::npos) {
+      const auto byte = static_cast<unsigned>(static_cast<unsigned char>(value[bad]));
+      throw ProtocolError(std::string(message_) + ": its text " +
+                          (byte == 0 ? std::string("holds a NUL byte")
+                                     : "is not UTF-8 (byte " + std::to_string(byte) + ")") +
+                          " at offset " + std::to_string(bad) + " of " + std::to_string(count));
+    }
     offset_ += count;
     return value;
   }
@@ -84,6 +94,35 @@ class ByteReader {
   }
 
  private:
+  // Where `text` stops being UTF-8 (RFC 3629: no overlong forms, no
+  // surrogates, nothing above U+10FFFF) or holds a NUL; npos when it is fine.
+  static std::size_t first_bad_utf8(const std::string& text) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      if (c == 0) return i;
+      if (c < 0x80) {
+        ++i;
+        continue;
+      }
+      std::size_t length = 0;
+      std::uint32_t code = 0, least = 0;
+      if ((c & 0xE0) == 0xC0) length = 2, code = c & 0x1F, least = 0x80;
+      else if ((c & 0xF0) == 0xE0) length = 3, code = c & 0x0F, least = 0x800;
+      else if ((c & 0xF8) == 0xF0) length = 4, code = c & 0x07, least = 0x10000;
+      else return i;
+      if (i + length > text.size()) return i;
+      for (std::size_t k = 1; k < length; ++k) {
+        const auto next = static_cast<unsigned char>(text[i + k]);
+        if ((next & 0xC0) != 0x80) return i;
+        code = (code << 6) | (next & 0x3F);
+      }
+      if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
+      i += length;
+    }
+    return std::string::npos;
+  }
+
   void require(std::size_t count) const {
     if (count > size_ - offset_) {
       throw ProtocolError(std::string(message_) + ": the payload of " + std::to_string(size_) +

@@ -280,6 +280,17 @@ TEST(Protocol, EveryMalformedMessageIsRefusedWithAReason) {
   Bytes nul;
   cosim::append_hello(with_nul, &nul);
   expectRefused(nul, decodeHello, "NUL byte");
+  // A WELCOME name that is not UTF-8 was accepted and failed the summary's
+  // JSON at the end of the run: every protocol string is checked on arrival.
+  for (const std::string& bad : {std::string("\xff"), std::string("a\xc3"),
+                                 std::string("\xed\xa0\x80"), std::string("\xc0\xaf")}) {
+    Bytes not_utf8;
+    cosim::append_welcome({cosim::kProtocolVersion, bad}, &not_utf8);
+    expectRefused(not_utf8, decodeWelcome, "is not UTF-8");
+  }
+  Bytes error_not_utf8;
+  cosim::append_error({"bad \xfe"}, &error_not_utf8);
+  expectRefused(error_not_utf8, decodeError, "is not UTF-8");
 
   // A scan whose sample count does not match its bytes.
   const std::vector<rg_sample> two(2, rg_sample{0, 0, 0.4, 1});
