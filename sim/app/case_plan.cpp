@@ -16,17 +16,15 @@ namespace {
 namespace fs = std::filesystem;
 
 nlohmann::json caseToJson(const Case& c) {
-  return {{"label", c.label},
-          {"scenario", c.scenario.string()},
-          {"sets", c.sets},
-          {"out", c.out.string()},
-          {"report", c.report}};
+  return {{"label", c.label}, {"scenario", c.scenario.string()}, {"origin", c.origin.string()},
+          {"sets", c.sets},   {"out", c.out.string()},           {"report", c.report}};
 }
 
 Case caseFromJson(const nlohmann::json& j) {
   Case c;
   c.label = j.at("label").get<std::string>();
   c.scenario = j.at("scenario").get<std::string>();
+  c.origin = j.value("origin", std::string());
   c.sets = j.at("sets").get<std::vector<std::string>>();
   c.out = j.at("out").get<std::string>();
   c.report = j.at("report").get<bool>();
@@ -57,6 +55,12 @@ void moveCasesInto(CasePlan& plan, const fs::path& made_for, const fs::path& fil
                            ", outside it: run it from that folder");
     }
     c.out = plan.folder / inside;
+    // A sweep's snapshot of its base scenario lies in the folder too.
+    const fs::path scenario_inside =
+        c.scenario.lexically_relative(made_for.empty() ? plan.folder : made_for);
+    if (!scenario_inside.empty() && *scenario_inside.begin() != "..") {
+      c.scenario = plan.folder / scenario_inside;
+    }
   }
 }
 

@@ -37,6 +37,10 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
       exe.string(),   "run",     c.scenario.string(), "--out",
       c.out.string(), "--quiet", "--threads",         std::to_string(threads)};
   if (!c.report) args.push_back("--no-report");
+  if (!c.origin.empty()) {
+    args.push_back("--scenario-origin");
+    args.push_back(c.origin.string());
+  }
   for (const auto& s : c.sets) {
     args.push_back("--set");
     args.push_back(s);

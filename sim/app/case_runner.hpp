@@ -12,11 +12,12 @@
 namespace rowsim::app {
 
 struct Case {
-  std::string label;               // short name, also the folder name
-  std::filesystem::path scenario;  // scenario file
-  std::vector<std::string> sets;   // key=value overrides
-  std::filesystem::path out;       // its output folder
-  bool report = false;             // also write its plots and report.html
+  std::string label;                  // short name, also the folder name
+  std::filesystem::path scenario;     // scenario file
+  std::vector<std::string> sets;      // key=value overrides
+  std::filesystem::path out;          // its output folder
+  bool report = false;                // also write its plots and report.html
+  std::filesystem::path origin = {};  // the file `scenario` is a snapshot of; empty: none
 };
 
 struct CaseResult {

@@ -22,7 +22,8 @@ scenario::Scenario prepareScenario(const RunRequest& request) {
                      "the scenario file argument is empty; give a file, or no argument at all "
                      "for the built-in default");
   }
-  scenario::Scenario s = request.scenario_given ? scenario::loadScenario(request.scenario_file)
+  scenario::Scenario s = request.scenario_given ? scenario::loadScenario(request.scenario_file,
+                                                                         request.scenario_origin)
                                                 : scenario::defaultScenario();
   for (const std::string& set : request.sets) scenario::applyOverride(s, set, "--set " + set);
   if (request.seed) s.sim.seed = parseSeed(*request.seed, "--seed");
@@ -41,6 +42,11 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
                   "scenario file (YAML); without one, the built-in soybean run at 1.0 m/s")
       ->each([&request](const std::string&) { request.scenario_given = true; });
   run->add_option("--out", request.out_dir, "output folder (default out/<scenario name>)");
+  // A sweep's cases run its snapshot of the base scenario, read once.
+  run->add_option("--scenario-origin", request.scenario_origin,
+                  "the file the scenario is a copy of: names it, and its relative paths resolve "
+                  "from that file's folder (what a sweep's cases run)")
+      ->group("");
   run->add_option("--seed", request.seed, "master seed (overrides sim.seed)");
   run->add_option("--controller", request.controller_library,
                   "LIB.so (in-process), isolate:LIB.so, exec:COMMAND or connect:HOST:PORT "

@@ -18,6 +18,7 @@ namespace rowsim::app {
 struct RunRequest {
   std::string scenario_file;        // the scenario file, when scenario_given
   bool scenario_given = false;      // false: the built-in default
+  std::string scenario_origin;      // the file scenario_file copies (a sweep's snapshot); or empty
   std::string out_dir;              // empty: out/<scenario name>
   std::optional<std::string> seed;  // --seed as typed, checked by parseSeed
   std::string controller_library;   // --controller SPEC (sim/control/controller_spec.hpp)

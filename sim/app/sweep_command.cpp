@@ -18,6 +18,7 @@
 #include "sim/app/sweep.hpp"
 #include "sim/app/validation_references.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/core/input_file.hpp"
 #include "sim/metrics/bode.hpp"
 #include "sim/run/outputs.hpp"
 
@@ -192,13 +193,33 @@ SweepSpec specFromJson(const nlohmann::json& j, const std::filesystem::path& pla
   }
 }
 
-// The cases of `spec`, their folders DIR/cases/NNN.
+// The base scenario as the sweep read it, once, in the sweep's folder:
+// DIR/scenario/NAME.yaml. Every case runs these bytes (named after the
+// base, its relative paths resolved from the base's folder), so editing the
+// base while the sweep runs changes none of its cases.
+std::filesystem::path snapshotOfBase(const SweepSpec& spec, const std::filesystem::path& dir) {
+  return dir / "scenario" / spec.base.filename();
+}
+
+void writeSnapshotOfBase(const SweepSpec& spec, const std::filesystem::path& staging) {
+  const std::string bytes = readInputFile(spec.base, "a scenario file (YAML)");
+  const std::filesystem::path file = snapshotOfBase(spec, staging);
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::binary);
+  out << bytes;
+  out.flush();
+  if (!out) throw std::runtime_error(file.string() + ": write failed");
+}
+
+// The cases of `spec`, their folders DIR/cases/NNN, each running the
+// snapshot of the base in DIR.
 std::vector<Case> casesOf(const SweepSpec& spec, const std::filesystem::path& dir) {
   std::vector<Case> cases;
   for (std::size_t i = 0; i < spec.cases.size(); ++i) {
     std::string name = std::to_string(i);
     name.insert(0, name.size() < 3 ? 3 - name.size() : 0, '0');
-    Case c{spec.cases[i].label, spec.base, {}, dir / "cases" / name};
+    Case c{spec.cases[i].label, snapshotOfBase(spec, dir), {}, dir / "cases" / name};
+    c.origin = spec.base;
     for (const auto& [k, v] : spec.cases[i].sets) c.sets.push_back(k + "=" + v);
     cases.push_back(c);
   }
@@ -340,6 +361,7 @@ int submitSweep(const SweepRequest& request, const SweepSpec& spec,
                 const std::filesystem::path& out) {
   requireSlurmTools();
   OutputFolder folder(out, "sweep");
+  writeSnapshotOfBase(spec, folder.staging());
   CasePlan plan = planCases(casesOf(spec, folder.target()), specToJson(spec));
   plan.folder = folder.target();
   writeCasePlan(plan, folder.staging());
@@ -438,6 +460,7 @@ int sweepCommand(const SweepRequest& request) {
   if (request.engine.onSlurm()) return submitSweep(request, spec, out);
 
   OutputFolder folder(out, "sweep");
+  writeSnapshotOfBase(spec, folder.staging());
   const std::vector<Case> cases = casesOf(spec, folder.staging());
   if (!request.quiet) {
     std::cerr << spec.name << ": " << cases.size() << " cases, " << request.engine.jobs

@@ -671,11 +671,11 @@ YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& wh
   return root;
 }
 
-Scenario loadScenario(const std::filesystem::path& file) {
+Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::path& origin) {
   const YAML::Node root = readYamlFile(file, "scenario");
   Scenario s;
-  s.name = file.stem().string();
-  s.source = std::filesystem::absolute(file);
+  s.name = (origin.empty() ? file : origin).stem().string();
+  s.source = std::filesystem::absolute(origin.empty() ? file : origin);
   s.base_dir = s.source.parent_path();
   applyYaml(s, root, file.string());
   if (!root["name"]) {

@@ -17,7 +17,10 @@ namespace rowsim::scenario {
 // The built-in default: soybean rows at 1.0 m/s.
 Scenario defaultScenario();
 
-Scenario loadScenario(const std::filesystem::path& file);
+// `origin`: the file `file` is a copy of (a sweep's snapshot of its base):
+// the scenario is named after it, its relative paths resolve from its
+// folder and the summary names it. Empty: `file` itself.
+Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::path& origin = {});
 
 // A YAML file's root node; InputError for a missing, unreadable, empty or
 // invalid file and for one holding more than one YAML document (`what` names

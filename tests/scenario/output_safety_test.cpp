@@ -349,5 +349,41 @@ TEST(PluginFaults, ACrashAfterTheResultsKeepsThemAndSaysSo) {
   EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
 
+// A sweep's cases each read the base scenario when they started: editing
+// it mid-sweep gave cases 0-1 one rig and cases 2-3 another, exit 0. The
+// sweep reads it once (DIR/scenario/NAME.yaml) and every case runs that.
+TEST(SweepSafety, EditingTheBaseScenarioMidSweepChangesNoCase) {
+  const fs::path out = scratch("sweep_base_edit");
+  const fs::path dir = out.parent_path();
+  fs::copy_file(fs::path(ROWSIM_SOURCE_DIR) / "scenarios/indoor/crank_base.yaml",
+                dir / "base.yaml");
+  std::ofstream(dir / "sweep.yaml") << "name: base_edit\nbase: base.yaml\nset:\n  rig.cycles: 2\n"
+                                       "grid:\n  rig.frequency_hz: [0.2, 0.25, 0.3, 0.33]\n";
+  const Background b = spawnRowsim(
+      {"sweep", (dir / "sweep.yaml").string(), "-j", "1", "--quiet", "--out", out.string()},
+      out.string() + ".log");
+  // Once the first case has finished, the base changes under the sweep.
+  ASSERT_TRUE(waitUntil([&] {
+    for (const auto& p : partialsBelow(dir)) {
+      if (fs::exists(p / "cases" / "000" / "summary.json")) return true;
+    }
+    return false;
+  }));
+  std::string base = readFile(dir / "base.yaml");
+  const std::string from = "crank_amplitude_mm: 75";
+  ASSERT_NE(base.find(from), std::string::npos);
+  base.replace(base.find(from), from.size(), "crank_amplitude_mm: 40");
+  std::ofstream(dir / "base.yaml") << base;
+  const int status = waitFor(b, std::chrono::seconds(120));
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(b.log);
+  for (const char* c : {"000", "001", "002", "003"}) {
+    const std::string summary = readFile(out / "cases" / c / "summary.json");
+    EXPECT_NE(summary.find("\"crank_amplitude_mm\": 75.0"), std::string::npos) << c;
+    EXPECT_NE(summary.find((dir / "base.yaml").string()), std::string::npos)
+        << c;  // named after it
+  }
+  EXPECT_NE(readFile(out / "scenario" / "base.yaml").find(from), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rowsim::test
