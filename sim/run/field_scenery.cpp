@@ -6,6 +6,7 @@
 #include <map>
 #include <utility>
 
+#include "sim/core/interrupt.hpp"
 #include "sim/sensor/laser_reach.hpp"
 #include "sim/world/collision_groups.hpp"
 
@@ -13,6 +14,9 @@ namespace rowsim::run {
 namespace {
 
 constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per row and metre
+// Plants whose meshes are merged between two looks at the interrupt flag
+// (about a millisecond of work).
+constexpr std::size_t kPlantsBetweenInterruptChecks = 256;
 // Plant meshes within this distance across of the target line join the
 // world with their tile; farther ones wait for the laser [m]. The sensor
 // rides over the target row and its fan reaches about 0.25 m either side
@@ -124,12 +128,16 @@ FieldScenery::ReadyTile FieldScenery::makeReadyTile(std::int64_t index) const {
   // One static mesh per row and metre keeps the broadphase small while
   // each mesh's own BVH stays shallow.
   std::map<std::pair<long, long>, geometry::TriangleMesh> chunks;
+  // A tile of many plants takes seconds: a signal is honoured between them.
+  std::size_t appended = 0;
   for (const field::Plant& plant : ready.tile.plants) {
+    if (++appended % kPlantsBetweenInterruptChecks == 0) throwIfInterrupted();
     const long cx = static_cast<long>(std::floor(plant.base_W.x() / kPlantChunk_m));
     const long cy = static_cast<long>(std::lround(plant.row_offset_m * 10.0));
     geometry::appendMesh(chunks[{cx, plant.weed ? 1000 + cy : cy}], plant.mesh_W);
   }
   for (auto& [key, mesh] : chunks) {
+    throwIfInterrupted();
     if (mesh.triangles.empty()) continue;
     const Eigen::AlignedBox3d box_W = geometry::bounds(mesh);
     ready.lowest_m = std::min(ready.lowest_m, box_W.min().z());
