@@ -53,6 +53,7 @@ rowsim_fuzz_target(scenario LIBRARIES rowsim_scenario)
 rowsim_fuzz_target(sweep LIBRARIES rowsim_app)
 rowsim_fuzz_target(rowguide_config LIBRARIES rowguide::rowguide)
 rowsim_fuzz_target(rowguide_step LIBRARIES rowguide::rowguide)
+rowsim_fuzz_target(cosim_frames LIBRARIES rowguide::rowguide_cosim)
 rowsim_fuzz_target(urdf LIBRARIES rowsim_model)
 # assimp's importers leak what they had parsed when they give up on a file:
 # not rowsim's to fix, and LeakSanitizer would fail every run.
