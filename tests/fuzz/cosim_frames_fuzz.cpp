@@ -20,11 +20,10 @@ namespace {
 // The frame's bytes as they came: length, type, payload.
 std::vector<std::uint8_t> frameBytes(const cosim::FrameView& frame) {
   const auto length = static_cast<std::uint32_t>(frame.size + 1);
-  std::vector<std::uint8_t> bytes{static_cast<std::uint8_t>(length),
-                                  static_cast<std::uint8_t>(length >> 8),
-                                  static_cast<std::uint8_t>(length >> 16),
-                                  static_cast<std::uint8_t>(length >> 24),
-                                  static_cast<std::uint8_t>(frame.type)};
+  std::vector<std::uint8_t> bytes{
+      static_cast<std::uint8_t>(length), static_cast<std::uint8_t>(length >> 8),
+      static_cast<std::uint8_t>(length >> 16), static_cast<std::uint8_t>(length >> 24),
+      static_cast<std::uint8_t>(frame.type)};
   bytes.insert(bytes.end(), frame.payload, frame.payload + frame.size);
   return bytes;
 }
