@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <map>
 #include <optional>
@@ -102,7 +103,8 @@ std::string exactText(double value) {
   for (int digits = 6; digits <= 17; ++digits) {
     std::ostringstream out;
     out << std::setprecision(digits) << value;
-    if (std::stod(out.str()) == value) return out.str();
+    // strtod, not stod: a subnormal value reads back (with ERANGE) instead of throwing.
+    if (std::strtod(out.str().c_str(), nullptr) == value) return out.str();
   }
   std::ostringstream out;
   out << std::setprecision(17) << value;
@@ -496,12 +498,20 @@ void checkSurveyedCurve(const Scenario& s, const std::filesystem::path& file,
       const double slope = spline.slopeAt(x_m);
       const double radius_m =
           std::pow(1.0 + slope * slope, 1.5) / std::abs(spline.secondDerivativeAt(x_m));
+      const bool finite = std::isfinite(y_m) && std::isfinite(slope);
+      const bool on_field =
+          std::abs(y_m - s.sensorLateralOffset_m()) <= 0.5 * s.field.width_m - kWheelHalfTrack_m;
+      if (finite && std::abs(slope) <= kMaxRowSlope && radius_m >= kMinRowTurningRadius_m &&
+          on_field) {
+        continue;
+      }
+      // Words only for the place that fails.
       std::ostringstream row;
       row << std::setprecision(17) << "field.line_csv: the spline between the surveyed points "
           << i + 1 << " and " << i + 2 << " (x_m " << line.x[i] << " and " << line.x[i + 1] << ")"
           << std::setprecision(6);
       std::ostringstream problem;
-      if (!std::isfinite(y_m) || !std::isfinite(slope)) {
+      if (!finite) {
         problem << " is not finite at x_m " << x_m;
       } else if (std::abs(slope) > kMaxRowSlope) {
         problem << " runs at a slope of " << slope << " at x_m " << x_m << " (y_m " << y_m

@@ -206,6 +206,9 @@ TEST_F(ScenarioFile, ANumberOrATruthValueWrittenAsTextIsAnError) {
 TEST_F(ScenarioFile, AValueJustOutOfRangeIsPrintedWithTheDigitsThatShowWhy) {
   EXPECT_THAT(loadError("field.plant_stage_spread: 1.0000000000000002\n", "edge.yaml"),
               HasSubstr("1.0000000000000002 is out of range"));
+  // A subnormal value is printed too, not an exception of the printing's own.
+  EXPECT_THAT(loadError("tractor.speed_m_s: 1e-310\n", "tiny.yaml"),
+              HasSubstr("1e-310 is out of range"));
 }
 
 TEST_F(ScenarioFile, AUtf16FileIsRefusedAsNotUtf8) {
