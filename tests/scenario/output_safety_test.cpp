@@ -67,6 +67,9 @@ Background spawnRowsim(const std::vector<std::string>& arguments, const fs::path
   b.log = log;
   b.pid = ::fork();
   if (b.pid == 0) {
+    // Whatever started the tests (nohup, a CI runner) may ignore hang-ups;
+    // rowsim keeps an ignored SIGHUP ignored, and the tests send it one.
+    ::signal(SIGHUP, SIG_DFL);
     std::FILE* out = std::fopen(log.c_str(), "w");
     if (out != nullptr) {
       ::dup2(::fileno(out), STDOUT_FILENO);
