@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +22,61 @@ extern char** environ;
 
 namespace rowsim {
 namespace {
+
+// posix_spawn with the parent-death signal, which posix_spawn cannot set:
+// fork, then in the child only async-signal-safe calls (this process has
+// other threads) up to execve. `stdout_fd` -1: /dev/null. An exec that
+// fails reports its errno through a close-on-exec pipe, so that the error
+// is the caller's, as posix_spawn's would be. Returns 0 or an errno.
+int spawnDyingWithParent(pid_t* pid, const char* program, int stdin_fd, int stdout_fd,
+                         int stderr_fd, char* const argv[]) {
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) return errno;
+  const pid_t parent = ::getpid();
+  const pid_t child = ::fork();
+  if (child < 0) {
+    const int error = errno;
+    ::close(report[0]);
+    ::close(report[1]);
+    return error;
+  }
+  if (child == 0) {
+    ::close(report[0]);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    struct sigaction default_action {};
+    default_action.sa_handler = SIG_DFL;
+    ::sigaction(SIGPIPE, &default_action, nullptr);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // rowsim died before the signal was armed
+    int error = 0;
+    const int null_fd = stdout_fd < 0 ? ::open("/dev/null", O_WRONLY) : stdout_fd;
+    if (::dup2(stdin_fd, STDIN_FILENO) < 0 || ::dup2(null_fd, STDOUT_FILENO) < 0 ||
+        ::dup2(stderr_fd, STDERR_FILENO) < 0) {
+      error = errno;
+    } else {
+      ::execve(program, argv, environ);
+      error = errno;
+    }
+    const ssize_t written = ::write(report[1], &error, sizeof error);
+    (void)written;
+    ::_exit(127);
+  }
+  ::close(report[1]);
+  int error = 0;
+  ssize_t n = 0;
+  while ((n = ::read(report[0], &error, sizeof error)) < 0 && errno == EINTR) {
+  }
+  ::close(report[0]);
+  if (n == static_cast<ssize_t>(sizeof error)) {  // the exec failed: reap the child
+    while (::waitpid(child, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    return error;
+  }
+  *pid = child;
+  return 0;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -78,7 +134,7 @@ void writeToStderr(const std::string& text) {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_prefix)
     : ChildProcess(argv, ChildOutputs{ChildOutputs::Stdout::kPipe,
-                                      ChildOutputs::Stderr::kPassThrough, stderr_prefix}) {}
+                                      ChildOutputs::Stderr::kPassThrough, stderr_prefix, true}) {}
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOutputs& outputs)
     : outputs_(outputs) {
@@ -124,7 +180,11 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOutp
   for (std::string& word : words) pointers.push_back(word.data());
   pointers.push_back(nullptr);
   const int spawn_error =
-      ::posix_spawn(&pid_, program->c_str(), &actions, &attributes, pointers.data(), environ);
+      outputs_.die_with_parent
+          ? spawnDyingWithParent(&pid_, program->c_str(), in[0],
+                                 outputs_.stdout_to == ChildOutputs::Stdout::kPipe ? out[1] : -1,
+                                 err[1], pointers.data())
+          : ::posix_spawn(&pid_, program->c_str(), &actions, &attributes, pointers.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
   closeIfOpen(in[0]);

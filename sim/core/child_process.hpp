@@ -30,6 +30,12 @@ struct ChildOutputs {
   Stdout stdout_to = Stdout::kPipe;         // kPipe: read it with readSome
   Stderr stderr_to = Stderr::kPassThrough;  // kKeepTail: read it with stderrTail
   std::string stderr_prefix;                // kPassThrough: opens each line on ours
+  // The child is killed (SIGKILL) when this process dies, however it dies:
+  // a controller that hangs must not outlive a rowsim killed with SIGKILL
+  // (prctl PR_SET_PDEATHSIG, set between fork and exec). Only for children
+  // started from the main thread, which lives as long as the process: the
+  // kernel sends the signal when the starting thread ends.
+  bool die_with_parent = false;
 };
 
 class ChildProcess : public ByteStream {
@@ -45,7 +51,7 @@ class ChildProcess : public ByteStream {
   // cannot start.
   ChildProcess(const std::vector<std::string>& argv, const ChildOutputs& outputs);
   // Stdout a pipe; `stderr_prefix` opens every line of its stderr on ours,
-  // e.g. "[controller] ".
+  // e.g. "[controller] "; the child dies with this process (a controller).
   ChildProcess(const std::vector<std::string>& argv, const std::string& stderr_prefix);
   // Ends and reaps the child (see above); never throws.
   ~ChildProcess() override;

@@ -199,6 +199,31 @@ TEST(OutputSafety, SigtermStopsARunAndRemovesItsPartialFolder) {
   expectInterruptedRunLeavesNothing(SIGTERM, 143, "safety_sigterm");
 }
 
+// SIGKILL of rowsim left an exec: controller that hangs running, orphaned:
+// it now dies with rowsim (PR_SET_PDEATHSIG).
+TEST(OutputSafety, AControllerChildDiesWithAKilledRowsim) {
+  const fs::path out = scratch("safety_pdeathsig");
+  const std::string marker = "987.125";  // names the child in /proc
+  const Background b =
+      spawnRowsim({"run", "--set", "tractor.run_length_m=4", "--quiet", "--no-report",
+                   "--controller", "exec:sleep " + marker, "--out", out.string()},
+                  out.string() + ".log");
+  // The controller itself: a process whose command line is `sleep MARKER`
+  // (rowsim's own mentions `exec:sleep MARKER`).
+  const auto controllerRuns = [&marker] {
+    for (const auto& e : fs::directory_iterator("/proc")) {
+      if (readFile(e.path() / "cmdline") == "sleep" + std::string(1, '\0') + marker + '\0') {
+        return true;
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(waitUntil(controllerRuns));
+  ::kill(b.pid, SIGKILL);
+  waitFor(b, std::chrono::seconds(60));
+  EXPECT_TRUE(waitUntil([&] { return !controllerRuns(); })) << "the controller outlived rowsim";
+}
+
 // A closed terminal or ssh session: as SIGTERM, with SIGHUP's own code.
 TEST(OutputSafety, SighupStopsARunAndRemovesItsPartialFolder) {
   expectInterruptedRunLeavesNothing(SIGHUP, 129, "safety_sighup");
