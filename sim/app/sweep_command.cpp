@@ -304,7 +304,13 @@ int collect(const std::filesystem::path& dir, bool quiet) {
   const SweepSpec spec = specFromJson(plan.about, planFile(dir));
   const std::vector<CaseResult> results = plannedResults(plan);
   const std::filesystem::path scratch = dir / ("cluster/.collect-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(scratch);
+  // A folder of that name that rowsim did not just make is not its to fill
+  // and remove.
+  if (!std::filesystem::create_directory(scratch)) {
+    throw InputError(scratch,
+                     "exists already; rowsim collects into a scratch folder of its own "
+                     "there: move it away first");
+  }
   OutputFolder::writeStagingProof(scratch);
   const int worst = writeSweepOutputs(spec, plan.cases, results, scratch);
   std::vector<std::string> collected;  // the sweep's outputs, moved into the folder

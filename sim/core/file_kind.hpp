@@ -11,13 +11,13 @@ namespace rowsim {
 
 // "" for a regular file (or a link to one); otherwise "no such file", "is a
 // directory, not a regular file", "is a character device, not a regular
-// file", ..., or "cannot be examined (REASON)".
+// file", ..., or "cannot examine the file (REASON)".
 inline std::string notARegularFile(const std::filesystem::path& file) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_type type = fs::status(file, ec).type();
   if (type == fs::file_type::not_found) return "no such file";
-  if (ec) return "cannot be examined (" + ec.message() + ")";
+  if (ec) return "cannot examine the file (" + ec.message() + ")";
   switch (type) {
     case fs::file_type::regular:
       return "";

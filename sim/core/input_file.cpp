@@ -6,41 +6,14 @@
 #include <cstring>
 #include <fstream>
 
+#include "sim/core/file_kind.hpp"
 #include "sim/core/input_error.hpp"
 
 namespace rowsim {
-namespace {
-
-std::string kindOf(std::filesystem::file_type type) {
-  switch (type) {
-    case std::filesystem::file_type::directory:
-      return "a directory";
-    case std::filesystem::file_type::character:
-      return "a character device";
-    case std::filesystem::file_type::block:
-      return "a block device";
-    case std::filesystem::file_type::fifo:
-      return "a FIFO";
-    case std::filesystem::file_type::socket:
-      return "a socket";
-    default:
-      return "of an unknown kind";
-  }
-}
-
-}  // namespace
 
 std::string readInputFile(const std::filesystem::path& file, const std::string& expected) {
-  std::error_code ec;
-  const std::filesystem::file_type type = std::filesystem::status(file, ec).type();
-  if (type == std::filesystem::file_type::not_found) {
-    throw InputError(file, "no such file; expected " + expected);
-  }
-  if (ec) {
-    throw InputError(file, "cannot examine the file (" + ec.message() + "); expected " + expected);
-  }
-  if (type != std::filesystem::file_type::regular) {
-    throw InputError(file, "is " + kindOf(type) + ", not a regular file; expected " + expected);
+  if (const std::string problem = notARegularFile(file); !problem.empty()) {
+    throw InputError(file, problem + "; expected " + expected);
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) {

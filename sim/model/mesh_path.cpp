@@ -71,7 +71,7 @@ std::filesystem::path resolveMeshFile(const std::string& filename,
   }
   if (const std::string problem = notARegularFile(mesh_file); !problem.empty()) {
     // A name the system cannot look up (one too long) is a missing file too.
-    const bool missing = problem == "no such file" || problem.rfind("cannot be examined", 0) == 0;
+    const bool missing = problem == "no such file" || problem.rfind("cannot examine", 0) == 0;
     throw InputError(urdf_file,
                      where +
                          (missing ? ": no such file '" + mesh_file.string() + "'"
