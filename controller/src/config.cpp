@@ -16,6 +16,9 @@ Config default_config(Mode mode) {
     config.threshold_mm = 20.0;
     config.min_width_mm = 15.0;
     config.max_width_mm = 120.0;
+    // One groove is one V: a gap wider than a third of its 60 mm top is
+    // soil between two hollows, not a dropout inside one.
+    config.max_gap_mm = 20.0;
   }
   return config;
 }

@@ -34,7 +34,12 @@ struct Config {
   double threshold_mm = 25.0;   // target excess beyond the soil line (mm)
   double min_width_mm = 20.0;   // narrowest plausible target at the threshold (mm)
   double max_width_mm = 250.0;  // widest plausible target at the threshold (mm)
-  double max_gap_mm = 20.0;     // largest lateral gap bridged inside a target (mm)
+  // The thesis takes one target frame from its left to its right edge. A
+  // plant's canopy spans about 100 mm, and a scan line that misses the stem
+  // sees its leaves with a gap of 20-40 mm between them (the petioles and
+  // stem too thin for a sample to land on): gaps narrower than one canopy
+  // lie inside the plant.
+  double max_gap_mm = 100.0;    // largest lateral gap bridged inside a target (mm)
   int min_points = 3;           // fewest target points in a plausible target
   double window_mm = 180.0;     // accepted |target centre| from the sensor centre (mm)
   int moving_average = 3;       // number of detected positions averaged

@@ -38,6 +38,9 @@ void defaults_are_the_thesis_settings(check::Checker& t) {
   CHECK(t, groove.mode == Mode::kGroove);
   CHECK(t, groove.min_width_mm < row.min_width_mm);  // the groove is narrower than a canopy
   CHECK(t, groove.max_width_mm < row.max_width_mm);
+  // A canopy's leaves lie up to 40 mm apart under a scan line past the stem,
+  // a third of the groove's 60 mm top is soil between two hollows.
+  CHECK(t, row.max_gap_mm == 100.0 && groove.max_gap_mm == 20.0);
   CHECK(t, validate(groove).empty());
 }
 

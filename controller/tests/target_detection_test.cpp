@@ -305,6 +305,29 @@ void dropouts_inside_the_target_are_bridged(check::Checker& t) {
   }
 }
 
+void leaves_either_side_of_a_missed_stem_are_one_plant(check::Checker& t) {
+  // A scan line past a young plant's stem crosses its two opposite leaves,
+  // each 40 mm wide, with 30 mm of bare soil between them (the stem and
+  // petioles too thin for a sample): row mode bridges the gap and finds the
+  // plant's centre, as the thesis's one target frame from x1 to x2 does,
+  // not one leaf alone, 35 mm off.
+  const ScannerSetup setup;
+  constexpr double kLeafWidth_m = 0.040;
+  constexpr double kLeafGap_m = 0.030;
+  constexpr double kLeafHeight_m = 0.060;
+  const double half_pitch_m = 0.5 * (kLeafWidth_m + kLeafGap_m);
+  for (double offset_m : {-0.08, 0.0, 0.06}) {
+    const Surface leaves =
+        testing::with_canopy(testing::with_canopy(testing::flat_soil(), offset_m - half_pitch_m,
+                                                  kLeafWidth_m, kLeafHeight_m),
+                             offset_m + half_pitch_m, kLeafWidth_m, kLeafHeight_m);
+    const Detection d = detect(testing::scan_surface(leaves, setup), default_config(Mode::kRow));
+    CHECK(t, d.found());
+    CHECK(t, d.candidate_count == 1);
+    CHECK_NEAR(t, d.target.centre_y_m, offset_m, centre_tolerance_m(setup));
+  }
+}
+
 void scattered_dropouts(check::Checker& t) {
   // One sample in ten lost at random: edges then fall between samples twice
   // as far apart, so twice the noise-free tolerance.
@@ -380,15 +403,19 @@ void empty_and_starved_scans_are_not_found(check::Checker& t) {
 }
 
 void weed_beside_the_row_loses(check::Checker& t) {
-  // A weed 30 mm wide and 40 mm tall, 80-100 mm beside a 100 x 60 mm canopy.
+  // A weed 30 mm wide and 40 mm tall beside a 100 x 60 mm canopy, its edge
+  // 105 mm from the canopy's (a weed closer than max_gap_mm belongs to the
+  // target's frame, as in the thesis's x1..x2), inside the window.
   constexpr double kWeedWidth_m = 0.030;
   constexpr double kWeedHeight_m = 0.040;
+  constexpr double kWeedFromRow_m = 0.17;
   Config permissive = default_config(Mode::kRow);
   permissive.min_width_mm = 10.0;  // lets the weed through the width test: area must decide
 
   for (double row_m : {-0.04, 0.03}) {
     for (double weed_side : {-1.0, 1.0}) {
-      const double weed_m = row_m + weed_side * 0.09;
+      const double weed_m = row_m + weed_side * kWeedFromRow_m;
+      if (std::abs(weed_m) > 0.15) continue;  // its edge would leave the scan
       const Surface weed_only =
           testing::with_canopy(testing::flat_soil(), weed_m, kWeedWidth_m, kWeedHeight_m);
       const Surface both = testing::with_canopy(weed_only, row_m, kCanopyWidth_m, kCanopyHeight_m);
@@ -529,6 +556,8 @@ int main() {
             rolled_sensor_sees_the_groove_in_its_own_frame);
   suite.run("noisy ranges on rough soil", noisy_ranges_on_rough_soil);
   suite.run("dropouts inside the target are bridged", dropouts_inside_the_target_are_bridged);
+  suite.run("leaves either side of a missed stem are one plant",
+            leaves_either_side_of_a_missed_stem_are_one_plant);
   suite.run("scattered dropouts", scattered_dropouts);
   suite.run("out-of-range returns are ignored", out_of_range_returns_are_ignored);
   suite.run("empty and starved scans are not found", empty_and_starved_scans_are_not_found);

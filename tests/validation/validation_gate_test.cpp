@@ -30,10 +30,13 @@ std::set<std::string> knownDeviations() {
 // two seeds the implement RMS is 9.9 / 10.4 / 14.6 mm and the ratio 0.22 /
 // 0.20 / 0.22, at or just past the bands' lower edges, where ten seeds give
 // 12.1 / 13.2 / 18.5 mm and 0.29 / 0.27 / 0.28 (docs/validation.md).
+// Soybean detection at 0.5 m/s: seed 2 reads 27 mm, so two seeds give
+// 23.6 mm, past the band's 22.1, where ten give 21.0.
 const std::set<std::string> kUndecidedByTwoSeeds = {
     "groove_0.5.implement_rms", "groove_0.5.implement_to_tractor",
     "groove_1.0.implement_rms", "groove_1.0.implement_to_tractor",
-    "groove_1.5.implement_rms", "groove_1.5.implement_to_tractor"};
+    "groove_1.5.implement_rms", "groove_1.5.implement_to_tractor",
+    "detection.soybean_0.5"};
 
 TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   const std::string out = std::string(VALIDATION_OUT);

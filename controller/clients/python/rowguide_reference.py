@@ -57,7 +57,7 @@ class Config:
         self.threshold_mm = 20.0 if mode == "groove" else 25.0
         self.min_width_mm = 15.0 if mode == "groove" else 20.0
         self.max_width_mm = 120.0 if mode == "groove" else 250.0
-        self.max_gap_mm = 20.0
+        self.max_gap_mm = 20.0 if mode == "groove" else 100.0
         self.min_points = 3
         self.window_mm = 180.0
         self.moving_average = 3

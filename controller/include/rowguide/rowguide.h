@@ -42,9 +42,12 @@
  *       soybean canopy is about 60-250 mm wide, but a scan line often
  *       crosses a young plant through a single leaflet (20-30 mm); the 60 mm wide, 70 mm deep
  *       groove is about 43 mm wide 20 mm below the soil. min <= max.
- *   max_gap_mm      mm    20                         0 .. 200
+ *   max_gap_mm      mm    row 100, groove 20         0 .. 200
  *       target points closer together laterally than this belong to the same
- *       target, bridging dropouts and non-target samples between them.
+ *       target, bridging dropouts and non-target samples between them. Row:
+ *       a canopy spans about 100 mm, and a scan line past the stem sees its
+ *       leaves 20-40 mm apart; groove: a gap of a third of the V's 60 mm top
+ *       is soil between two hollows.
  *   min_points      -     3                          1 .. 100
  *       fewest target points a plausible target has.
  *   window_mm       mm    180                        >0 .. 500
