@@ -26,7 +26,7 @@ add_library(rowsim_input
   core/seed_text.cpp
   core/name_list.cpp
 )
-target_link_libraries(rowsim_input PUBLIC rowsim_core)
+target_link_libraries(rowsim_input PUBLIC rowsim_core rowsim_os)
 
 # Last words for a crash or a stray exit() while a run's results are pending.
 add_library(rowsim_fault_report core/fault_report.cpp)

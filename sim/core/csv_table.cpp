@@ -8,6 +8,7 @@
 
 #include "sim/core/input_error.hpp"
 #include "sim/core/input_file.hpp"
+#include "sim/core/interrupt.hpp"
 #include "sim/core/name_list.hpp"
 
 namespace rowsim {
@@ -49,6 +50,7 @@ InterpolationTable readInterpolationTable(const std::filesystem::path& file,
   bool header_allowed = true;  // the first non-comment line may name the columns
   while (std::getline(in, line)) {
     ++line_number;
+    throwIfInterrupted();  // a table of a million rows takes seconds: SIGINT must not wait
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -90,6 +92,7 @@ NamedColumns readNamedColumns(const std::filesystem::path& file, const std::stri
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    throwIfInterrupted();  // a table of a million rows takes seconds: SIGINT must not wait
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;

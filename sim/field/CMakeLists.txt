@@ -15,5 +15,5 @@ add_library(rowsim_field
   soybean_plant.cpp
   plant_field.cpp
 )
-target_link_libraries(rowsim_field PUBLIC rowsim_core rowsim_geometry Eigen3::Eigen
+target_link_libraries(rowsim_field PUBLIC rowsim_core rowsim_os rowsim_geometry Eigen3::Eigen
   PRIVATE GDAL::GDAL)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/core/input_error.hpp"
+#include "sim/core/interrupt.hpp"
 #include "sim/field/plant_mesh.hpp"
 #include "sim/field/plant_shapes.hpp"
 #include "sim/field/random_draws.hpp"
@@ -139,6 +140,7 @@ std::vector<Plant> PlantGenerator::plantsIn(
     const double row_offset_m = spec.row_offsets_m[row];
     const std::uint64_t row_seed = substreamSeed(crop_seed, row);
     for (long slot = first_slot; slot < end_slot; ++slot) {
+      throwIfInterrupted();  // a field of many plants takes seconds: SIGINT must not wait
       std::mt19937_64 rng(substreamSeed(row_seed, static_cast<std::uint64_t>(slot)));
       StandardNormal normal;
       if (uniform01(rng) < spec.gap_probability) continue;
@@ -176,6 +178,7 @@ std::vector<Plant> PlantGenerator::plantsIn(
   const long first_cell = static_cast<long>(std::floor((from_m - spec.x_begin_m) / kWeedCell_m));
   const long last_cell = static_cast<long>(std::floor((to_m - spec.x_begin_m) / kWeedCell_m));
   for (long cell = std::max(first_cell, 0L); cell <= last_cell; ++cell) {
+    throwIfInterrupted();
     std::mt19937_64 rng(substreamSeed(weed_seed, static_cast<std::uint64_t>(cell)));
     StandardNormal normal;
     const double cell_end_m = spec.x_begin_m + (cell + 1) * kWeedCell_m;
@@ -204,6 +207,7 @@ void PlantGenerator::surveyedPlantsIn(double x_begin_m, double x_end_m,
       std::lower_bound(surveyed.begin(), surveyed.end(), x_begin_m,
                        [](const SurveyedPlant& plant, double x_m) { return plant.x_m < x_m; });
   for (auto it = first; it != surveyed.end() && it->x_m < x_end_m; ++it) {
+    throwIfInterrupted();
     const auto index = static_cast<std::uint64_t>(it - surveyed.begin());
     std::mt19937_64 rng(substreamSeed(crop_seed, index));
     StandardNormal normal;

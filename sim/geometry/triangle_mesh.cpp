@@ -15,7 +15,9 @@ void appendMesh(TriangleMesh& dst, const TriangleMesh& src) {
   }
   const auto offset = static_cast<std::uint32_t>(dst.vertices_m.size());
   dst.vertices_m.insert(dst.vertices_m.end(), src.vertices_m.begin(), src.vertices_m.end());
-  dst.triangles.reserve(dst.triangles.size() + src.triangles.size());
+  // No exact reserve here: growing to exactly the new size on every append
+  // copies the whole mesh each time (quadratic for a tile of many plants);
+  // push_back's geometric growth keeps merging linear.
   for (const auto& t : src.triangles)
     dst.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }

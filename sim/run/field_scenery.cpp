@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "sim/core/interrupt.hpp"
@@ -14,6 +15,11 @@ namespace rowsim::run {
 namespace {
 
 constexpr double kPlantChunk_m = 1.0;  // plants merged into one static mesh per row and metre
+// A chunk's mesh is cut after this many triangles: Bullet builds one mesh's
+// BVH in one call that no signal interrupts (about 50 ms for this many), and
+// a surveyed field may stand thousands of plants in a metre. A soybean row's
+// metre (10 plants of about a thousand triangles) stays one mesh.
+constexpr std::size_t kMaxChunkTriangles = 100000;
 // Plants whose meshes are merged between two looks at the interrupt flag
 // (about a millisecond of work).
 constexpr std::size_t kPlantsBetweenInterruptChecks = 256;
@@ -127,14 +133,23 @@ FieldScenery::ReadyTile FieldScenery::makeReadyTile(std::int64_t index) const {
   ready.lowest_m = ready.tile.terrain.minZ();
   // One static mesh per row and metre keeps the broadphase small while
   // each mesh's own BVH stays shallow.
-  std::map<std::pair<long, long>, geometry::TriangleMesh> chunks;
+  // Keyed by (metre, row or weed band, part of a full metre).
+  std::map<std::tuple<long, long, int>, geometry::TriangleMesh> chunks;
+  std::map<std::pair<long, long>, int> current_part;
   // A tile of many plants takes seconds: a signal is honoured between them.
   std::size_t appended = 0;
   for (const field::Plant& plant : ready.tile.plants) {
     if (++appended % kPlantsBetweenInterruptChecks == 0) throwIfInterrupted();
     const long cx = static_cast<long>(std::floor(plant.base_W.x() / kPlantChunk_m));
     const long cy = static_cast<long>(std::lround(plant.row_offset_m * 10.0));
-    geometry::appendMesh(chunks[{cx, plant.weed ? 1000 + cy : cy}], plant.mesh_W);
+    const std::pair<long, long> metre{cx, plant.weed ? 1000 + cy : cy};
+    int& part = current_part[metre];
+    geometry::TriangleMesh* chunk = &chunks[{metre.first, metre.second, part}];
+    if (chunk->triangles.size() >= kMaxChunkTriangles) {
+      ++part;
+      chunk = &chunks[{metre.first, metre.second, part}];
+    }
+    geometry::appendMesh(*chunk, plant.mesh_W);
   }
   for (auto& [key, mesh] : chunks) {
     throwIfInterrupted();

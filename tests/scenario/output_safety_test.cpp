@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -222,6 +223,43 @@ TEST(OutputSafety, AControllerChildDiesWithAKilledRowsim) {
   ::kill(b.pid, SIGKILL);
   waitFor(b, std::chrono::seconds(60));
   EXPECT_TRUE(waitUntil([&] { return !controllerRuns(); })) << "the controller outlived rowsim";
+}
+
+// SIGINT while a large surveyed field loads was honoured only after the
+// reader, the plant generator and the tile's meshes were done (7.5 s for
+// 20,000 plants, minutes for 900,000). Each loop now looks at the signal:
+// 200,000 plants on 20 m take several seconds to set up, and SIGINT at any
+// point of it ends rowsim within the bound (measured 0.02-0.07 s; the 2 s
+// leave room for a sanitizer build on a busy machine).
+TEST(OutputSafety, SigintDuringALargeSurveyedFieldsSetUpIsHonouredAtOnce) {
+  const fs::path dir = scratch("safety_sigint_setup").parent_path();
+  {
+    std::ofstream plants(dir / "plants.csv");
+    plants << "x_m,y_m\n";
+    for (int i = 0; i < 200000; ++i) plants << i * 1e-4 << "," << (i % 7) * 1e-3 << "\n";
+  }
+  std::ofstream(dir / "s.yaml") << "name: big_survey\nsim: {type: field}\n"
+                                   "field: {target: row, plants_csv: plants.csv, length_m: 30}\n"
+                                   "tractor: {speed_m_s: 1.0, run_length_m: 20}\n";
+  for (const int after_ms : {300, 1500, 3000}) {
+    const fs::path out = dir / ("out" + std::to_string(after_ms));
+    const Background b = spawnRowsim({"run", (dir / "s.yaml").string(), "--quiet", "--no-report",
+                                      "--threads", "1", "--out", out.string()},
+                                     out.string() + ".log");
+    std::this_thread::sleep_for(std::chrono::milliseconds(after_ms));
+    const auto sent = std::chrono::steady_clock::now();
+    ::kill(b.pid, SIGINT);
+    const int status = waitFor(b, std::chrono::seconds(60));
+    const double took_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    const std::string log = readFile(b.log);
+    ASSERT_TRUE(WIFEXITED(status)) << log;
+    EXPECT_EQ(WEXITSTATUS(status), 130) << "SIGINT after " << after_ms << " ms: " << log;
+    EXPECT_LT(took_s, 2.0) << "SIGINT after " << after_ms << " ms: " << log;
+    EXPECT_FALSE(fs::exists(out));
+    std::printf("SIGINT %d ms into the set-up: rowsim ended %.3f s later\n", after_ms, took_s);
+  }
+  EXPECT_TRUE(partialsBelow(dir).empty());
 }
 
 // A closed terminal or ssh session: as SIGTERM, with SIGHUP's own code.
