@@ -71,7 +71,7 @@ std::filesystem::path rowguideHost() {
   }
   const std::filesystem::path built(ROWGUIDE_HOST_PATH);
   if (std::filesystem::exists(built)) return built;
-  throw InputError(std::string("isolate:"),
+  throw InputError(std::string("controller.transport isolate"),
                    "rowguide-host is neither next to rowsim nor at " + built.string() +
                        "; build it: cmake --build build --target rowguide-host");
 }

@@ -118,8 +118,9 @@ inline constexpr MetricSpec kDetectionAtStationRms{
 inline constexpr MetricSpec kDetectionFoundFraction{
     "detection_found_fraction", "-", "share of faces in the run that found the target", kAnyRun,
     kFieldRun};
-inline constexpr MetricSpec kFaces{"faces", "-", "mirror faces (scans) in the run", kAnyRun,
-                                   kNoRun};
+inline constexpr MetricSpec kFaces{
+    "faces", "-", "mirror faces (scans) inside the measured run (faces.csv rows with in_run = 1)",
+    kAnyRun, kNoRun};
 inline constexpr MetricSpec kSimTime{"sim_time_s", "s", "simulated time", kAnyRun, kNoRun};
 inline constexpr MetricSpec kValveSaturatedFraction{
     "valve_saturated_fraction", "-",

@@ -32,7 +32,7 @@ struct StationRow {
 
 // One mirror face: what the controller saw and did.
 struct FaceRow {
-  std::int64_t face;    // face index since t = 0
+  std::int64_t face;    // mirror's running face number (docs/cosim-protocol.md, "Face numbers")
   double t_s;           // hand-over time (end of the face's sweep) [s]
   int samples;          // samples in the window [-]
   int valid;            // of those, valid [-]

@@ -50,8 +50,9 @@ struct ScanSample {
 };
 
 struct Scan {
-  std::int64_t face = 0;  // face index since t = 0
-  double t_end_s = 0;     // when the face's sweep ended and the scan is handed over [s]
+  std::int64_t face =
+      0;  // mirror's running face number (the face in use at t = 0, then +1 each, no wrap)
+  double t_end_s = 0;  // when the face's sweep ended and the scan is handed over [s]
   std::vector<ScanSample> samples;
 };
 

@@ -132,7 +132,8 @@ typedef struct {
 typedef struct {
   const rg_sample* samples; /* count samples, any angular order; may be NULL if count == 0 */
   uint32_t count;           /* number of samples */
-  uint32_t face;            /* mirror face index (0..5); informational */
+  uint32_t face;            /* mirror's running face number: the face in use at t = 0
+                               (0..faces-1), then +1 each, no wrap; informational */
   double t_s;               /* time the face is handed over, end of face (s); informational */
 } rg_scan;
 
