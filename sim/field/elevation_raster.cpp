@@ -115,8 +115,16 @@ ElevationModel readElevationRaster(const std::filesystem::path& file, const std:
   if (GDALGetGeoTransform(ds, pixel_to_crs.data()) != CE_None) {
     fail("has no georeferencing (no geotransform): rowsim cannot tell where its pixels lie");
   }
-  if (pixel_to_crs[1] * pixel_to_crs[5] - pixel_to_crs[2] * pixel_to_crs[4] == 0.0) {
-    fail("its geotransform is degenerate (pixels of zero area)");
+  const double pixel_area = pixel_to_crs[1] * pixel_to_crs[5] - pixel_to_crs[2] * pixel_to_crs[4];
+  if (!std::all_of(pixel_to_crs.begin(), pixel_to_crs.end(),
+                   [](double term) { return std::isfinite(term); }) ||
+      !std::isnormal(pixel_area)) {
+    std::ostringstream problem;
+    problem << "its geotransform is degenerate (origin " << pixel_to_crs[0] << ", "
+            << pixel_to_crs[3] << "; pixel " << pixel_to_crs[1] << ", " << pixel_to_crs[2] << ", "
+            << pixel_to_crs[4] << ", " << pixel_to_crs[5]
+            << "): it needs finite terms and pixels of a finite, non-zero area";
+    fail(problem.str());
   }
   // A raster without a CRS is taken as a local grid in metres.
   if (OGRSpatialReferenceH crs = GDALGetSpatialRef(ds)) {
@@ -178,6 +186,16 @@ ElevationModel readElevationRaster(const std::filesystem::path& file, const std:
     east_hi = std::max(east_hi, east);
     north_lo = std::min(north_lo, north);
     north_hi = std::max(north_hi, north);
+  }
+  // Pixels so small that the field's corners overflow to infinite (or NaN)
+  // pixel numbers: no window of them can be read.
+  if (!std::isfinite(column_lo) || !std::isfinite(column_hi) || !std::isfinite(row_lo) ||
+      !std::isfinite(row_hi)) {
+    fail(
+        "its pixels are too small for the field: the field's corners fall at no finite pixel "
+        "(columns " +
+        range(column_lo, column_hi) + ", rows " + range(row_lo, row_hi) +
+        "); resample it coarser first (gdalwarp -tr)");
   }
   // Half a pixel beyond the outermost centres the raster's values hold
   // (its pixels' area); a field reaching further is not covered.

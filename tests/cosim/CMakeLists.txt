@@ -10,13 +10,15 @@ add_executable(cosim_unit_tests
   shell_words_test.cpp
   child_process_test.cpp
   tcp_connection_test.cpp
-  host_test.cpp)
+  host_test.cpp
+  c_client_test.cpp)
 target_link_libraries(cosim_unit_tests PRIVATE
   rowsim_process rowguide::rowguide_cosim rowguide::rowguide GTest::gtest_main)
 target_compile_definitions(cosim_unit_tests PRIVATE
   ROWGUIDE_HOST="$<TARGET_FILE:rowguide-host>"
+  ROWGUIDE_C_CLIENT="$<TARGET_FILE:rowguide-c-client>"
   COSIM_NOT_A_PLUGIN="libm.so.6")
-add_dependencies(cosim_unit_tests rowguide-host)
+add_dependencies(cosim_unit_tests rowguide-host rowguide-c-client)
 gtest_discover_tests(cosim_unit_tests TEST_PREFIX cosim. DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit TIMEOUT 60)
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "sim/core/input_error.hpp"
@@ -166,6 +167,24 @@ TEST_F(ElevationRaster, RefusesWhatItCannotPlaceInMetres) {
   test::GeoTiff height_in_feet = planeTiff();
   height_in_feet.unit = "ft";
   EXPECT_NE(errorOf(writeTiff(height_in_feet)).find("its heights are in 'ft'"), std::string::npos);
+}
+
+// Found by fuzz_terrain: a pixel 1.3e-310 m wide (a subnormal number) put
+// the field's corners at infinite pixel numbers, and the window's int
+// conversion was undefined behaviour. A geotransform must have finite terms
+// and pixels of a normal, non-zero area.
+TEST_F(ElevationRaster, RefusesAGeotransformOfSubnormalOrInfinitePixels) {
+  for (const std::array<double, 6>& geotransform :
+       {std::array<double, 6>{kOriginEast_m - 20.0, 1.3e-310, 0.0, kOriginNorth_m + 40.0, 0.0,
+                              -0.25},
+        std::array<double, 6>{kOriginEast_m - 20.0, 0.25, 0.0, kOriginNorth_m + 40.0, 0.0,
+                              -std::numeric_limits<double>::infinity()}}) {
+    test::GeoTiff tiny = planeTiff();
+    tiny.geotransform = geotransform;
+    const std::string error = errorOf(writeTiff(tiny));
+    EXPECT_NE(error.find("field.terrain: its geotransform is degenerate"), std::string::npos)
+        << error;
+  }
 }
 
 TEST_F(ElevationRaster, RefusesARasterThatMissesTheRun) {

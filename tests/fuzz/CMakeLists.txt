@@ -8,17 +8,18 @@
 
 set(fuzz_scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 
-# rowsim_fuzz_target(<name> LIBRARIES <libraries...> [ENVIRONMENT <VAR=value...>]
-#                    [RUNS <inputs>]):
-# fuzz_<name> from <name>_fuzz.cpp, its corpus corpus/<name>/, its crash
-# inputs regressions/<name>/; ENVIRONMENT is set for both of its tests; RUNS
-# inputs (default 2000) in the corpus test.
+# rowsim_fuzz_target(<name> LIBRARIES <libraries...> [SOURCES <files...>]
+#                    [ENVIRONMENT <VAR=value...>] [RUNS <inputs>]):
+# fuzz_<name> from <name>_fuzz.cpp (and SOURCES, for code that is no
+# library's), its corpus corpus/<name>/, its crash inputs regressions/<name>/;
+# ENVIRONMENT is set for both of its tests; RUNS inputs (default 2000) in the
+# corpus test.
 function(rowsim_fuzz_target name)
-  cmake_parse_arguments(PARSE_ARGV 1 fuzz "" "RUNS" "LIBRARIES;ENVIRONMENT")
+  cmake_parse_arguments(PARSE_ARGV 1 fuzz "" "RUNS" "LIBRARIES;SOURCES;ENVIRONMENT")
   if(NOT fuzz_RUNS)
     set(fuzz_RUNS 2000)
   endif()
-  add_executable(fuzz_${name} ${name}_fuzz.cpp)
+  add_executable(fuzz_${name} ${name}_fuzz.cpp ${fuzz_SOURCES})
   target_link_libraries(fuzz_${name} PRIVATE ${fuzz_LIBRARIES})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fuzz_${name} PRIVATE ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -60,3 +61,16 @@ rowsim_fuzz_target(urdf LIBRARIES rowsim_model)
 # Every mesh input forks assimp's import (about 60 ms under the sanitizers):
 # 500 inputs keep the CI stage short.
 rowsim_fuzz_target(mesh LIBRARIES rowsim_geometry ENVIRONMENT ASAN_OPTIONS=detect_leaks=0 RUNS 500)
+rowsim_fuzz_target(surveyed_csv LIBRARIES rowsim_scenario)
+# GDAL keeps driver state for the process's life: not leaks of rowsim's.
+rowsim_fuzz_target(terrain LIBRARIES rowsim_field ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+# rowguide-host's session, built from its own sources (it is an executable).
+set(host_dir ${PROJECT_SOURCE_DIR}/controller/cosim/host)
+rowsim_fuzz_target(host_session LIBRARIES rowguide::rowguide rowguide::rowguide_cosim ${CMAKE_DL_LIBS}
+                   SOURCES ${host_dir}/controller_library.cpp ${host_dir}/fd_channel.cpp
+                           ${host_dir}/host_session.cpp)
+# The C client's main() under another name, so that libFuzzer's main drives it.
+add_library(fuzz_c_client_main OBJECT ${PROJECT_SOURCE_DIR}/controller/clients/c/rowguide_c_client.c)
+target_compile_definitions(fuzz_c_client_main PRIVATE main=rowguide_c_client_main)
+target_link_libraries(fuzz_c_client_main PRIVATE rowguide::rowguide)
+rowsim_fuzz_target(c_client LIBRARIES fuzz_c_client_main rowguide::rowguide)

@@ -113,22 +113,27 @@ int main(void) {
   rg_controller* controller = NULL;
   uint64_t answered = 0;
   char reason[512];
+  int status = 1; /* 0 once the session ended by the goodbye or the end of input */
   int type = read_frame(&payload, &capacity, &size);
   /* HELLO: magic, version, faces, 9 doubles, config byte count, config. */
   if (type != 'H' || size < 88 || memcmp(payload, "RGCS", 4) != 0) {
     send_error("expected a hello message");
-    return 1;
+    goto done;
   }
   if (get_le(payload + 4, 4) != 1) {
     send_error("protocol version not supported; rowguide-c-client speaks version 1");
-    return 1;
+    goto done;
   }
   {
     const uint32_t config_bytes = (uint32_t)get_le(payload + 84, 4);
-    char* config = malloc((size_t)config_bytes + 1);
-    if (config == NULL || size != 88 + config_bytes) {
+    char* config = NULL;
+    /* The count is checked against the frame before anything is allocated
+     * or read by it (in 64 bits: 88 + a count near 2^32 must not wrap). */
+    if ((uint64_t)size != 88 + (uint64_t)config_bytes ||
+        memchr(payload + 88, '\0', config_bytes) != NULL ||
+        (config = malloc((size_t)config_bytes + 1)) == NULL) {
       send_error("malformed hello message");
-      return 1;
+      goto done;
     }
     memcpy(config, payload + 88, config_bytes);
     config[config_bytes] = '\0';
@@ -136,7 +141,7 @@ int main(void) {
     free(config);
     if (controller == NULL) {
       send_error(reason);
-      return 1;
+      goto done;
     }
   }
   {
@@ -146,15 +151,18 @@ int main(void) {
     put_le(welcome + 4, 1, 4);
     put_le(welcome + 8, sizeof name - 1, 4);
     memcpy(welcome + 12, name, sizeof name - 1);
-    if (!send_frame('W', welcome, 12 + sizeof name - 1)) return 1;
+    if (!send_frame('W', welcome, 12 + sizeof name - 1)) goto done;
   }
   for (;;) {
     type = read_frame(&payload, &capacity, &size);
-    if (type == 0) break; /* the simulator went away */
+    if (type == 0) { /* the simulator went away */
+      status = 0;
+      break;
+    }
     if (type == 'G' && size == 8) {
       unsigned char goodbye[8];
       put_le(goodbye, answered, 8);
-      send_frame('G', goodbye, sizeof goodbye);
+      if (send_frame('G', goodbye, sizeof goodbye)) status = 0;
       break;
     }
     if (type != 'S' || size < 24) {
@@ -200,8 +208,9 @@ int main(void) {
       ++answered;
     }
   }
-  rg_destroy(controller);
+done:
+  if (controller != NULL) rg_destroy(controller);
   free(samples);
   free(payload);
-  return 0;
+  return status;
 }
