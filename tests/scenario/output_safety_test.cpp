@@ -267,8 +267,9 @@ TEST(OutputSafety, SighupStopsARunAndRemovesItsPartialFolder) {
   expectInterruptedRunLeavesNothing(SIGHUP, 129, "safety_sighup");
 }
 
-TEST(OutputSafety, SigtermStopsASweepAndItsCases) {
-  const fs::path out = scratch("safety_sweep_sigterm");
+void expectInterruptedSweepLeavesNothing(int signal_number, int exit_code,
+                                         const std::string& name) {
+  const fs::path out = scratch(name);
   const Background b =
       spawnRowsim({"sweep", std::string(SCENARIO_TEST_DIR) + "/reduced_frequency_response.yaml",
                    "-j", "2", "--quiet", "--out", out.string()},
@@ -280,14 +281,23 @@ TEST(OutputSafety, SigtermStopsASweepAndItsCases) {
     }
     return false;
   }));
-  ::kill(b.pid, SIGTERM);
+  ::kill(b.pid, signal_number);
   const int status = waitFor(b, std::chrono::seconds(60));
   const std::string log = readFile(b.log);
   ASSERT_TRUE(WIFEXITED(status)) << log;
-  EXPECT_EQ(WEXITSTATUS(status), 143) << log;
+  EXPECT_EQ(WEXITSTATUS(status), exit_code) << log;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_TRUE(partialsBelow(out.parent_path()).empty());
   EXPECT_FALSE(aProcessMentions(out.string())) << "a case outlived its sweep";
+}
+
+TEST(OutputSafety, SigtermStopsASweepAndItsCases) {
+  expectInterruptedSweepLeavesNothing(SIGTERM, 143, "safety_sweep_sigterm");
+}
+
+// A closed terminal used to leave a sweep's cases running, orphaned.
+TEST(OutputSafety, SighupStopsASweepAndItsCases) {
+  expectInterruptedSweepLeavesNothing(SIGHUP, 129, "safety_sweep_sighup");
 }
 
 TEST(OutputSafety, AKilledRunNeverLooksCompleteAndTheNextRunClearsIt) {
