@@ -4,3 +4,11 @@ rowsim_room_test(app rowsim_app_tests output_folder_test.cpp sweep_file_test.cpp
   thesis_references_test.cpp
   LIBS rowsim_app)
 target_compile_definitions(rowsim_app_tests PRIVATE ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# GDAL and its hundred libraries load only for a run with field.terrain
+# (sim/field/gdal_raster_module.cpp): the rowsim executable itself must not
+# need them (docs/performance.md, "Start-up").
+add_test(NAME app.RowsimDoesNotLoadGdalAtStart
+         COMMAND sh -c "ldd \"$1\" > /dev/null && ! ldd \"$1\" | grep -q libgdal" sh
+                 $<TARGET_FILE:rowsim>)
+set_tests_properties(app.RowsimDoesNotLoadGdalAtStart PROPERTIES LABELS unit)
