@@ -98,6 +98,15 @@ class Validation {
   }
   std::filesystem::path firstRun(const std::string& key) const { return dir_ / "runs" / key / "1"; }
 
+  // The scenario the runs of `key` ran: their file with their overrides
+  // (validate's --set among them), as `rowsim run` builds it.
+  scenario::Scenario scenarioOf(const std::string& key) const {
+    const Case& c = cases_.at(by_key_.at(key).front());
+    scenario::Scenario s = scenario::loadScenario(c.scenario);
+    for (const std::string& set : c.sets) scenario::applyOverride(s, set, "--set " + set);
+    return s;
+  }
+
   // A reference row's verdict, with what rowsim measured as shown.
   void add(const ReferenceRow& ref, const std::string& rowsim, bool pass) {
     rows_.push_back({ref.id, ref.experiment, ref.quantity, ref.thesisShown(), rowsim,
@@ -237,8 +246,10 @@ void copyPlots(Validation& v, const ThesisReferences& refs, const std::string& i
 std::string gridTable(Validation& v, const Grids& g) {
   // One figure of merit for time and error together: the response time plus
   // the time the cylinder's slowest speed (at the valve's 1 V) needs to
-  // cover the residual error.
-  const scenario::HydraulicsParams valve;
+  // cover the residual error, for the valve the grid ran with.
+  const scenario::HydraulicsParams valve =
+      v.scenarioOf(gridKey(g.moving_averages.front(), g.deadbands_mm.front(), g.steps_mm.front()))
+          .hydraulics;
   const double slowest_mm_s = valve.speed_per_volt_mm_s * valve.v_min_v;
   std::ostringstream md;
   md << "### Figure 6.5 grid: response time (controller delay + dead time + settling) [s] / "
@@ -500,7 +511,8 @@ double gainAt(const std::vector<metrics::BodePoint>& points, double f_hz) {
 // 2.0 m/s against 6.6 cm/s (seeding, transplanting) and 10 cm/s
 // (cultivation) and against what the modelled valve delivers; the closed
 // loop's gain over the 0.12-0.18 Hz the thesis asks it to track.
-void requirementRows(Validation& v, const Measured& m, bool with_beyond) {
+void requirementRows(Validation& v, const Measured& m, const scenario::HydraulicsParams& valve_ran,
+                     bool with_beyond) {
   std::ostringstream md;
   md << "### Requirements (chapter 2)\n\n| requirement | thesis | rowsim |\n| --- | --- | --- |\n";
   for (const char* target : {"groove", "soybean"}) {
@@ -512,7 +524,7 @@ void requirementRows(Validation& v, const Measured& m, bool with_beyond) {
                : std::string("needs the 2.0 m/s runs (without --no-beyond)"))
        << " |\n";
   }
-  const hydraulics::ValveParams valve = run::valveParams(scenario::HydraulicsParams{});
+  const hydraulics::ValveParams valve = run::valveParams(valve_ran);
   md << "| the modelled valve's top cylinder speed (rated flow over the annulus; "
      << numberText(valve.speed_per_volt_m_s * valve.v_max_v * 1e3) << " mm/s at "
      << numberText(valve.v_max_v) << " V before that) [mm/s] | at least the demand | "
@@ -615,7 +627,7 @@ int validateCommand(const ValidateRequest& request) {
                               *referenceRow(refs.rows, "step_60mm.dead_time").thesis;
     beyondRows(v, 60.0 / 140.0 / 6.0, reaction_s);
   }
-  requirementRows(v, m, !request.no_beyond);
+  requirementRows(v, m, v.scenarioOf(refs.runs.front().key).hydraulics, !request.no_beyond);
 
   const std::string md = markdown(v, request);
   std::ofstream(folder.staging() / "validation.md") << md;

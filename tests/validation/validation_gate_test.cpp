@@ -82,4 +82,28 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   EXPECT_GT(checked, 40) << "the validation table lost its rows";
 }
 
+// Figure 6.5's score and the requirements' valve row used the default
+// valve, whatever valve `--set` gave the runs: both now take the valve the
+// runs ran with (30 mm/s per volt: 30 mm/s at the 1 V minimum, 240 at 8 V).
+TEST(Validation, ScoresTheValveItsRunsRanWith) {
+  const std::string out = std::string(VALIDATION_OUT) + "_valve";
+  const std::string command = std::string(ROWSIM_EXE) +
+                              " validate --seeds 1 --no-beyond -j 2 --quiet --set "
+                              "hydraulics.speed_per_volt_mm_s=30 --out " +
+                              out + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  ASSERT_LE(WEXITSTATUS(status), 1) << "validate failed to run:\n" << output;
+  std::ifstream in(out + "/validation.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("score = time + error / 30 mm/s"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("240 mm/s at 8 V"), std::string::npos) << text.str();
+}
+
 }  // namespace
