@@ -110,7 +110,10 @@ class FieldStage : public Stage {
     return m;
   }
 
-  void attach(world::Implement& implement) override { implement_ = &implement; }
+  void attach(world::Implement& implement) override {
+    implement_ = &implement;
+    notePose();  // the trace's t = 0 row and the progress start from the start pose
+  }
 
   // The mean soil level: flat, or the measured surface.
   double soilHeight_m(double x_m, double y_m) const override {
@@ -140,9 +143,7 @@ class FieldStage : public Stage {
     const double implement_offset =
         X_WS.translation().y() - scene_.line.y_m(X_WS.translation().x());
     stations_.add(x, t1_s, tractor_offset, implement_offset);
-    distance_m_ = x - run_start_x_m_;
-    tractor_y_m_ = X_WC.translation().y();
-    tractor_nominal_y_m_ = nominalY_m(x);
+    notePose();
   }
 
   bool finished(double t_s) const override {
@@ -179,6 +180,14 @@ class FieldStage : public Stage {
 
  private:
   double nominalY_m(double x) const { return scene_.line.y_m(x) - sensor_offset_m_; }
+  // The tractor's travel and offsets now, for the trace and the progress.
+  void notePose() {
+    const Eigen::Isometry3d X_WC = tractor_->X_WC();
+    const double x = X_WC.translation().x();
+    distance_m_ = x - run_start_x_m_;
+    tractor_y_m_ = X_WC.translation().y();
+    tractor_nominal_y_m_ = nominalY_m(x);
+  }
   double pathY_m(double x) const {
     if (replay_) return nominalY_m(x) + replay_->at(x - run_start_x_m_);
     return nominalY_m(x) + weave_->y_m(x);

@@ -65,5 +65,26 @@ TEST(Stations, OneEveryPointTwoMetresOfTravelWithTheRunsOffsets) {
   }
 }
 
+// The trace's first row (t = 0) was recorded before any step had noted the
+// tractor's pose: distance 0 and tractor y 0, where the next row had -3.019
+// m and -0.057 m. It now holds the start pose: 3 m of run-up before the
+// measured run, and offsets within a physics step's motion of row 1's.
+TEST(Trace, TheFirstRowHoldsTheStartPose) {
+  const scenario::Scenario s = test::shippedScenario(
+      "scenarios/field/line_marker_1.0.yaml", {"tractor.run_length_m=2", "field.length_m=9"});
+  Simulation sim(s);
+  test::runToEnd(sim);
+  const std::vector<TraceRow>& trace = sim.trace();
+  ASSERT_GE(trace.size(), 2u);
+  EXPECT_EQ(trace[0].t_s, 0.0);
+  // The tractor starts run_up_m before the run (its first steps settle it
+  // on its tyres by about 2 cm).
+  EXPECT_NEAR(trace[0].distance_m, -s.tractor.run_up_m, 0.05);
+  EXPECT_NEAR(trace[0].distance_m, trace[1].distance_m, 0.05);
+  // 1 mm: far more than a tractor drifts sideways in one trace interval.
+  EXPECT_NEAR(trace[0].tractor_y_m, trace[1].tractor_y_m, 1e-3);
+  EXPECT_NEAR(trace[0].tractor_nominal_y_m, trace[1].tractor_nominal_y_m, 1e-3);
+}
+
 }  // namespace
 }  // namespace rowsim::run
