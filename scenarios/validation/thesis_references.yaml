@@ -7,7 +7,7 @@
 #   experiment  the table's first column
 #   source      where the thesis gives the value (table, figure, chapter)
 #   quantity    the table's second column, with the unit in brackets
-#   check       how the row is evaluated (sim/app/validation_checks.cpp):
+#   check       how the row is evaluated (`evaluate` in sim/app/validate_command.cpp):
 #                 band        mean over seeds of `metric` of run `run` in the band
 #                 report      that mean shown, no band
 #                 increasing  the means of `runs` rise in order
