@@ -49,7 +49,9 @@ if(ROWSIM_SANITIZE)
 endif()
 
 # Debian 12 packages, listed in .ci/debian-packages.txt. Bullet and OSMesa
-# have only pkg-config files that build (see docs/architecture.md).
+# are found through their pkg-config files: OSMesa has no CMake package
+# configuration, Bullet's BulletConfig.cmake gives relative paths that do not
+# build, and CMake's own FindBullet is single precision only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -7,8 +7,10 @@
 //
 // Order inside step() (one physics step dt from t to t + dt):
 //   1. stage.beforeStep: the driver steers and throttles / the rig moves its target
-//   2. valve: commands older than the dead time reach the spool -> cylinder speed
-//   3. the slide's motor is set to that speed within the relief force; soil drag
+//   2. valve: commands older than the dead time reach the spool -> its
+//      no-load flow as a cylinder speed
+//   3. the cylinder's oil column turns that flow into the force on the piston;
+//      it pushes the implement (friction through the slide's motor; soil drag)
 //   4. Bullet steps by dt (one substep, passed explicitly)
 //   5. the laser asks the rays of the samples of (t, t + dt], each at its
 //      own time (in a field they are cast on a thread beside the physics)

@@ -31,9 +31,11 @@
 
 namespace {
 
-// The slowest travel over the longest run: the most physics steps and laser
-// rays the key ranges allow (sim/scenario/schema.cpp: speed >= 0.1 m/s, run
-// <= 150 m; the field needs run-up 3 m + run + 4 m). trace.csv is thinned
+// The slowest travel (sim/scenario/schema.cpp: speed >= 0.1 m/s) over a
+// 150 m run: 1,500 s of simulated time, the most physics steps and laser
+// rays a run of a thesis field's length takes (the schema allows runs up to
+// 4990 m; "Fields of any length" in docs/performance.md measures those; the
+// field needs run-up 3 m + run + 4 m). trace.csv is thinned
 // to 10 Hz so that the rows that legitimately grow with the run (trace,
 // faces, stations: about 2.6 MB in all) stay near 1 % of the memory.
 constexpr double kSpeed_m_s = 0.1;
