@@ -31,14 +31,15 @@ void finish(File& f, const std::filesystem::path& file) {
 // and the same bytes for the same doubles, so runs compare byte for byte.
 void writeTraceCsv(const Simulation& sim, const std::filesystem::path& file) {
   File f = openForWriting(file);
-  std::fputs(
-      "t_s,distance_m,tractor_y_m,tractor_nominal_y_m,implement_y_m,target_y_m,"
-      "detected_y_m,voltage_v,slide_m,cylinder_speed_m_s\n",
-      f.get());
+  for (std::size_t c = 0; c < kTraceColumns.size(); ++c) {
+    std::fprintf(f.get(), c == 0 ? "%s" : ",%s", kTraceColumns[c].name);
+  }
+  std::fputc('\n', f.get());
   for (const TraceRow& r : sim.trace()) {
-    std::fprintf(f.get(), "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", r.t_s,
-                 r.distance_m, r.tractor_y_m, r.tractor_nominal_y_m, r.implement_y_m, r.target_y_m,
-                 r.detected_y_m, r.voltage_v, r.slide_m, r.cylinder_speed_m_s);
+    for (std::size_t c = 0; c < kTraceColumns.size(); ++c) {
+      std::fprintf(f.get(), c == 0 ? "%.9g" : ",%.9g", r.*kTraceColumns[c].value);
+    }
+    std::fputc('\n', f.get());
   }
   finish(f, file);
 }

@@ -2,6 +2,7 @@
 // What a run records: plain rows with the unit and frame of every field.
 // Lateral positions are world y [m], positive left of travel.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,24 @@ struct TraceRow {
   double slide_m;              // slide position [m, +left of the tractor frame]
   double cylinder_speed_m_s;   // speed the valve asks of the cylinder [m/s, +left]
 };
+
+// trace.csv's columns, in order: each column's name is its TraceRow member's.
+struct TraceColumn {
+  const char* name;
+  double TraceRow::*value;
+};
+inline constexpr std::array<TraceColumn, 10> kTraceColumns{{
+    {"t_s", &TraceRow::t_s},
+    {"distance_m", &TraceRow::distance_m},
+    {"tractor_y_m", &TraceRow::tractor_y_m},
+    {"tractor_nominal_y_m", &TraceRow::tractor_nominal_y_m},
+    {"implement_y_m", &TraceRow::implement_y_m},
+    {"target_y_m", &TraceRow::target_y_m},
+    {"detected_y_m", &TraceRow::detected_y_m},
+    {"voltage_v", &TraceRow::voltage_v},
+    {"slide_m", &TraceRow::slide_m},
+    {"cylinder_speed_m_s", &TraceRow::cylinder_speed_m_s},
+}};
 
 // One station every station_spacing_m of travel (field runs), as the
 // thesis read them from video stills.
