@@ -110,6 +110,19 @@ bool waitUntil(Predicate predicate) {
   return true;
 }
 
+// True when process `pid` has a handler installed for `signal_number`
+// (its SigCgt mask in /proc/PID/status).
+bool catchesSignal(pid_t pid, int signal_number) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (signal_number - 1) & 1ULL) != 0;
+    }
+  }
+  return false;
+}
+
 // True when some live process's command line mentions `text`.
 bool aProcessMentions(const std::string& text) {
   for (const auto& e : fs::directory_iterator("/proc")) {
@@ -229,8 +242,9 @@ TEST(OutputSafety, AControllerChildDiesWithAKilledRowsim) {
 // reader, the plant generator and the tile's meshes were done (7.5 s for
 // 20,000 plants, minutes for 900,000). Each loop now looks at the signal:
 // 200,000 plants on 20 m take several seconds to set up, and SIGINT at any
-// point of it ends rowsim within the bound (measured 0.02-0.07 s; the 2 s
-// leave room for a sanitizer build on a busy machine).
+// point of it, 0.3 to 3 s after rowsim began to catch it, ends rowsim within
+// the bound (measured 0.02-0.08 s; the 2 s leave room for a sanitizer build
+// on a busy machine).
 TEST(OutputSafety, SigintDuringALargeSurveyedFieldsSetUpIsHonouredAtOnce) {
   const fs::path dir = scratch("safety_sigint_setup").parent_path();
   {
@@ -246,6 +260,10 @@ TEST(OutputSafety, SigintDuringALargeSurveyedFieldsSetUpIsHonouredAtOnce) {
     const Background b = spawnRowsim({"run", (dir / "s.yaml").string(), "--quiet", "--no-report",
                                       "--threads", "1", "--out", out.string()},
                                      out.string() + ".log");
+    // Counted from when rowsim catches SIGINT (before that, as for any
+    // program, the signal's default action ends it: a sanitizer build takes
+    // a few hundred milliseconds to get there).
+    ASSERT_TRUE(waitUntil([&] { return catchesSignal(b.pid, SIGINT); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(after_ms));
     const auto sent = std::chrono::steady_clock::now();
     ::kill(b.pid, SIGINT);
