@@ -96,7 +96,8 @@ TcpConnection::TcpConnection(const HostPort& address, Deadline deadline) {
       if (fd_ < 0) reason = std::strerror(errno);
     }
     if (fd_ >= 0) break;
-    // Refused: the controller may still be starting; try again shortly.
+    // Refused, unreachable or timed out: the controller (or its network) may
+    // still be starting; try again shortly.
     sleepUntil(std::min(deadline, Clock::now() + kWaitSlice));
     if (Clock::now() >= deadline) break;
   }

@@ -20,9 +20,10 @@ HostPort parseHostPort(const std::string& text);
 
 class TcpConnection : public ByteStream {
  public:
-  // Connects before the deadline, trying again every 100 ms while the peer
-  // refuses (a controller still starting up). Throws std::runtime_error
-  // naming the address and the last reason.
+  // Connects before the deadline, trying again 100 ms after every failed
+  // attempt (a controller still starting up refuses; a network still coming
+  // up is unreachable). Throws std::runtime_error naming the address and the
+  // last attempt's reason.
   TcpConnection(const HostPort& address, Deadline deadline);
   ~TcpConnection() override;
   TcpConnection(const TcpConnection&) = delete;
