@@ -38,12 +38,11 @@ const std::set<std::string> kUndecidedByTwoSeeds = {
     "groove_1.5.implement_rms", "groove_1.5.implement_to_tractor",
     "detection.soybean_0.5"};
 
-TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
-  const std::string out = std::string(VALIDATION_OUT);
-  // Two seeds keep CI short; the bands apply to the mean, so they are a
-  // little noisier than docs/validation.md's ten.
-  const std::string command = std::string(ROWSIM_EXE) +
-                              " validate --seeds 2 --no-beyond -j 2 --quiet --out " + out + " 2>&1";
+// Runs `rowsim validate ARGUMENTS --out OUT` and checks that it ran (exit 0,
+// or 1 for a failed band).
+void runValidate(const std::string& arguments, const std::string& out) {
+  const std::string command =
+      std::string(ROWSIM_EXE) + " validate " + arguments + " --out " + out + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
@@ -52,6 +51,13 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
   const int status = pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status)) << output;
   ASSERT_LE(WEXITSTATUS(status), 1) << "validate failed to run:\n" << output;
+}
+
+TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
+  const std::string out = std::string(VALIDATION_OUT);
+  // Two seeds keep CI short; the bands apply to the mean, so they are a
+  // little noisier than docs/validation.md's ten.
+  ASSERT_NO_FATAL_FAILURE(runValidate("--seeds 2 --no-beyond -j 2 --quiet", out));
 
   std::ifstream in(out + "/validation.json");
   ASSERT_TRUE(in) << "no validation.json";
@@ -87,18 +93,8 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
 // runs ran with (30 mm/s per volt: 30 mm/s at the 1 V minimum, 240 at 8 V).
 TEST(Validation, ScoresTheValveItsRunsRanWith) {
   const std::string out = std::string(VALIDATION_OUT) + "_valve";
-  const std::string command = std::string(ROWSIM_EXE) +
-                              " validate --seeds 1 --no-beyond -j 2 --quiet --set "
-                              "hydraulics.speed_per_volt_mm_s=30 --out " +
-                              out + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  ASSERT_LE(WEXITSTATUS(status), 1) << "validate failed to run:\n" << output;
+  ASSERT_NO_FATAL_FAILURE(runValidate(
+      "--seeds 1 --no-beyond -j 2 --quiet --set hydraulics.speed_per_volt_mm_s=30", out));
   std::ifstream in(out + "/validation.md");
   std::stringstream text;
   text << in.rdbuf();
