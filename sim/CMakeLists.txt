@@ -94,3 +94,10 @@ add_executable(rowsim app/main.cpp)
 target_link_libraries(rowsim PRIVATE rowsim_app)
 add_dependencies(rowsim rowguide-host)
 set_target_properties(rowsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python package (pybind11). Not in the sanitizer and fuzz builds: an
+# instrumented module cannot load into the uninstrumented interpreter.
+option(ROWSIM_PYTHON "Build the Python package rowsim (sim/python)" ON)
+if(ROWSIM_PYTHON AND NOT ROWSIM_SANITIZE AND NOT ROWSIM_FUZZ)
+  add_subdirectory(python)
+endif()

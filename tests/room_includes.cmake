@@ -12,6 +12,11 @@ foreach(room scenario field geometry model world hydraulics sensor driver contro
   set(room_targets_${room} rowsim_${room})
   list(APPEND rooms ${room})
 endforeach()
+# The Python binding, where it is built.
+if(TARGET _rowsim)
+  set(room_targets_python _rowsim)
+  list(APPEND rooms python)
+endif()
 
 # The room a target belongs to, or empty for a library outside the rooms.
 function(rowsim_room_of target out)

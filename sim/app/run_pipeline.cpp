@@ -27,13 +27,13 @@ std::string rowsimVersion() { return ROWSIM_VERSION; }
 
 int defaultRunThreads() { return std::min(cpusAvailable(), 2); }
 
-RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
-                      const RunOptions& options) {
-  OutputFolder folder(out_dir, "run");
-  PendingResults pending("run " + s.name);
-  run::Simulation sim(s, options.threads);
+SimulatedRun simulateRun(const scenario::Scenario& s, const RunOptions& options,
+                         const std::filesystem::path& staging) {
+  SimulatedRun result;
+  result.sim = std::make_unique<run::Simulation>(s, options.threads, options.controller);
+  run::Simulation& sim = *result.sim;
   std::vector<std::unique_ptr<run::RunObserver>> observers;
-  if (options.observers) observers = options.observers(sim, folder.staging());
+  if (options.observers) observers = options.observers(sim, staging);
 
   // A rendered run takes minutes: its progress also goes to logs.
   const Progress::Mode mode = options.quiet       ? Progress::Mode::kQuiet
@@ -48,6 +48,7 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   while (!sim.finished()) {
     throwIfInterrupted();
     sim.step();
+    if (options.after_step) options.after_step();
     if (!observers.empty()) {
       const auto before = std::chrono::steady_clock::now();
       for (auto& o : observers) o->afterStep(sim);
@@ -68,9 +69,8 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   metrics[metric::kRealTimeFactor.name] = wall_s > 0 ? sim.time_s() / wall_s : 0.0;
   if (!observers.empty()) metrics[metric::kRenderTime.name] = observed_s;
 
-  RunOutcome outcome;
-  outcome.failed = checkExpectations(s, metrics);
-  nlohmann::json& summary = outcome.summary;
+  result.failed = checkExpectations(s, metrics);
+  nlohmann::json& summary = result.summary;
   summary["rowsim_version"] = rowsimVersion();
   summary["scenario"] = scenario::scenarioToJson(s);
   summary["scenario_file"] =
@@ -82,30 +82,42 @@ RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& 
   summary["metrics"] = metrics;
   nlohmann::json sentences = nlohmann::json::array();
   nlohmann::json failures = nlohmann::json::array();
-  for (const ExpectationFailure& f : outcome.failed) {
+  for (const ExpectationFailure& f : result.failed) {
     sentences.push_back(f.sentence());
     failures.push_back(f.toJson());
   }
   summary["expectations"] = {
-      {"passed", outcome.failed.empty()}, {"failed", sentences}, {"failures", failures}};
+      {"passed", result.failed.empty()}, {"failed", sentences}, {"failures", failures}};
+  result.spectra = run::lateralSpectra(sim);
+  if (result.spectra) summary["lateral_psd"] = run::spectraSummary(*result.spectra);
+  return result;
+}
 
-  const std::filesystem::path& dir = folder.staging();
+void writeRunFiles(const SimulatedRun& run, const std::filesystem::path& dir,
+                   const RunOptions& options) {
+  const run::Simulation& sim = *run.sim;
   run::writeTraceCsv(sim, dir / "trace.csv");
   run::writeFacesCsv(sim, dir / "faces.csv");
   if (const auto* stations = sim.stage().stations()) {
     run::writeStationsCsv(*stations, dir / "stations.csv");
   }
-  if (const auto spectra = run::lateralSpectra(sim)) {
-    run::writePsdCsv(*spectra, dir / "psd.csv");
-    summary["lateral_psd"] = run::spectraSummary(*spectra);
-  }
-  if (options.report && options.write_report) options.write_report(sim, summary, dir);
-  run::writeJson(summary, dir / "summary.json");
+  if (run.spectra) run::writePsdCsv(*run.spectra, dir / "psd.csv");
+  if (options.report && options.write_report) options.write_report(sim, run.summary, dir);
+  run::writeJson(run.summary, dir / "summary.json");
+}
+
+RunOutcome executeRun(const scenario::Scenario& s, const std::filesystem::path& out_dir,
+                      const RunOptions& options, SimulatedRun* kept) {
+  OutputFolder folder(out_dir, "run");
+  PendingResults pending("run " + s.name);
+  SimulatedRun run = simulateRun(s, options, folder.staging());
+  writeRunFiles(run, folder.staging(), options);
   throwIfInterrupted();  // a signal during the report: still nothing complete
   folder.commit();
   pending.written();
-  reportCommitted(outcome.failed.empty() ? 0 : 1);
-  outcome.folder = folder.target();
+  reportCommitted(run.failed.empty() ? 0 : 1);
+  RunOutcome outcome{run.summary, run.failed, folder.target()};
+  if (kept != nullptr) *kept = std::move(run);
   return outcome;
 }
 

@@ -27,16 +27,6 @@ double facePeriod_s(const scenario::SensorParams& sensor) {
   return 60.0 / sensor.mirror_rpm / sensor.mirror_faces;
 }
 
-LinkSettings linkSettings(const scenario::Scenario& s) {
-  LinkSettings settings;
-  settings.name = controllerName(s.controller);
-  settings.face_period_s = facePeriod_s(s.sensor);
-  settings.reply_timeout_s = s.controller.reply_timeout_s;
-  settings.startup_timeout_s = s.controller.startup_timeout_s;
-  settings.realtime = s.sim.realtime;
-  return settings;
-}
-
 rowguide::cosim::Hello hello(const scenario::Scenario& s, const std::string& config) {
   rowguide::cosim::Hello h;
   h.mirror_faces = static_cast<std::uint32_t>(s.sensor.mirror_faces);
@@ -86,6 +76,16 @@ std::unique_ptr<ByteStream> startChild(const std::vector<std::string>& argv,
 }
 
 }  // namespace
+
+LinkSettings linkSettings(const scenario::Scenario& s) {
+  LinkSettings settings;
+  settings.name = controllerName(s.controller);
+  settings.face_period_s = facePeriod_s(s.sensor);
+  settings.reply_timeout_s = s.controller.reply_timeout_s;
+  settings.startup_timeout_s = s.controller.startup_timeout_s;
+  settings.realtime = s.sim.realtime;
+  return settings;
+}
 
 std::unique_ptr<ControllerLink> makeControllerLink(const scenario::Scenario& s,
                                                    const std::string& config) {

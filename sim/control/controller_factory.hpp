@@ -10,6 +10,10 @@
 
 namespace rowsim::control {
 
+// The link settings the scenario gives any controller: its name, the face
+// period, the timeouts, sim.realtime.
+LinkSettings linkSettings(const scenario::Scenario& s);
+
 // Loads, starts or connects to the controller and, for the wire transports,
 // completes the handshake. `config` is the rowguide.h configuration string.
 // Throws InputError for keys that do not fit together or a controller that

@@ -66,7 +66,8 @@ std::string controllerConfig(const scenario::Scenario& s) {
   return config.str();
 }
 
-Simulation::Simulation(const scenario::Scenario& scenario, int threads)
+Simulation::Simulation(const scenario::Scenario& scenario, int threads,
+                       const ControllerFactory& make_controller)
     : scenario_(scenario),
       dt_s_(1.0 / scenario.sim.physics_rate_hz),
       world_(scenario.sim.solver_iterations),
@@ -114,7 +115,8 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads)
   {
     const FaultContext context("controller " + control::controllerName(scenario_.controller) +
                                " (while it starts)");
-    controller_ = control::makeControllerLink(scenario_, controller_config_);
+    controller_ = make_controller ? make_controller(controller_config_)
+                                  : control::makeControllerLink(scenario_, controller_config_);
   }
   // Room for the planned run's trace rows (and a little more), so that the
   // loop does not copy them as they grow.

@@ -25,8 +25,10 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "sim/control/controller_link.hpp"
@@ -41,12 +43,20 @@
 
 namespace rowsim::run {
 
+// Makes the run's controller link from its rowguide.h configuration string,
+// in place of the one the scenario's controller keys ask for (a controller
+// written in Python, sim/python).
+using ControllerFactory =
+    std::function<std::unique_ptr<control::ControllerLink>(const std::string& config)>;
+
 class Simulation {
  public:
   // threads: how many the run may use [-, >= 1]. With 2 or more, a field's
   // laser rays are cast on a second thread while this one steps the
   // machine; the results are the same bit for bit (RayQueue).
-  explicit Simulation(const scenario::Scenario& scenario, int threads = 1);
+  // make_controller: empty, the controller the scenario names.
+  explicit Simulation(const scenario::Scenario& scenario, int threads = 1,
+                      const ControllerFactory& make_controller = {});
   ~Simulation();
 
   void step();
