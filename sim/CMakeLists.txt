@@ -88,6 +88,8 @@ target_link_libraries(rowsim_app PUBLIC
   rowsim_run rowsim_scenario rowsim_control rowsim_sensor rowsim_world rowsim_metrics rowsim_input
   rowsim_fault_report rowsim_os rowsim_process yaml-cpp nlohmann_json::nlohmann_json
   PkgConfig::NLOPT)
+# The tests check `rowsim --version` against it.
+set(ROWSIM_VERSION_STRING "${ROWSIM_VERSION_STRING}" CACHE INTERNAL "the version rowsim reports")
 target_compile_definitions(rowsim_app PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}"
                                               ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(rowsim app/main.cpp)

@@ -11,6 +11,7 @@
 #include "sim/app/bench_command.hpp"
 #include "sim/app/model_check_command.hpp"
 #include "sim/app/run_command.hpp"
+#include "sim/app/run_pipeline.hpp"
 #include "sim/app/sweep_command.hpp"
 #include "sim/app/tune_command.hpp"
 #include "sim/app/validate_command.hpp"
@@ -52,6 +53,8 @@ int runCommandLine(int argc, char** argv) {
       "rowsim: physics-based co-simulation of automatic row guidance "
       "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");
   app.require_subcommand(0, 1);
+  // The version summary.json records as rowsim_version.
+  app.set_version_flag("--version", rowsim::app::rowsimVersion());
 
   rowsim::app::RunRequest run;
   rowsim::app::addRunCommand(app, run);

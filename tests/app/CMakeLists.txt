@@ -12,3 +12,10 @@ add_test(NAME app.RowsimDoesNotLoadGdalAtStart
          COMMAND sh -c "ldd \"$1\" > /dev/null && ! ldd \"$1\" | grep -q libgdal" sh
                  $<TARGET_FILE:rowsim>)
 set_tests_properties(app.RowsimDoesNotLoadGdalAtStart PROPERTIES LABELS unit)
+
+# `rowsim --version` prints the version summary.json records (rowsim_version),
+# and only that, exit 0.
+add_test(NAME app.VersionIsWhatSummariesRecord
+         COMMAND sh -c "test \"$($1 --version)\" = \"$2\"" sh $<TARGET_FILE:rowsim>
+                 ${ROWSIM_VERSION_STRING})
+set_tests_properties(app.VersionIsWhatSummariesRecord PROPERTIES LABELS unit)

@@ -87,6 +87,23 @@ TEST(WriteReport, EmbedsSvgAsSvg) {
   EXPECT_NE(readFile(dir / "report.html").find("data:image/svg+xml;base64,"), std::string::npos);
 }
 
+TEST(WriteReport, PlaysAVideoBesideThePageWithAnEmbeddedPoster) {
+  const auto dir = freshOutputDir();
+  ReportPage page = samplePage(fakePng(dir));
+  page.sections[0].video = "video.mp4";
+  page.sections[0].video_poster = fakePng(dir);
+  writeReport(page, dir / "report.html");
+  const std::string html = readFile(dir / "report.html");
+  // the video by its name beside the page (not embedded), the poster as a data: URI
+  EXPECT_NE(html.find("<video controls preload=\"metadata\" src=\"video.mp4\" "
+                      "poster=\"data:image/png;base64,"),
+            std::string::npos);
+  EXPECT_EQ(html.find("data:video"), std::string::npos);
+  // no video: no element
+  writeReport(samplePage(fakePng(dir)), dir / "plain.html");
+  EXPECT_EQ(readFile(dir / "plain.html").find("<video"), std::string::npos);
+}
+
 TEST(WriteReport, NamesAMissingImage) {
   const auto dir = freshOutputDir();
   try {

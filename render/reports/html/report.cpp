@@ -22,6 +22,7 @@ h1 { margin-bottom: 0.2em; }
 .summary { font-weight: bold; }
 nav ol { columns: 2; }
 section { border-top: 1px solid #ccc; margin-top: 2em; }
+video { max-width: 100%; }
 table { border-collapse: collapse; margin: 1em 0; }
 th, td { border: 1px solid #ccc; padding: 0.3em 0.7em; text-align: left; vertical-align: top; }
 th { background: #f2f2f2; }
@@ -99,6 +100,14 @@ void writeMetrics(const ReportSection& section, std::ostringstream& html) {
   html << "</tbody>\n</table>\n";
 }
 
+void writeVideo(const ReportSection& section, std::ostringstream& html) {
+  if (section.video.empty()) return;
+  const std::string name = htmlEscape(section.video);
+  html << "<figure><video controls preload=\"metadata\" src=\"" << name << "\"";
+  if (!section.video_poster.empty()) html << " poster=\"" << dataUri(section.video_poster) << "\"";
+  html << ">" << name << "</video><figcaption>" << name << "</figcaption></figure>\n";
+}
+
 void writeImages(const ReportSection& section, std::ostringstream& html) {
   for (const std::filesystem::path& image : section.images) {
     const std::string name = htmlEscape(image.filename().string());
@@ -142,6 +151,7 @@ std::string pageHtml(const ReportPage& page) {
          << "</h2>\n";
     writeFacts(section, html);
     writeMetrics(section, html);
+    writeVideo(section, html);
     writeImages(section, html);
     if (!section.preformatted.empty()) {
       html << "<pre>" << htmlEscape(section.preformatted) << "</pre>\n";

@@ -24,7 +24,12 @@ struct ReportSection {
   std::vector<std::pair<std::string, std::string>> facts;  // name, value: the run's settings
   std::vector<MetricRow> metrics;
   std::vector<std::filesystem::path> images;  // .png, .svg, .jpg/.jpeg or .gif files, embedded
-  std::string preformatted;                   // shown as is, in a monospace block; empty: none
+  // A video the page plays, by its name beside the page (a video is too
+  // large to embed): e.g. "video.mp4"; empty: none. Its poster (an image
+  // as above, embedded) shows before it plays; empty: none.
+  std::string video;
+  std::filesystem::path video_poster;
+  std::string preformatted;  // shown as is, in a monospace block; empty: none
 };
 
 struct ReportPage {

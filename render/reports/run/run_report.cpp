@@ -164,6 +164,11 @@ void writeRunReport(const run::Simulation& sim, const nlohmann::json& summary,
       stills.push_back(entry.path());
     std::sort(stills.begin(), stills.end());
     if (!stills.empty()) section.images.push_back(stills[stills.size() / 2]);
+    // The run's video plays in the page, its first still as the poster.
+    if (std::filesystem::exists(dir / "video.mp4")) {
+      section.video = "video.mp4";
+      if (!stills.empty()) section.video_poster = stills.front();
+    }
   }
   const nlohmann::json notes = summary.at("metrics").value("notes", nlohmann::json::array());
   for (const auto& note : notes) section.preformatted += note.get<std::string>() + "\n";
