@@ -19,6 +19,7 @@
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
 #include "sim/core/interrupt.hpp"
+#include "sim/core/malloc_tunables.hpp"
 
 namespace rowsim::app {
 std::filesystem::path selfExecutable() {
@@ -48,6 +49,11 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // With rowsim's malloc tunables in place: the case starts once.
+  std::vector<std::string> environment = environmentForRowsimChild();
+  std::vector<char*> envp;
+  for (auto& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
@@ -60,7 +66,7 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
       ::dup2(fd, STDOUT_FILENO);
       ::close(fd);
     }
-    ::execv(argv[0], argv.data());
+    ::execve(argv[0], argv.data(), envp.data());
     // Into the case's log (async-signal-safe calls only, after fork).
     const char* reason = std::strerror(errno);
     const char* lead = "cannot start ";

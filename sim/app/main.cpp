@@ -48,7 +48,7 @@ int main(int argc, char** argv) { return checkedExit(runCommandLine(argc, argv))
 namespace {
 
 int runCommandLine(int argc, char** argv) {
-  rowsim::startWithMallocTunables(argv);
+  rowsim::startWithMallocTunables(argc, argv);
   CLI::App app(
       "rowsim: physics-based co-simulation of automatic row guidance "
       "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");

@@ -11,9 +11,16 @@
 // glibc reads its tunables from GLIBC_TUNABLES once, when a program
 // starts, so rowsim starts itself again with them (same process, same
 // arguments) and then gives its children the environment it was given.
+// Only a command that steps a simulation starts again (run, bench,
+// sweep-case: a second start costs about 50 ms here, which a short command
+// never wins back), never under a debugger or tracer, valgrind or the
+// dynamic loader run as a program (they must run rowsim as it is), and a
+// case a sweep, validate or tune starts is started with the tunables
+// already in place (environmentForRowsimChild), so it starts once.
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rowsim {
 
@@ -26,12 +33,33 @@ inline constexpr const char* kRowsimMallocTunables =
 // already chose a malloc tunable of its own (any glibc.malloc.* key).
 std::optional<std::string> tunablesToStartWith(const char* caller_tunables);
 
-// First thing in main. Once: replaces this process by the same program,
-// the same arguments, with tunablesToStartWith(...) in GLIBC_TUNABLES (if
-// that fails, carries on untuned). After that start: restores the caller's
-// GLIBC_TUNABLES for the children. Does nothing in a sanitizer build,
-// whose allocator is not glibc's.
-void startWithMallocTunables(char** argv);
+// Whether rowsim started as `argv` starts again for its tunables: the
+// commands that step a simulation (run, the default without a command,
+// bench, sweep-case), not keys, metrics, --help, --version, model-check or
+// a study's parent process (sweep, validate, tune: their cases start with
+// the tunables).
+bool commandStartsAgain(int argc, const char* const* argv);
+
+// Why this process cannot start itself again as it is (a tracer such as
+// gdb or strace attached, valgrind, the dynamic loader run as a program:
+// /proc/self/exe is then not rowsim), or empty when it can.
+std::string cannotStartAgain();
+
+// First thing in main. Once, for a command that starts again and where it
+// can: replaces this process by the same program, the same arguments, with
+// tunablesToStartWith(...) in GLIBC_TUNABLES (if that fails, carries on
+// untuned). After that start, or in a child started with
+// environmentForRowsimChild(): restores the caller's GLIBC_TUNABLES for
+// the children. Does nothing in a sanitizer build, whose allocator is not
+// glibc's.
+void startWithMallocTunables(int argc, char** argv);
+
+// The environment ("NAME=value" strings) for a rowsim child of this
+// process (a study's case): this process's, with rowsim's tunables already
+// in GLIBC_TUNABLES and the mark by which the child restores the caller's,
+// so that it starts once; the environment unchanged where no tunables
+// apply (a sanitizer build, a caller's own glibc.malloc.* tunable).
+std::vector<std::string> environmentForRowsimChild();
 
 // The malloc tunables this process started with: GLIBC_TUNABLES as glibc
 // read it, or a sentence when it read none, for rowsim bench and the
