@@ -88,7 +88,10 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads,
   // The valve is closed: the oil column holds the slide where it stands.
   const long settle_steps = std::lround(kSettle_s / dt_s_);
   hydraulics::lockAt(cylinder_state_, implement_->slidePosition_m());
-  for (long i = 0; i < settle_steps; ++i) actuateSlide(0.0);
+  for (long i = 0; i < settle_steps; ++i) {
+    applyCylinder(0.0);
+    world_.step(dt_s_);
+  }
   const Eigen::Vector3d p_S = implement_->X_WS().translation();
   implement_->raiseSensor(mmToM(scenario_.sensor.mount_height_mm) -
                           (p_S.z() - stage_->soilHeight_m(p_S.x(), p_S.y())));
@@ -139,43 +142,70 @@ bool Simulation::finished() const { return stage_->finished(time_s()); }
 
 double Simulation::progress() const { return stage_->progress(time_s()); }
 
+// One physics step, t0 -> t0 + dt, as named phases in the order they run;
+// each reads only what the world holds or what an earlier phase wrote.
 void Simulation::step() {
-  const double t0 = time_s();
+  const double t0_s = time_s();
   const Eigen::Isometry3d X_WS0 = implement_->X_WS();
+  driveStage(t0_s);
+  const double no_load_speed_m_s = openValve(t0_s);
+  pushSlide(no_load_speed_m_s);
+  stepPhysics();
+  const double t1_s = time_s();
+  sweepLaser(t0_s, t1_s, X_WS0, implement_->X_WS());
+  handleEndedFaces(false);
+  stage_->afterStep(t0_s, t1_s, voltage_v_);
+  recordTrace();
+  if (finished()) finishRun();
+}
 
-  stage_->beforeStep(t0, dt_s_);
-  cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0, dt_s_);
-  implement_->applySoilDrag(stage_->soilDrag_n_s_per_m());
-  if (stage_->measuring(t0)) {
+void Simulation::driveStage(double t0_s) { stage_->beforeStep(t0_s, dt_s_); }
+
+double Simulation::openValve(double t0_s) {
+  cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0_s, dt_s_);
+  if (stage_->measuring(t0_s)) {
     ++measured_steps_;
     if (std::abs(cylinder_speed_m_s_) >= valve_params_.max_speed_m_s * (1.0 - 1e-9))
       ++saturated_steps_;
   }
-  actuateSlide(cylinder_speed_m_s_);
-  ++steps_;
-  const double t1 = time_s();
+  return cylinder_speed_m_s_;
+}
 
-  const Eigen::Isometry3d X_WS1 = implement_->X_WS();
+void Simulation::pushSlide(double no_load_speed_m_s) {
+  implement_->applySoilDrag(stage_->soilDrag_n_s_per_m());
+  applyCylinder(no_load_speed_m_s);
+}
+
+void Simulation::applyCylinder(double no_load_speed_m_s) {
+  const double force_n = hydraulics::stepCylinder(
+      cylinder_params_, cylinder_state_, no_load_speed_m_s, implement_->slidePosition_m(), dt_s_);
+  implement_->actuateSlide(force_n, slide_friction_);
+}
+
+void Simulation::stepPhysics() {
+  world_.step(dt_s_);
+  ++steps_;
+}
+
+void Simulation::sweepLaser(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
+                            const Eigen::Isometry3d& X_WS1) {
   const auto truth = [this](double t, const Eigen::Isometry3d& X_WS) {
     return stage_->targetRelative_m(t, X_WS);
   };
-  scanner_->sweep(t0, t1, X_WS0, X_WS1, *laser_rays_, truth);
-  const double sensor_y_m = X_WS1.translation().y();
+  scanner_->sweep(t0_s, t1_s, X_WS0, X_WS1, *laser_rays_, truth);
   // A face that ended has its last rays cast while it waits.
   if (face_ends_.size() < scanner_->endedFaces()) world_.flushRays();
   while (face_ends_.size() < scanner_->endedFaces()) {
-    face_ends_.push_back({sensor_y_m,
+    face_ends_.push_back({X_WS1.translation().y(),
                           stage_->measuring(scanner_->endedFaceEnd_s(face_ends_.size())),
                           trace_.size()});
   }
-  handleEndedFaces(false);
-  stage_->afterStep(t0, t1, voltage_v_);
-  recordTrace();
-  if (finished()) {
-    handleEndedFaces(true);
-    // The last face is in: a controller in another process is told goodbye.
-    controller_->finish();
-  }
+}
+
+void Simulation::finishRun() {
+  handleEndedFaces(true);
+  // The last face is in: a controller in another process is told goodbye.
+  controller_->finish();
 }
 
 void Simulation::handleEndedFaces(bool all) {
@@ -190,13 +220,6 @@ void Simulation::handleEndedFaces(bool all) {
     face_ends_.pop_front();
     handleScan(scanner_->takeEndedFace(*laser_rays_), end);
   }
-}
-
-void Simulation::actuateSlide(double no_load_speed_m_s) {
-  const double force_n = hydraulics::stepCylinder(
-      cylinder_params_, cylinder_state_, no_load_speed_m_s, implement_->slidePosition_m(), dt_s_);
-  implement_->actuateSlide(force_n, slide_friction_);
-  world_.step(dt_s_);
 }
 
 void Simulation::handleScan(const sensor::Scan& scan, const FaceEnd& end) {

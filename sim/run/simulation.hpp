@@ -5,23 +5,31 @@
 // and nothing reads a clock, so the same scenario and seed give the same
 // results bit for bit.
 //
-// Order inside step() (one physics step dt from t to t + dt):
-//   1. stage.beforeStep: the driver steers and throttles / the rig moves its target
-//   2. valve: commands older than the dead time reach the spool -> its
-//      no-load flow as a cylinder speed
-//   3. the cylinder's oil column turns that flow into the force on the piston;
-//      it pushes the implement (friction through the slide's motor; soil drag)
-//   4. Bullet steps by dt (one substep, passed explicitly)
-//   5. the laser asks the rays of the samples of (t, t + dt], each at its
-//      own time (in a field they are cast on a thread beside the physics)
-//   6. each face that ended, its rays answered, is handed to the controller;
-//      its voltage is commanded at the face's end time (the valve's dead
-//      time runs from then). With the rays on their own thread a face may
-//      wait for them, and the controller, as long as its command cannot
-//      have reached the spool: the records it changes are brought up to
-//      date then, so the results are the same bit for bit
-//   7. stage.afterStep (the field's stations, the rig's series), trace rows
-//      at the trace rate
+// One step() (one physics step dt from t0 to t1 = t0 + dt) is these phases,
+// in this order (simulation.cpp, each a function):
+//   driveStage     the stage acts: the driver steers and throttles the tractor
+//                  (the rig moves its target). Reads the poses at t0.
+//   openValve      the valve takes the commands whose dead time has passed:
+//                  its no-load flow as a cylinder speed; counts the steps at
+//                  its rated flow. Reads the valve's command queue.
+//   pushSlide      soil drag on the implement, then the cylinder's oil column
+//                  turns that flow into the force on the piston, against the
+//                  slide's friction. Reads the slide's position and speed now.
+//   stepPhysics    Bullet steps by dt (one substep, passed explicitly).
+//   sweepLaser     the laser asks the rays of the samples of (t0, t1], each at
+//                  its own time and pose (in a field they are cast on a thread
+//                  beside the physics); notes each face that ended.
+//   handleEndedFaces  each ended face, its rays answered, goes to the
+//                  controller; its voltage is commanded at the face's end (the
+//                  dead time runs from then). With the rays on their own
+//                  thread a face may wait for them, and the controller, as long
+//                  as its command cannot have reached the spool: the trace
+//                  rows recorded meanwhile are brought up to date then, so the
+//                  results are the same bit for bit.
+//   stage afterStep  the stage reads the world at t1: the field's stations
+//                  and poses, the rig's series.
+//   recordTrace    a trace row at the trace rate.
+//   finishRun      (after the last step) the last faces, the controller's goodbye.
 
 #include <cstdint>
 #include <deque>
@@ -107,9 +115,19 @@ class Simulation {
   // step.
   void handleEndedFaces(bool all);
   void handleScan(const sensor::Scan& scan, const FaceEnd& end);
-  // One physics step with the valve's flow (its no-load piston speed
-  // [m/s, +left]) into the cylinder and the cylinder's force on the slide.
-  void actuateSlide(double no_load_speed_m_s);
+  // The phases of step(), in order (the file's top comment).
+  void driveStage(double t0_s);
+  // Returns the valve's no-load piston speed [m/s, +left].
+  double openValve(double t0_s);
+  void pushSlide(double no_load_speed_m_s);
+  // The cylinder's force from the valve's flow (no-load piston speed
+  // [m/s, +left]) on the slide, for the coming physics step.
+  void applyCylinder(double no_load_speed_m_s);
+  void stepPhysics();
+  // X_WS0, X_WS1: the sensor's pose at t0_s and t1_s [world].
+  void sweepLaser(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
+                  const Eigen::Isometry3d& X_WS1);
+  void finishRun();
   // Throws naming the controller, the face and the time when a command holds
   // a non-finite number: it must never reach the valve or the results.
   void checkCommand(const rg_command& command, std::size_t face, double t_s) const;

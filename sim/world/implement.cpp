@@ -66,6 +66,9 @@ Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
 }
 
 void Implement::actuateSlide(double cylinder_force_n, const SlideFriction& friction) {
+  // The slide's frame and speed from the bodies' poses now, as the force
+  // acts on them.
+  measureSlideFrame();
   const double v_m_s = slideVelocity_m_s();
   const bool at_rest = std::abs(v_m_s) < friction.stick_speed_m_s;
   // Bullet's motor, held at zero speed since construction, with a force
@@ -89,16 +92,20 @@ void Implement::applySoilDrag(double drag_n_s_per_m) {
   body_->applyCentralForce(toBt(Eigen::Vector3d(-drag_n_s_per_m * v_lateral * lateral_W)));
 }
 
-double Implement::slidePosition_m() const {
-  // Bullet caches the slide position from the last solve, one step old:
-  // recompute it from the bodies' poses now.
+void Implement::measureSlideFrame() const {
+  // Bullet keeps the slide's frame from its last solve, one step old.
   slider_->calculateTransforms(slider_->getRigidBodyA().getCenterOfMassTransform(),
                                slider_->getRigidBodyB().getCenterOfMassTransform());
+}
+
+double Implement::slidePosition_m() const {
+  measureSlideFrame();
   slider_->testLinLimits();
   return slider_->getLinearPos();
 }
 
 double Implement::slideVelocity_m_s() const {
+  measureSlideFrame();
   const btRigidBody& carrier = slider_->getRigidBodyA();
   const Eigen::Vector3d axis_W =
       toEigen(slider_->getCalculatedTransformA().getBasis().getColumn(0));

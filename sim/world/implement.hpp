@@ -62,15 +62,20 @@ class Implement {
   // velocity over the ground [N s/m].
   void applySoilDrag(double drag_n_s_per_m);
 
-  double slidePosition_m() const;  // implement offset along the slide from centre [m, +left]
-  double slideVelocity_m_s() const;
-  Eigen::Isometry3d X_WI() const;  // implement frame, world
-  Eigen::Isometry3d X_WS() const;  // sensor frame, world
+  // Each measured from the bodies' poses now.
+  double slidePosition_m() const;    // implement offset along the slide from centre [m, +left]
+  double slideVelocity_m_s() const;  // of the implement against the carrier [m/s, +left]
+  Eigen::Isometry3d X_WI() const;    // implement frame, world
+  Eigen::Isometry3d X_WS() const;    // sensor frame, world
   // Moves the sensor on its mount by dz_m (the operator sets its height).
   void raiseSensor(double dz_m);
   double mass_kg() const { return mass_kg_; }
 
  private:
+  // Brings the slider's frame (Bullet's calculated transforms) to the
+  // bodies' poses now; the constraint's own copy is one solve old.
+  void measureSlideFrame() const;
+
   btRigidBody* body_ = nullptr;
   btRigidBody* carrier_ = nullptr;        // the mount's carrier
   btSliderConstraint* slider_ = nullptr;  // owned by the world
