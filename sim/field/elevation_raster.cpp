@@ -2,7 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <mutex>
+#include <optional>
 #include <system_error>
 #include <utility>
 
@@ -66,5 +68,58 @@ ElevationModel readElevationRaster(const std::filesystem::path& file, const std:
   if (!call.model) throw InputError(file, call.problem);
   return std::move(*call.model);
 }
+
+namespace {
+
+std::atomic<std::int64_t> rasters_read{0};
+
+// What identifies a raster read: the file as it is now, where the row lies
+// in it and the field's extent.
+struct RasterRead {
+  std::filesystem::path file;
+  std::uintmax_t size = 0;
+  std::filesystem::file_time_type modified;
+  RowPlacement placement;
+  WorldRectangle field;
+
+  bool operator==(const RasterRead& o) const {
+    return file == o.file && size == o.size && modified == o.modified &&
+           placement.origin_x_m == o.placement.origin_x_m &&
+           placement.origin_y_m == o.placement.origin_y_m &&
+           placement.heading_deg == o.placement.heading_deg && field.x_min_m == o.field.x_min_m &&
+           field.x_max_m == o.field.x_max_m && field.y_min_m == o.field.y_min_m &&
+           field.y_max_m == o.field.y_max_m;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const ElevationModel> sharedElevationRaster(const std::filesystem::path& file,
+                                                            const std::string& key,
+                                                            const RowPlacement& placement,
+                                                            const WorldRectangle& field) {
+  static std::mutex guard;
+  static std::optional<RasterRead> last_read;
+  static std::shared_ptr<const ElevationModel> last_model;
+  std::error_code size_error;
+  std::error_code time_error;
+  RasterRead read{std::filesystem::absolute(file), std::filesystem::file_size(file, size_error),
+                  std::filesystem::last_write_time(file, time_error), placement, field};
+  if (size_error || time_error) {
+    // Not a file to identify (missing, unreadable): readElevationRaster says why.
+    ++rasters_read;
+    return std::make_shared<const ElevationModel>(readElevationRaster(file, key, placement, field));
+  }
+  const std::lock_guard<std::mutex> lock(guard);
+  if (!last_read || !(*last_read == read)) {
+    ++rasters_read;
+    last_model =
+        std::make_shared<const ElevationModel>(readElevationRaster(file, key, placement, field));
+    last_read = read;
+  }
+  return last_model;
+}
+
+std::int64_t elevationRastersRead() { return rasters_read; }
 
 }  // namespace rowsim::field

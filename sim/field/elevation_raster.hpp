@@ -3,7 +3,9 @@
 // other raster formats survey and drone software write) for the part of it
 // the field covers, placed in the world frame.
 
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "sim/field/elevation_model.hpp"
@@ -36,5 +38,17 @@ struct WorldRectangle {
 // whole field, or has no data under it.
 ElevationModel readElevationRaster(const std::filesystem::path& file, const std::string& key,
                                    const RowPlacement& placement, const WorldRectangle& field);
+
+// readElevationRaster, read once for both who ask for the same raster in a
+// process (the scenario's check that it covers the field, then the run's
+// field): the same file (by its path, size and modification time), the same
+// placement and the same field give the model read last. Thread-safe.
+std::shared_ptr<const ElevationModel> sharedElevationRaster(const std::filesystem::path& file,
+                                                            const std::string& key,
+                                                            const RowPlacement& placement,
+                                                            const WorldRectangle& field);
+
+// How many rasters this process has read from their files [-] (for tests).
+std::int64_t elevationRastersRead();
 
 }  // namespace rowsim::field

@@ -104,10 +104,11 @@ FieldSpecs fieldSpecs(const scenario::Scenario& s) {
   terrain.groove_fill_rms_m = mmToM(s.field.groove_fill_mm);
   terrain.line = specs.line;
   if (!s.field.terrain.empty()) {
-    terrain.measured = std::make_shared<field::ElevationModel>(field::readElevationRaster(
+    // The model the scenario's check read (the same file, placement and field).
+    terrain.measured = field::sharedElevationRaster(
         s.resolve(s.field.terrain), "field.terrain",
         {s.field.terrain_origin_x_m, s.field.terrain_origin_y_m, s.field.terrain_heading_deg},
-        {terrain.x_min_m, terrain.x_max_m, terrain.y_min_m, terrain.y_max_m}));
+        {terrain.x_min_m, terrain.x_max_m, terrain.y_min_m, terrain.y_max_m});
   }
   if (!groove) specs.plants = plantSpec(s, specs.line);
   return specs;

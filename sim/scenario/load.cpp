@@ -562,7 +562,8 @@ void checkMeasuredTerrain(const Scenario& s) {
                                       s.field.terrain_heading_deg};
   const field::WorldRectangle extent{0.0, s.field.length_m, -0.5 * s.field.width_m,
                                      0.5 * s.field.width_m};
-  field::readElevationRaster(s.resolve(s.field.terrain), "field.terrain", placement, extent);
+  // Read once: the run's field takes the same model (sharedElevationRaster).
+  field::sharedElevationRaster(s.resolve(s.field.terrain), "field.terrain", placement, extent);
 }
 
 }  // namespace

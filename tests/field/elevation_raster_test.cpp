@@ -87,6 +87,27 @@ TEST_F(ElevationRaster, APlaneIsReadBackInTheWorldFrameRelativeToTheOrigin) {
   EXPECT_NEAR(dem.height_m(30.0, 0.0), 30.0 * (0.02 * s - 0.01 * c), kFloat32_m);
 }
 
+TEST_F(ElevationRaster, TheScenariosCheckAndTheRunsFieldShareOneRead) {
+  const std::filesystem::path file = writeTiff(planeTiff());
+  const RowPlacement placement{kOriginEast_m, kOriginNorth_m, kHeading_deg};
+  const std::int64_t before = elevationRastersRead();
+  const auto checked = sharedElevationRaster(file, "field.terrain", placement, kField);
+  const auto run = sharedElevationRaster(file, "field.terrain", placement, kField);
+  EXPECT_EQ(elevationRastersRead(), before + 1);
+  EXPECT_EQ(checked.get(), run.get());
+  // Another placement or field is another read.
+  const auto turned =
+      sharedElevationRaster(file, "field.terrain", {kOriginEast_m, kOriginNorth_m, 31.0}, kField);
+  EXPECT_EQ(elevationRastersRead(), before + 2);
+  EXPECT_NE(turned->height_m(30.0, 0.0), run->height_m(30.0, 0.0));
+  // A file written anew (another size or time) is read again.
+  test::GeoTiff taller = planeTiff();
+  taller.height = 210;
+  writeTiff(taller);
+  sharedElevationRaster(file, "field.terrain", placement, kField);
+  EXPECT_EQ(elevationRastersRead(), before + 3);
+}
+
 TEST_F(ElevationRaster, ARotatedRasterIsPlacedByItsGeotransform) {
   test::GeoTiff tiff = planeTiff();
   // Pixels turned 90 degrees: columns run south, rows run east.
