@@ -44,7 +44,7 @@ struct Row {
   std::string thesis;
   std::string rowsim;
   std::string band;
-  std::string verdict;  // "pass", "FAIL" or "report" (no band)
+  Verdict verdict = Verdict::kReport;  // kReport: no band
 };
 
 class Validation {
@@ -110,19 +110,19 @@ class Validation {
   // A reference row's verdict, with what rowsim measured as shown.
   void add(const ReferenceRow& ref, const std::string& rowsim, bool pass) {
     rows_.push_back({ref.id, ref.experiment, ref.quantity, ref.thesisShown(), rowsim,
-                     ref.bandShown(), pass ? "pass" : "FAIL"});
+                     ref.bandShown(), pass ? Verdict::kPass : Verdict::kFail});
   }
   void report(const ReferenceRow& ref, const std::string& rowsim) {
     rows_.push_back(
-        {ref.id, ref.experiment, ref.quantity, ref.thesisShown(), rowsim, "—", "report"});
+        {ref.id, ref.experiment, ref.quantity, ref.thesisShown(), rowsim, "—", Verdict::kReport});
   }
   const std::vector<Row>& rows() const { return rows_; }
   std::vector<std::string> extra_markdown;  // further tables (Bode, figure 6.5 grid, beyond)
   std::vector<std::string> plots;           // under plots/
 
   bool anyFailed() const {
-    bool failed =
-        std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.verdict == "FAIL"; });
+    bool failed = std::any_of(rows_.begin(), rows_.end(),
+                              [](const Row& r) { return r.verdict == Verdict::kFail; });
     for (const CaseResult& r : results_) failed = failed || r.exit_code > 1;
     return failed;
   }
@@ -366,7 +366,7 @@ double lagAt(const std::vector<metrics::BodePoint>& points, double f_hz) {
 // The frequency-response checks; false when the row's check is not one of them.
 bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
   const auto& p = m.reference;
-  if (ref.check == "bandwidth") {
+  if (ref.check == Check::kBandwidth) {
     const metrics::Bandwidth bw = metrics::bandwidth3dB(p);
     double bandwidth = bw.bandwidth_3db_hz;
     std::string shown = numberText(bandwidth);
@@ -378,20 +378,20 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
               numberText(bandwidth) + ")";
     }
     v.add(ref, shown, bw.found && inBand(ref, bandwidth));
-  } else if (ref.check == "gain_falls") {
+  } else if (ref.check == Check::kGainFalls) {
     bool falls = true;
     for (std::size_t i = 1; i < p.size(); ++i) {
       // The dead band's ripple at low frequency [dB].
       falls = falls && p[i].gain_db < p[i - 1].gain_db + ref.parameter("ripple_db");
     }
     v.add(ref, falls ? "falls" : "does not fall", falls);
-  } else if (ref.check == "lag_grows") {
+  } else if (ref.check == Check::kLagGrows) {
     bool grows = true;
     for (std::size_t i = 1; i < p.size(); ++i) {
       grows = grows && p[i].phase_lag_deg > p[i - 1].phase_lag_deg;
     }
     v.add(ref, grows ? "grows" : "does not grow", grows);
-  } else if (ref.check == "lag_steeper_above") {
+  } else if (ref.check == Check::kLagSteeperAbove) {
     // Lag slopes [deg/decade] below and above the corner frequency.
     const double corner_hz = ref.parameter("corner_hz");
     const double low_hz = m.frequencies_hz.front();
@@ -401,7 +401,7 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
         (lagAt(p, high_hz) - lagAt(p, corner_hz)) / std::log10(high_hz / corner_hz);
     v.add(ref, numberText(below) + " below, " + numberText(above) + " above",
           above >= ref.parameter("steeper_factor") * below);
-  } else if (ref.check == "wider_deadband_lags_more") {
+  } else if (ref.check == Check::kWiderDeadbandLagsMore) {
     double lag_reference = 0, lag_wider = 0;
     for (const auto& q : m.reference) lag_reference += q.phase_lag_deg / m.reference.size();
     for (const auto& q : m.wider) {
@@ -409,9 +409,9 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
     }
     v.add(ref, numberText(lag_wider) + " vs " + numberText(lag_reference),
           lag_wider > lag_reference);
-  } else if (ref.check == "staircase_below" || ref.check == "staircase_from") {
+  } else if (ref.check == Check::kStaircaseBelow || ref.check == Check::kStaircaseFrom) {
     // Stops per cycle beyond the two reversals mean a staircase.
-    const bool below = ref.check == "staircase_below";
+    const bool below = ref.check == Check::kStaircaseBelow;
     const double limit_hz = ref.parameter(below ? "below_hz" : "from_hz");
     const double reversals = ref.parameter("stairs_per_cycle");
     bool pass = true;
@@ -432,11 +432,11 @@ bool evaluateBode(Validation& v, const ReferenceRow& ref, const Measured& m) {
 
 // One row of the reference file, evaluated as its `check` says.
 void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
-  if (ref.check == "band") {
+  if (ref.check == Check::kBand) {
     v.add(ref, v.meanSpread(ref.run, ref.metric), inBand(ref, v.mean(ref.run, ref.metric)));
-  } else if (ref.check == "report") {
+  } else if (ref.check == Check::kReport) {
     v.report(ref, v.meanSpread(ref.run, ref.metric));
-  } else if (ref.check == "increasing") {
+  } else if (ref.check == Check::kIncreasing) {
     std::string shown;
     bool rising = true;
     double previous = -INFINITY;
@@ -447,22 +447,23 @@ void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
       previous = x;
     }
     v.add(ref, shown, rising);
-  } else if (ref.check == "greater") {
+  } else if (ref.check == Check::kGreater) {
     const double low = v.mean(ref.runs.at(0), ref.metric);
     const double high = v.mean(ref.runs.at(1), ref.metric);
     v.add(ref, numberText(low) + " -> " + numberText(high), high > low);
-  } else if (ref.check == "ratio_band") {
+  } else if (ref.check == Check::kRatioBand) {
     const double ratio = v.mean(ref.runs.at(1), ref.metric) / v.mean(ref.runs.at(0), ref.metric);
     v.add(ref, numberText(ratio), ratio >= *ref.band_min && ratio <= *ref.band_max);
-  } else if (ref.check == "best_grid_pair") {
+  } else if (ref.check == Check::kBestGridPair) {
     const std::string expected = "N=" + numberText(ref.parameter("moving_average")) +
                                  ", D=" + numberText(ref.parameter("deadband_mm"));
     v.add(ref, m.best_grid_pair, m.best_grid_pair == expected);
   } else if (m.reference.size() < 3) {
     v.add(ref, "missing Bode data", false);
   } else if (!evaluateBode(v, ref, m)) {
-    throw std::invalid_argument("thesis reference " + ref.id + ": unknown check '" + ref.check +
-                                "'");
+    throw std::invalid_argument("thesis reference " + ref.id + ": check '" +
+                                kCheckNames[static_cast<std::size_t>(ref.check)] +
+                                "' has no evaluation");
   }
 }
 
@@ -556,7 +557,7 @@ std::string markdown(const Validation& v, const ValidateRequest& r) {
   for (const Row& row : v.rows()) {
     md << "| " << row.experiment << " | " << row.quantity << " | " << row.thesis << " | "
        << row.rowsim << " | " << row.band << " | "
-       << (row.verdict == "FAIL" ? "**FAIL**" : row.verdict) << " |\n";
+       << (row.verdict == Verdict::kFail ? "**FAIL**" : name(row.verdict)) << " |\n";
   }
   md << "\n";
   for (const auto& extra : v.extra_markdown) md << extra << "\n";
@@ -639,7 +640,7 @@ int validateCommand(const ValidateRequest& request) {
                             {"thesis", row.thesis},
                             {"rowsim", row.rowsim},
                             {"band", row.band},
-                            {"verdict", row.verdict}});
+                            {"verdict", name(row.verdict)}});
   }
   json["seeds"] = request.seeds;
   json["sets"] = request.sets;
@@ -656,7 +657,7 @@ int validateCommand(const ValidateRequest& request) {
       std::cout << std::left << std::setw(42) << row.experiment.substr(0, 41) << std::setw(46)
                 << row.quantity.substr(0, 45) << std::setw(14) << row.thesis.substr(0, 13)
                 << std::setw(36) << row.rowsim.substr(0, 35) << std::setw(18)
-                << row.band.substr(0, 17) << row.verdict << "\n";
+                << row.band.substr(0, 17) << name(row.verdict) << "\n";
     }
     std::cout << "wrote " << folder.target().string() << "/validation.md\n";
   }

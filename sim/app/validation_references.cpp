@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -62,7 +63,6 @@ ReferenceRow readRow(const YAML::Node& node, const std::string& where) {
                                               {"experiment", &row.experiment},
                                               {"source", &row.source},
                                               {"quantity", &row.quantity},
-                                              {"check", &row.check},
                                               {"run", &row.run},
                                               {"metric", &row.metric},
                                               {"thesis_text", &row.thesis_text},
@@ -73,6 +73,15 @@ ReferenceRow readRow(const YAML::Node& node, const std::string& where) {
     const std::string at = where + "." + key;
     if (text.count(key) > 0) {
       *text[key] = entry.second.as<std::string>();
+    } else if (key == "check") {
+      const std::string name = entry.second.as<std::string>();
+      const auto known = std::find(kCheckNames.begin(), kCheckNames.end(), name);
+      if (known == kCheckNames.end()) {
+        std::string choices;
+        for (const std::string& c : kCheckNames) choices += (choices.empty() ? "" : ", ") + c;
+        throw InputError(at, "unknown check '" + name + "'; expected one of " + choices);
+      }
+      row.check = static_cast<Check>(known - kCheckNames.begin());
     } else if (key == "thesis") {
       row.thesis = number(entry.second, at);
     } else if (key == "runs") {

@@ -13,12 +13,50 @@
 
 namespace rowsim::app {
 
+// How a row is evaluated (the file's `check`; its comments say what each
+// asks of the runs).
+enum class Check {
+  kBand,                   // the metric's mean lies in the band
+  kReport,                 // shown, not checked
+  kIncreasing,             // the metric grows along `runs`
+  kGreater,                // the second run's metric exceeds the first's
+  kRatioBand,              // a ratio of two metrics lies in the band
+  kBestGridPair,           // figure 6.5's best (N, D) pair
+  kBandwidth,              // the -3 dB frequency of the Bode sweep
+  kGainFalls,              // the gain falls with frequency
+  kLagGrows,               // the phase lag grows with frequency
+  kLagSteeperAbove,        // the lag grows faster above a corner
+  kWiderDeadbandLagsMore,  // a wider dead band lags more
+  kStaircaseBelow,         // the crank stops between reversals below a frequency
+  kStaircaseFrom,          // ... from a frequency on
+};
+// The names the file writes, indexed by the enum's value.
+inline const std::vector<std::string> kCheckNames{"band",
+                                                  "report",
+                                                  "increasing",
+                                                  "greater",
+                                                  "ratio_band",
+                                                  "best_grid_pair",
+                                                  "bandwidth",
+                                                  "gain_falls",
+                                                  "lag_grows",
+                                                  "lag_steeper_above",
+                                                  "wider_deadband_lags_more",
+                                                  "staircase_below",
+                                                  "staircase_from"};
+
+// A row's verdict in the table.
+enum class Verdict { kPass, kFail, kReport };
+inline const char* name(Verdict v) {
+  return v == Verdict::kPass ? "pass" : v == Verdict::kFail ? "FAIL" : "report";
+}
+
 struct ReferenceRow {
   std::string id;                  // stable name, e.g. "step_60mm.settling_time"
   std::string experiment;          // the table's first column
   std::string source;              // where the thesis gives it: "table 6.2", "figure 6.30"
   std::string quantity;            // the table's second column, with its unit
-  std::string check;               // how it is evaluated: "band", "report", "increasing", ...
+  Check check = Check::kReport;    // how it is evaluated
   std::string run;                 // the run key of a single-run check
   std::vector<std::string> runs;   // the run keys of a comparison, in order
   std::string metric;              // a name of sim/metrics/metric_table.hpp

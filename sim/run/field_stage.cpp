@@ -197,7 +197,7 @@ class FieldStage : public Stage {
   }
 
   void makeDriverPath() {
-    if (s_.driver.mode == "replay") {
+    if (s_.driver.mode == scenario::DriverMode::kReplay) {
       replay_ =
           readInterpolationTable(s_.resolve(s_.driver.track_csv), "distance_m, lateral_offset_m");
       return;

@@ -792,9 +792,9 @@ void validateScenario(const Scenario& s) {
           "field.length_m must be at least tractor.run_up_m + tractor.run_length_m + 4 m "
           "(the tractor's length and the sensor's lead) = " +
               std::to_string(needed_m) + " m");
-  require(s.driver.mode != "replay" || !s.driver.track_csv.empty(),
+  require(s.driver.mode != DriverMode::kReplay || !s.driver.track_csv.empty(),
           "driver.mode 'replay' needs driver.track_csv");
-  if (s.sim.type == SimType::kField && s.driver.mode == "replay") checkReplayTrack(s);
+  if (s.sim.type == SimType::kField && s.driver.mode == DriverMode::kReplay) checkReplayTrack(s);
   if (s.sim.type == SimType::kField && !s.field.line_csv.empty()) checkSurveyedLine(s);
   if (s.sim.type == SimType::kField && !s.field.plants_csv.empty()) checkSurveyedPlants(s);
   if (s.sim.type == SimType::kField && !s.field.terrain.empty()) checkMeasuredTerrain(s);

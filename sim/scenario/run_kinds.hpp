@@ -1,6 +1,6 @@
 #pragma once
 // The kinds of run a scenario names (sim.type, field.target, rig.motion,
-// rig.target),
+// rig.target, driver.mode),
 // read from their text once, when the scenario loads; code compares the
 // enums. The scenario file, `rowsim keys` and the JSON dumps use the names
 // below, indexed by the enum's value: the schema's choices are these lists.
@@ -17,11 +17,13 @@ enum class SimType { kField, kRig };       // the tractor drives a row; the indo
 enum class FieldTarget { kGroove, kRow };  // line-marker V-groove; soybean rows
 enum class RigMotion { kStep, kCrank, kTrajectory };  // sliding plate; crank; rig.trajectory_csv
 enum class RigTarget { kVModel, kCropModel };         // cardboard V-model; a replica soybean plant
+enum class DriverMode { kWeave, kReplay };  // a seeded human weave; follow driver.track_csv
 
 inline const std::vector<std::string> kSimTypeNames{"field", "rig"};
 inline const std::vector<std::string> kFieldTargetNames{"groove", "row"};
 inline const std::vector<std::string> kRigMotionNames{"step", "crank", "trajectory"};
 inline const std::vector<std::string> kRigTargetNames{"v_model", "crop_model"};
+inline const std::vector<std::string> kDriverModeNames{"weave", "replay"};
 
 inline const std::string& name(SimType type) {
   return kSimTypeNames[static_cast<std::size_t>(type)];
@@ -31,6 +33,9 @@ inline const std::string& name(FieldTarget target) {
 }
 inline const std::string& name(RigMotion motion) {
   return kRigMotionNames[static_cast<std::size_t>(motion)];
+}
+inline const std::string& name(DriverMode mode) {
+  return kDriverModeNames[static_cast<std::size_t>(mode)];
 }
 inline const std::string& name(RigTarget target) {
   return kRigTargetNames[static_cast<std::size_t>(target)];

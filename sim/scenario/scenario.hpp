@@ -103,13 +103,13 @@ struct TractorParams {
 
 // The driver: a person steering along the row, weaving as people do.
 struct DriverParams {
-  std::string mode = "weave";      // "weave": seeded human weave; "replay": follow track_csv
-  double weave_rms_mm = 50;        // RMS of the intended lateral path about the row [mm]
-  double weave_correlation_m = 4;  // correlation length of the weave along travel [m]
-  double drift_fraction = 0.5;     // share of the weave's variance in the slow drift [-]
-  double lookahead_m = 2.5;        // preview distance of the driver's aim point [m]
-  double reaction_time_s = 0.3;    // delay between seeing and steering [s]
-  std::string track_csv;           // replay: CSV (distance_m, lateral_offset_m)
+  DriverMode mode = DriverMode::kWeave;  // a seeded human weave, or replay track_csv
+  double weave_rms_mm = 50;              // RMS of the intended lateral path about the row [mm]
+  double weave_correlation_m = 4;        // correlation length of the weave along travel [m]
+  double drift_fraction = 0.5;           // share of the weave's variance in the slow drift [-]
+  double lookahead_m = 2.5;              // preview distance of the driver's aim point [m]
+  double reaction_time_s = 0.3;          // delay between seeing and steering [s]
+  std::string track_csv;                 // replay: CSV (distance_m, lateral_offset_m)
 };
 
 // The implement on the hydraulic side-shift slide.

@@ -124,7 +124,7 @@ std::vector<KeySpec> makeKeys() {
                  "hitch point 'x, y, z' in the chassis link's frame, for a model without a "
                  "hitch link (replaces hitch_link)"),
 
-      ROWSIM_CHOICE("driver.mode", driver.mode, (std::vector<std::string>{"weave", "replay"}),
+      ROWSIM_CHOICE("driver.mode", driver.mode, kDriverModeNames,
                     "weave: seeded human weave; replay: follow driver.track_csv"),
       ROWSIM_KEY("driver.weave_rms_mm", driver.weave_rms_mm, "mm", 0, 500,
                  "RMS of the driver's intended path about the row"),

@@ -18,7 +18,7 @@ namespace rowsim::scenario {
 // of its key's choices, the choice's index being the enum's value.
 using ValueRef =
     std::variant<double*, int*, bool*, std::string*, std::optional<double>*, std::uint64_t*,
-                 SimType*, FieldTarget*, RigMotion*, RigTarget*, field::SoybeanStage*>;
+                 SimType*, FieldTarget*, RigMotion*, RigTarget*, DriverMode*, field::SoybeanStage*>;
 
 struct KeySpec {
   const char* key;   // dotted name, e.g. "sensor.mirror_rpm"

@@ -13,10 +13,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 
 #include "sim/app/validation_references.hpp"
+#include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace rowsim::app {
@@ -31,16 +33,34 @@ TEST(ThesisReferences, EveryRowNamesAKnownCheckRunAndMetric) {
   const ThesisReferences refs = loadReferences(thesisReferencesFile());
   EXPECT_GT(refs.rows.size(), 40u);
   for (const ReferenceRow& row : refs.rows) {
-    if (row.check == "band") {
+    if (row.check == Check::kBand) {
       EXPECT_TRUE(row.hasBand()) << row.id;
     }
-    if (row.check == "band" || row.check == "report") {
+    if (row.check == Check::kBand || row.check == Check::kReport) {
       EXPECT_FALSE(row.run.empty()) << row.id;
       EXPECT_FALSE(row.metric.empty()) << row.id;
     }
   }
   EXPECT_TRUE(std::filesystem::exists(refs.step_grid));
   EXPECT_TRUE(std::filesystem::exists(refs.frequency_response));
+}
+
+TEST(ThesisReferences, AnUnknownCheckIsNamedWithTheRowAndTheKnownOnes) {
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "rowsim_references_unknown_check.yaml";
+  std::ofstream(file) << "step_grid: indoor/step_grid.yaml\nfrequency_response: "
+                         "indoor/frequency_response.yaml\nruns: []\nrows:\n  - {id: a.b, "
+                         "experiment: e, source: s, quantity: q, "
+                         "check: median, thesis: 1}\n";
+  try {
+    loadReferences(file);
+    ADD_FAILURE() << "an unknown check was read";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("unknown check 'median'"), std::string::npos) << message;
+    EXPECT_NE(message.find("band, report, increasing"), std::string::npos) << message;
+  }
+  std::filesystem::remove(file);
 }
 
 TEST(ThesisReferences, ShippedExpectBoundsAgreeWithTheBands) {
@@ -50,7 +70,7 @@ TEST(ThesisReferences, ShippedExpectBoundsAgreeWithTheBands) {
     if (!run.sets.empty()) continue;  // an override: the scenario's expect is not this run's
     const scenario::Scenario s = scenario::loadScenario(run.scenario);
     for (const ReferenceRow& row : refs.rows) {
-      if (row.check != "band" || row.run != run.key) continue;
+      if (row.check != Check::kBand || row.run != run.key) continue;
       const auto bound = s.expect.find(row.metric);
       if (bound == s.expect.end()) continue;
       ++compared;
