@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-"""The groove's field error budget (docs/error-budget.md): the implement's
-mean-square error on the line-marker groove split by source.
+"""The field error budget (docs/error-budget.md): the implement's
+mean-square error in the field split by source, on the line-marker groove
+(--target groove, the default) or on soybean rows (--target soybean).
 
-Every source of the ragged groove (field.groove_*) is switched on alone,
-left out of all the others, and all are on together, 10 seeds a speed at
-0.5 / 1.0 / 1.5 m/s; "none" is the clean V (the loop's own error). Prints
-the Markdown tables of docs/error-budget.md.
+Every source is switched on alone, left out of all the others, and all are
+on together, 10 seeds a speed at 0.5 / 1.0 / 1.5 m/s; "none" has every
+source off (the groove: the clean V; soybean: flat soil, a regular row of
+identical plants, a noiseless sensor and a valve without hysteresis), the
+loop's own error. Prints the Markdown tables of docs/error-budget.md.
 
-    python3 scenarios/validation/error_budget.py build/rowsim [--seeds 10] [-j 2]
+    python3 scenarios/validation/error_budget.py build/rowsim [--target groove|soybean] [--seeds 10] [-j 2]
 """
 import argparse
 import concurrent.futures
@@ -20,12 +22,22 @@ import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SPEEDS = ["0.5", "1.0", "1.5"]
-# Each source and the keys that switch it off.
-SOURCES = {
-    "shift": ["field.groove_shift_mm=0"],
-    "crumble": ["field.groove_crumble_mm=0"],
-    "fill": ["field.groove_fill_mm=0"],
+# Each target's scenario (by speed) and its sources with the keys that switch each off.
+TARGETS = {
+    "groove": ("line_marker", {
+        "shift": ["field.groove_shift_mm=0"],
+        "crumble": ["field.groove_crumble_mm=0"],
+        "fill": ["field.groove_fill_mm=0"],
+    }),
+    "soybean": ("soybean", {
+        "soil roughness": ["field.roughness_rms_mm=0"],
+        "plant scatter": ["field.plant_scatter_across_mm=0", "field.plant_scatter_along_mm=0"],
+        "plant variety": ["field.plant_size_variation=0", "field.plant_stage_spread=0"],
+        "range noise": ["sensor.range_noise_mm=0"],
+        "valve hysteresis": ["hydraulics.spool_hysteresis_v=0"],
+    }),
 }
+SCENARIO, SOURCES = TARGETS["groove"]
 
 
 def configurations():
@@ -40,7 +52,7 @@ def configurations():
 
 def run(rowsim, speed, seed, sets, folder):
     out = folder / f"{speed}_{seed}_{abs(hash(tuple(sets)))}"
-    cmd = [rowsim, "run", str(ROOT / f"scenarios/field/line_marker_{speed}.yaml"), "--seed",
+    cmd = [rowsim, "run", str(ROOT / f"scenarios/field/{SCENARIO}_{speed}.yaml"), "--seed",
            str(seed), "--quiet", "--no-report", "--threads", "1", "--out", str(out)]
     for s in sets:
         cmd += ["--set", s]
@@ -53,9 +65,12 @@ def run(rowsim, speed, seed, sets, folder):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("rowsim")
+    parser.add_argument("--target", choices=sorted(TARGETS), default="groove")
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("-j", type=int, default=2)
     args = parser.parse_args()
+    global SCENARIO, SOURCES
+    SCENARIO, SOURCES = TARGETS[args.target]
     table = {}
     with tempfile.TemporaryDirectory(prefix="rowsim_budget_") as tmp, \
             concurrent.futures.ThreadPoolExecutor(args.j) as pool:
@@ -83,8 +98,8 @@ def main():
             cells.append(f"{ms:.0f} ({ms ** 0.5:.1f}); {mean(name, speed, 'detection_rms_mm'):.1f}")
         print(f"| {name} | " + " | ".join(cells) + " |")
 
-    print("\nShare of the implement's mean square [mm^2] by source: added alone to the clean "
-          "V, and lost when left out of all\n")
+    print("\nShare of the implement's mean square [mm^2] by source: added alone to none, "
+          "and lost when left out of all\n")
     print("| source | " + " | ".join(f"{s} m/s alone / last in" for s in SPEEDS) + " |")
     print("| --- | " + " | ".join("---" for _ in SPEEDS) + " |")
     for source in SOURCES:
@@ -99,7 +114,13 @@ def main():
     cells = []
     for speed in SPEEDS:
         cells.append(f"{mean('none', speed, 'implement_rms_mm', square=True):.0f}")
-    print("| the loop itself (clean V) | " + " | ".join(cells) + " |")
+    print("| the loop itself (none) | " + " | ".join(cells) + " |")
+    # How far a row's mean moves by chance: the seeds' spread of RMS^2.
+    cells = []
+    for speed in SPEEDS:
+        values = [m["implement_rms_mm"] ** 2 for m in table[("all", speed)]]
+        cells.append(f"{statistics.stdev(values) / len(values) ** 0.5:.0f}")
+    print("| standard error of a mean over the seeds (all) | " + " | ".join(cells) + " |")
     return 0
 
 
