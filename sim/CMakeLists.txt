@@ -77,6 +77,7 @@ add_library(rowsim_app
   app/tune_command.cpp
   app/bench_command.cpp
   app/transport_bench.cpp
+  app/startup_bench.cpp
   app/length_bench.cpp
   app/model_check_command.cpp
   app/validate_command.cpp

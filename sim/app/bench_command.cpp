@@ -16,6 +16,7 @@
 #include "sim/app/length_bench.hpp"
 #include "sim/app/output_folder.hpp"
 #include "sim/app/run_pipeline.hpp"
+#include "sim/app/startup_bench.hpp"
 #include "sim/app/transport_bench.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/malloc_tunables.hpp"
@@ -274,6 +275,13 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
       ->check(CLI::Range(20.0, 4990.0));
   bench->add_option("--set", request.sets,
                     "override a scenario key, e.g. --set sim.physics_rate_hz=500 (repeatable)");
+  bench->add_flag("--startup", request.startup,
+                  "time what rowsim pays outside the physics: keys, --version, a short run against "
+                  "its step loop, valgrind and gdb");
+  bench->add_flag("--studies", request.studies,
+                  "with --startup: also validate --seeds 10 and a sweep against their step loops");
+  bench->add_option("--sweep-cases", request.sweep_cases, "with --studies: the sweep's cases")
+      ->check(CLI::Range(1, 10000));
   bench
       ->add_option("--threads", request.threads,
                    "threads the timed run may use, as rowsim run --threads (default as there)")
@@ -281,6 +289,10 @@ void addBenchCommand(CLI::App& app, BenchRequest& request) {
 }
 
 int benchCommand(const BenchRequest& request) {
+  if (request.startup) {
+    benchStartup(request.repeat, request.studies, request.sweep_cases);
+    return 0;
+  }
   if (request.transports || !request.controllers.empty()) {
     const scenario::Scenario s = request.scenario_file.empty()
                                      ? scenario::defaultScenario()

@@ -9,7 +9,8 @@
 // memory and its time per metre at either end (length_bench.hpp).
 // With --transports or --controller SPEC...: only the controller transports
 // side by side (default scenario: the built-in soybean run at 1.0 m/s, as
-// `rowsim run` runs it).
+// `rowsim run` runs it). With --startup: only what rowsim pays outside the
+// physics (startup_bench.hpp).
 
 #include <optional>
 #include <string>
@@ -30,6 +31,9 @@ struct BenchRequest {
   std::vector<std::string> sets;         // --set KEY=VALUE overrides, applied in order
   std::vector<std::string> controllers;  // compare these controller specs instead
   std::optional<int> threads;            // --threads; none: defaultRunThreads()
+  bool startup = false;   // what rowsim pays outside the physics instead (startup_bench.hpp)
+  bool studies = false;   // --startup: also validate and a sweep (minutes)
+  int sweep_cases = 200;  // --startup --studies: the sweep's cases [-]
 };
 
 void addBenchCommand(CLI::App& app, BenchRequest& request);

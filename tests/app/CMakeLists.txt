@@ -23,22 +23,26 @@ set_tests_properties(app.VersionIsWhatSummariesRecord PROPERTIES LABELS unit)
 # Debuggers, tracers and the loader run rowsim as it is: a short command
 # never starts itself again, and a run does not under them
 # (sim/core/malloc_tunables.hpp). gdb and valgrind where they are installed.
-add_test(NAME app.RowsimRunsAsItIsUnderTheLoader
-         COMMAND sh -c "\"$1\" \"$2\" keys > /dev/null && \"$1\" \"$2\" run --quiet --no-report \
---set tractor.run_length_m=6 --out \"$3\" && grep -q '\"malloc_tunables\": \"none' \"$3/summary.json\"" sh
-                 /lib64/ld-linux-x86-64.so.2 $<TARGET_FILE:rowsim>
-                 ${CMAKE_CURRENT_BINARY_DIR}/out_under_loader)
-set_tests_properties(app.RowsimRunsAsItIsUnderTheLoader PROPERTIES LABELS unit)
-find_program(ROWSIM_GDB gdb)
-if(ROWSIM_GDB)
-  add_test(NAME app.RowsimKeysRunsUnderGdb
-           COMMAND sh -c "\"$1\" -batch -ex run --args \"$2\" keys 2>&1 | grep -q 'exited normally'" sh
-                   ${ROWSIM_GDB} $<TARGET_FILE:rowsim>)
-  set_tests_properties(app.RowsimKeysRunsUnderGdb PROPERTIES LABELS unit)
-endif()
-find_program(ROWSIM_VALGRIND valgrind)
-if(ROWSIM_VALGRIND)
-  add_test(NAME app.RowsimKeysRunsUnderValgrind
-           COMMAND ${ROWSIM_VALGRIND} -q --tool=none $<TARGET_FILE:rowsim> keys)
-  set_tests_properties(app.RowsimKeysRunsUnderValgrind PROPERTIES LABELS unit)
+# Not in the sanitizer tree: valgrind cannot run an AddressSanitizer build,
+# and LeakSanitizer refuses to run under ptrace (gdb).
+if(NOT ROWSIM_SANITIZE)
+  add_test(NAME app.RowsimRunsAsItIsUnderTheLoader
+           COMMAND sh -c "\"$1\" \"$2\" keys > /dev/null && \"$1\" \"$2\" run --quiet --no-report \
+  --set tractor.run_length_m=6 --out \"$3\" && grep -q '\"malloc_tunables\": \"none' \"$3/summary.json\"" sh
+                   /lib64/ld-linux-x86-64.so.2 $<TARGET_FILE:rowsim>
+                   ${CMAKE_CURRENT_BINARY_DIR}/out_under_loader)
+  set_tests_properties(app.RowsimRunsAsItIsUnderTheLoader PROPERTIES LABELS unit)
+  find_program(ROWSIM_GDB gdb)
+  if(ROWSIM_GDB)
+    add_test(NAME app.RowsimKeysRunsUnderGdb
+             COMMAND sh -c "\"$1\" -batch -ex run --args \"$2\" keys 2>&1 | grep -q 'exited normally'" sh
+                     ${ROWSIM_GDB} $<TARGET_FILE:rowsim>)
+    set_tests_properties(app.RowsimKeysRunsUnderGdb PROPERTIES LABELS unit)
+  endif()
+  find_program(ROWSIM_VALGRIND valgrind)
+  if(ROWSIM_VALGRIND)
+    add_test(NAME app.RowsimKeysRunsUnderValgrind
+             COMMAND ${ROWSIM_VALGRIND} -q --tool=none $<TARGET_FILE:rowsim> keys)
+    set_tests_properties(app.RowsimKeysRunsUnderValgrind PROPERTIES LABELS unit)
+  endif()
 endif()

@@ -325,6 +325,29 @@ TEST(Cli, BenchLengthReportsPeakMemoryAndTimePerMetreAtBothEnds) {
   EXPECT_NE(short_run.output.find("--length-m"), std::string::npos) << short_run.output;
 }
 
+// The bench's scratch folders (startup_bench.cpp), in the temporary folder.
+int benchScratchFolders() {
+  int found = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
+    found += e.path().filename().string().rfind("rowsim-bench-", 0) == 0 ? 1 : 0;
+  }
+  return found;
+}
+
+TEST(Cli, BenchStartupReportsEachGoalAndLeavesNothingBehind) {
+  const int before = benchScratchFolders();
+  const CommandResult r = runRowsim("bench --startup --repeat 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* line :
+       {"`rowsim keys` | ", "`rowsim --version` | ", "process against its step loop | ",
+        "valgrind --tool=none", "gdb -batch"}) {
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << " in:\n" << r.output;
+  }
+  EXPECT_NE(r.output.find("x | <= 1.3x |"), std::string::npos) << r.output;
+  EXPECT_EQ(benchScratchFolders(), before) << "a rowsim-bench-* folder was left behind";
+}
+
 // Runs the short field run with GLIBC_TUNABLES set to `caller` (unset for
 // nullptr) and an exec: controller that first writes down what it was
 // given: rowsim's summary says which malloc tunables it ran with; the
