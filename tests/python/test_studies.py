@@ -1,6 +1,7 @@
 """rowsim.sweep and rowsim.validate: studies as DataFrames."""
 
 import os
+import resource
 import signal
 
 import pytest
@@ -42,6 +43,7 @@ class CrashesWithDeadband7:
 
     def step(self, scan):
         if self.crash:
+            resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # no core file in the source tree
             os.kill(os.getpid(), signal.SIGSEGV)
         return 0.0
 
