@@ -1,6 +1,5 @@
 #include "sim/python/python_controller.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -137,14 +136,6 @@ rg_command PythonController::exchange(const rg_scan& scan, std::uint64_t face) {
     command = toCommand(answer);
   } catch (const std::invalid_argument& e) {
     throw control::ControllerFault(name(), when, e.what());
-  }
-  // As every transport refuses it: a non-finite number never reaches the valve.
-  if (!std::isfinite(command.voltage_v) || !std::isfinite(command.target_y_m)) {
-    throw control::ControllerFault(
-        name(), when,
-        std::string("returned a non-finite ") +
-            (!std::isfinite(command.voltage_v) ? "voltage_v" : "target_y_m") +
-            "; the run is stopped, no results");
   }
   return command;
 }

@@ -65,7 +65,8 @@ py::dict recordTables(const run::Simulation& sim,
   if (spectra) {
     // psd.csv's columns: the densities in mm^2 / (cycles/m).
     py::dict p;
-    p["frequency_cpm"] = scaled(spectra->tractor.frequency_cpm, 1.0);
+    const std::vector<double>& f = spectra->tractor.frequency_cpm;
+    p["frequency_cpm"] = py::array_t<double>(static_cast<py::ssize_t>(f.size()), f.data());
     p["tractor_psd_mm2_m"] = scaled(spectra->tractor.density_m2_cpm, 1e6);
     p["implement_psd_mm2_m"] = scaled(spectra->implement.density_m2_cpm, 1e6);
     tables["psd"] = p;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/control/controller_factory.hpp"
+#include "sim/control/controller_fault.hpp"
 #include "sim/control/controller_spec.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
@@ -280,11 +281,13 @@ void Simulation::checkCommand(const rg_command& command, std::size_t face, doubl
                      : !std::isfinite(command.target_y_m) ? "target_y_m"
                                                           : nullptr;
   if (what == nullptr) return;
+  std::ostringstream when;
+  when << "at face " << face << ", t = " << t_s << " s";
   std::ostringstream message;
-  message << "controller " << controller_->name() << " returned a non-finite " << what << " ("
-          << (what[0] == 'v' ? command.voltage_v : command.target_y_m) << ") at face " << face
-          << ", t = " << t_s << " s; the run is stopped, no results";
-  throw std::runtime_error(message.str());
+  message << "returned a non-finite " << what << " ("
+          << (what[0] == 'v' ? command.voltage_v : command.target_y_m)
+          << "); the run is stopped, no results";
+  throw control::ControllerFault(controller_->name(), when.str(), message.str());
 }
 
 void Simulation::recordTrace() {

@@ -66,9 +66,8 @@ Implement::Implement(PhysicsWorld& world, const model::RobotDescription& urdf,
 }
 
 void Implement::actuateSlide(double cylinder_force_n, const SlideFriction& friction) {
-  // The slide's frame and speed from the bodies' poses now, as the force
-  // acts on them.
-  measureSlideFrame();
+  // The slide's speed, and with it its frame, from the bodies' poses now,
+  // as the force acts on them.
   const double v_m_s = slideVelocity_m_s();
   const bool at_rest = std::abs(v_m_s) < friction.stick_speed_m_s;
   // Bullet's motor, held at zero speed since construction, with a force

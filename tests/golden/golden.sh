@@ -70,8 +70,9 @@ case "${1:-}" in
     for name in "${names[@]}"; do
       scratch=$(mktemp -d)
       run "$rowsim" "$name" "$scratch/run"
-      rm -rf "${here:?}/$name"
       mkdir -p "$here/$name"
+      # Only the files a golden run has: anything else in the folder stays.
+      rm -f "$here/$name"/{trace.csv,faces.csv,metrics.json,stations.csv}
       for file in $(files "$scratch/run"); do cp "$scratch/run/$file" "$here/$name/"; done
       rm -rf "$scratch"
       echo "tests/golden/$name: $(files "$here/$name" | tr '\n' ' ')"
