@@ -13,6 +13,14 @@ add_test(NAME app.RowsimDoesNotLoadGdalAtStart
                  $<TARGET_FILE:rowsim>)
 set_tests_properties(app.RowsimDoesNotLoadGdalAtStart PROPERTIES LABELS unit)
 
+# Nor OSMesa (and its LLVM): the renderer opens it on the first frame it
+# draws (render/drawing/gl/osmesa_library.cpp); OffscreenRenderer's tests
+# draw through it.
+add_test(NAME app.RowsimDoesNotLoadOsMesaAtStart
+         COMMAND sh -c "ldd \"$1\" > /dev/null && ! ldd \"$1\" | grep -Eq 'libOSMesa|libLLVM'" sh
+                 $<TARGET_FILE:rowsim>)
+set_tests_properties(app.RowsimDoesNotLoadOsMesaAtStart PROPERTIES LABELS unit)
+
 # `rowsim --version` prints the version summary.json records (rowsim_version),
 # and only that, exit 0.
 add_test(NAME app.VersionIsWhatSummariesRecord

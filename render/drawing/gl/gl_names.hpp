@@ -10,10 +10,23 @@
 
 namespace rowsim::render {
 
-template <void (*Generate)(GLsizei, GLuint*), void (*Delete)(GLsizei, const GLuint*)>
+// Which GL calls make and delete one kind of name.
+#define ROWSIM_GL_NAME_KIND(Kind, plural)                                                \
+  struct Kind##Names {                                                                   \
+    static void generate(GLsizei n, GLuint* names) { gl::Gen##plural(n, names); }        \
+    static void remove(GLsizei n, const GLuint* names) { gl::Delete##plural(n, names); } \
+  };
+ROWSIM_GL_NAME_KIND(Buffer, Buffers)
+ROWSIM_GL_NAME_KIND(VertexArray, VertexArrays)
+ROWSIM_GL_NAME_KIND(Framebuffer, Framebuffers)
+ROWSIM_GL_NAME_KIND(Renderbuffer, Renderbuffers)
+ROWSIM_GL_NAME_KIND(Texture, Textures)
+#undef ROWSIM_GL_NAME_KIND
+
+template <typename Kind>
 class GlName {
  public:
-  GlName() { Generate(1, &name_); }
+  GlName() { Kind::generate(1, &name_); }
   ~GlName() { release(); }
   GlName(const GlName&) = delete;
   GlName& operator=(const GlName&) = delete;
@@ -31,17 +44,17 @@ class GlName {
  private:
   void release() {
     if (name_ != 0) {
-      Delete(1, &name_);
+      Kind::remove(1, &name_);
     }
   }
 
   GLuint name_ = 0;  // 0: moved from
 };
 
-using GlBuffer = GlName<glGenBuffers, glDeleteBuffers>;
-using GlVertexArray = GlName<glGenVertexArrays, glDeleteVertexArrays>;
-using GlFramebuffer = GlName<glGenFramebuffers, glDeleteFramebuffers>;
-using GlRenderbuffer = GlName<glGenRenderbuffers, glDeleteRenderbuffers>;
-using GlTexture = GlName<glGenTextures, glDeleteTextures>;
+using GlBuffer = GlName<BufferNames>;
+using GlVertexArray = GlName<VertexArrayNames>;
+using GlFramebuffer = GlName<FramebufferNames>;
+using GlRenderbuffer = GlName<RenderbufferNames>;
+using GlTexture = GlName<TextureNames>;
 
 }  // namespace rowsim::render

@@ -13,20 +13,20 @@ constexpr GLsizei kVertexStride_bytes = 6 * sizeof(float);
 }  // namespace
 
 GpuMesh::GpuMesh(const MeshData& mesh) {
-  glBindVertexArray(vertex_array_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
-  glEnableVertexAttribArray(kPositionAttribute);
-  glVertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes, nullptr);
-  glEnableVertexAttribArray(kNormalAttribute);
-  glVertexAttribPointer(kNormalAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes,
-                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  gl::BindVertexArray(vertex_array_.get());
+  gl::BindBuffer(GL_ARRAY_BUFFER, vertices_.get());
+  gl::EnableVertexAttribArray(kPositionAttribute);
+  gl::VertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes, nullptr);
+  gl::EnableVertexAttribArray(kNormalAttribute);
+  gl::VertexAttribPointer(kNormalAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
   // The element buffer binding is part of the vertex array's state.
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
   upload(mesh, GL_STATIC_DRAW);
 }
 
 void GpuMesh::replace(const MeshData& mesh) {
-  glBindVertexArray(vertex_array_.get());
+  gl::BindVertexArray(vertex_array_.get());
   upload(mesh, GL_DYNAMIC_DRAW);
 }
 
@@ -39,18 +39,18 @@ void GpuMesh::upload(const MeshData& mesh, GLenum usage) {
     const Eigen::Vector3f& n = mesh.normals[i];
     interleaved.insert(interleaved.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
   }
-  glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-               interleaved.data(), usage);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-               mesh.indices.data(), usage);
+  gl::BindBuffer(GL_ARRAY_BUFFER, vertices_.get());
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                 interleaved.data(), usage);
+  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), usage);
   index_count_ = static_cast<GLsizei>(mesh.indices.size());
 }
 
 void GpuMesh::draw() const {
-  glBindVertexArray(vertex_array_.get());
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  gl::BindVertexArray(vertex_array_.get());
+  gl::DrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
 }
 
 }  // namespace rowsim::render

@@ -9,7 +9,7 @@ namespace rowsim::render {
 namespace {
 
 void requireComplete(GLenum target, const char* what) {
-  const GLenum status = glCheckFramebufferStatus(target);
+  const GLenum status = gl::CheckFramebufferStatus(target);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     std::ostringstream message;
     message << "OpenGL " << what << " framebuffer is incomplete (status 0x" << std::hex << status
@@ -32,61 +32,62 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width_px, int height_px, int samp
     throw std::invalid_argument("a sampled framebuffer image (FXAA) cannot be multisampled");
   }
   if (sampled_image) {
-    glBindTexture(GL_TEXTURE_2D, image_.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_px, height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 nullptr);
+    gl::BindTexture(GL_TEXTURE_2D, image_.get());
+    gl::TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_px, height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                   nullptr);
     // FXAA samples between pixels; at the border it repeats the edge.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl::BindTexture(GL_TEXTURE_2D, 0);
   } else {
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width_px, height_px);
+    gl::BindRenderbuffer(GL_RENDERBUFFER, colour_.get());
+    gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_RGBA8, width_px, height_px);
   }
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_.get());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_DEPTH_COMPONENT24, width_px,
-                                   height_px);
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_.get());
+  gl::BindRenderbuffer(GL_RENDERBUFFER, depth_.get());
+  gl::RenderbufferStorageMultisample(GL_RENDERBUFFER, gl_samples, GL_DEPTH_COMPONENT24, width_px,
+                                     height_px);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, draw_.get());
   if (sampled_image) {
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, image_.get(), 0);
+    gl::FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, image_.get(), 0);
   } else {
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.get());
+    gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                colour_.get());
   }
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
+  gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
   requireComplete(GL_FRAMEBUFFER, "drawing");
 
-  glBindRenderbuffer(GL_RENDERBUFFER, resolved_colour_.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                            resolved_colour_.get());
+  gl::BindRenderbuffer(GL_RENDERBUFFER, resolved_colour_.get());
+  gl::RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
+  gl::FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolved_colour_.get());
   requireComplete(GL_FRAMEBUFFER, "resolve");
 }
 
 void OffscreenFramebuffer::bindForDrawing() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_.get());
-  glViewport(0, 0, width_px_, height_px_);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, draw_.get());
+  gl::Viewport(0, 0, width_px_, height_px_);
 }
 
 void OffscreenFramebuffer::bindResolvedForDrawing() const {
-  glBindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
-  glViewport(0, 0, width_px_, height_px_);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
+  gl::Viewport(0, 0, width_px_, height_px_);
 }
 
 void OffscreenFramebuffer::resolve() {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_.get());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.get());
-  glBlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, draw_.get());
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_.get());
+  gl::BlitFramebuffer(0, 0, width_px_, height_px_, 0, 0, width_px_, height_px_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
 }
 
 void OffscreenFramebuffer::readRgbTopDown(std::vector<std::uint8_t>& rgb) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.get());
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.get());
   // Rows of 3-byte pixels are not 4-byte aligned for every width.
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up_.data());
+  gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl::ReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up_.data());
 
   const std::size_t row_bytes = static_cast<std::size_t>(width_px_) * 3;
   rgb.resize(bottom_up_.size());

@@ -40,7 +40,7 @@ void validateSize(int width_px, int height_px) {
 
 void validateSamples(int msaa_samples) {
   GLint max_samples = 0;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  gl::GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (msaa_samples < 1 || msaa_samples > max_samples) {
     throw std::invalid_argument("OffscreenRenderer msaa_samples is " +
                                 std::to_string(msaa_samples) + "; expected 1 (none) to " +
@@ -53,14 +53,14 @@ void validateSamples(int msaa_samples) {
 float maxLineWidth_px() {
   GLfloat aliased[2] = {1.0f, 1.0f};
   GLfloat smooth[2] = {1.0f, 1.0f};
-  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, aliased);
-  glGetFloatv(GL_SMOOTH_LINE_WIDTH_RANGE, smooth);
+  gl::GetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, aliased);
+  gl::GetFloatv(GL_SMOOTH_LINE_WIDTH_RANGE, smooth);
   return std::min(aliased[1], smooth[1]);
 }
 
 float maxPointSize_px() {
   GLfloat range[2] = {1.0f, 1.0f};
-  glGetFloatv(GL_POINT_SIZE_RANGE, range);
+  gl::GetFloatv(GL_POINT_SIZE_RANGE, range);
   return range[1];
 }
 
@@ -97,20 +97,20 @@ void validateScene(const std::vector<DrawItem>& items, std::size_t mesh_count,
 }
 
 void setUniform(GLint location, const Rgb& colour) {
-  glUniform3f(location, colour.r, colour.g, colour.b);
+  gl::Uniform3f(location, colour.r, colour.g, colour.b);
 }
 
 void setUniform(GLint location, const Eigen::Vector3f& v) {
-  glUniform3f(location, v.x(), v.y(), v.z());
+  gl::Uniform3f(location, v.x(), v.y(), v.z());
 }
 
 void setUniform(GLint location, const Eigen::Matrix4f& m) {
   // Eigen stores column-major, as OpenGL expects without transposition.
-  glUniformMatrix4fv(location, 1, GL_FALSE, m.data());
+  gl::UniformMatrix4fv(location, 1, GL_FALSE, m.data());
 }
 
 void throwOnGlError(const char* during) {
-  const GLenum error = glGetError();
+  const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {
     std::ostringstream message;
     message << "OpenGL error 0x" << std::hex << error << " during " << during;
@@ -129,8 +129,8 @@ struct OffscreenRenderer::Impl {
         framebuffer(makeFramebuffer(msaa_samples)) {
     // Lines and dots are drawn after the meshes and must be hidden by what is
     // nearer, so one depth test serves all.
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_PROGRAM_POINT_SIZE);
+    gl::Enable(GL_DEPTH_TEST);
+    gl::Enable(GL_PROGRAM_POINT_SIZE);
     max_line_width_px = maxLineWidth_px();
     max_point_size_px = maxPointSize_px();
     throwOnGlError("renderer setup");
@@ -185,8 +185,8 @@ struct OffscreenRenderer::Impl {
     setUniform(overlay_program.uniform("u_clip_from_view"), clip_from_view);
     const float metres_per_px_at_unit_depth =
         2.0f * std::tan(0.5f * camera.fov_y_deg * kPiF / 180.0f) / static_cast<float>(height_px);
-    glUniform1f(overlay_program.uniform("u_metres_per_px_at_unit_depth"),
-                metres_per_px_at_unit_depth);
+    gl::Uniform1f(overlay_program.uniform("u_metres_per_px_at_unit_depth"),
+                  metres_per_px_at_unit_depth);
     const GLint half_size = overlay_program.uniform("u_half_size_px");
     const GLint depth_pull = overlay_program.uniform("u_depth_pull_px");
     const GLint round_dot = overlay_program.uniform("u_round_dot");
@@ -196,40 +196,40 @@ struct OffscreenRenderer::Impl {
       line_vertices.add(line.a_W, line.colour);
       line_vertices.add(line.b_W, line.colour);
     }
-    glUniform1f(half_size, 0.5f * style.line_width_px);
-    glUniform1f(depth_pull, kDepthPullHalfSizes * 0.5f * style.line_width_px);
-    glUniform1i(round_dot, GL_FALSE);
-    glLineWidth(style.line_width_px);
+    gl::Uniform1f(half_size, 0.5f * style.line_width_px);
+    gl::Uniform1f(depth_pull, kDepthPullHalfSizes * 0.5f * style.line_width_px);
+    gl::Uniform1i(round_dot, GL_FALSE);
+    gl::LineWidth(style.line_width_px);
     line_vertices.draw(GL_LINES);
 
     marker_vertices.clear();
     for (const Marker& marker : markers) {
       marker_vertices.add(marker.p_W, marker.colour);
     }
-    glUniform1f(half_size, 0.5f * style.marker_diameter_px);
-    glUniform1f(depth_pull, kDepthPullHalfSizes * 0.5f * style.marker_diameter_px);
-    glUniform1i(round_dot, GL_TRUE);
+    gl::Uniform1f(half_size, 0.5f * style.marker_diameter_px);
+    gl::Uniform1f(depth_pull, kDepthPullHalfSizes * 0.5f * style.marker_diameter_px);
+    gl::Uniform1i(round_dot, GL_TRUE);
     // The dot's fading rim (its alpha) becomes partial sample coverage.
-    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    gl::Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     marker_vertices.draw(GL_POINTS);
-    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    gl::Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   }
 
   // The FXAA pass over the finished image (fxaa only).
   void applyFxaa() {
     framebuffer.bindResolvedForDrawing();
-    glDisable(GL_DEPTH_TEST);
+    gl::Disable(GL_DEPTH_TEST);
     fxaa_program.use();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, framebuffer.image());
-    glUniform1i(fxaa_program.uniform("u_image"), 0);
-    glUniform2f(fxaa_program.uniform("u_texel_size"), 1.0f / static_cast<float>(width_px),
-                1.0f / static_cast<float>(height_px));
-    glBindVertexArray(fxaa_vertex_array.get());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glEnable(GL_DEPTH_TEST);
+    gl::ActiveTexture(GL_TEXTURE0);
+    gl::BindTexture(GL_TEXTURE_2D, framebuffer.image());
+    gl::Uniform1i(fxaa_program.uniform("u_image"), 0);
+    gl::Uniform2f(fxaa_program.uniform("u_texel_size"), 1.0f / static_cast<float>(width_px),
+                  1.0f / static_cast<float>(height_px));
+    gl::BindVertexArray(fxaa_vertex_array.get());
+    gl::DrawArrays(GL_TRIANGLES, 0, 3);
+    gl::BindVertexArray(0);
+    gl::BindTexture(GL_TEXTURE_2D, 0);
+    gl::Enable(GL_DEPTH_TEST);
   }
 
   int width_px;
@@ -314,21 +314,21 @@ void OffscreenRenderer::render(const std::vector<DrawItem>& items,
   const auto start = Clock::now();
   impl_->framebuffer.bindForDrawing();
   // Cleared to the background as the shaders would write it (sRGB).
-  glClearColor(linearToSrgb(lighting.background.r), linearToSrgb(lighting.background.g),
-               linearToSrgb(lighting.background.b), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::ClearColor(linearToSrgb(lighting.background.r), linearToSrgb(lighting.background.g),
+                 linearToSrgb(lighting.background.b), 1.0f);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   impl_->drawMeshes(items, clip_from_view * view_from_world, lighting);
   impl_->drawOverlays(lines, markers, camera, view_from_world, clip_from_view);
   // llvmpipe rasterises when the commands are flushed: wait for it here, so
   // that drawing and readback are timed apart (the readback would wait anyway).
-  glFinish();
+  gl::Finish();
   const auto drawn = Clock::now();
   if (impl_->fxaa) {
     impl_->applyFxaa();
   } else {
     impl_->framebuffer.resolve();
   }
-  glFinish();
+  gl::Finish();
   const auto smoothed = Clock::now();
   impl_->framebuffer.readRgbTopDown(impl_->rgb);
   throwOnGlError("render");

@@ -6,6 +6,7 @@
 namespace rowsim::render {
 
 OsMesaContext::OsMesaContext() {
+  loadOsMesa();
   // Core profile 3.3: all drawing goes through this library's shaders, and
   // core keeps deprecated fixed-function state out. Mesa returns its newest
   // core version (4.5 with Mesa 22). No depth buffer here: the framebuffer
@@ -21,7 +22,7 @@ OsMesaContext::OsMesaContext() {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  context_ = osmesa::CreateContextAttribs(attributes, nullptr);
   if (context_ == nullptr) {
     throw std::runtime_error(
         "OSMesaCreateContextAttribs failed to create an OpenGL 3.3 core context (is "
@@ -30,15 +31,15 @@ OsMesaContext::OsMesaContext() {
   try {
     makeCurrent();
   } catch (...) {
-    OSMesaDestroyContext(context_);
+    osmesa::DestroyContext(context_);
     throw;
   }
 }
 
-OsMesaContext::~OsMesaContext() { OSMesaDestroyContext(context_); }
+OsMesaContext::~OsMesaContext() { osmesa::DestroyContext(context_); }
 
 void OsMesaContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(context_, default_buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+  if (!osmesa::MakeCurrent(context_, default_buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
     throw std::runtime_error("OSMesaMakeCurrent failed to bind the OpenGL context");
   }
 }

@@ -11,8 +11,9 @@ namespace rowsim::render {
 
 class OsMesaContext {
  public:
-  // Creates an OpenGL 3.3+ core-profile context. Throws std::runtime_error if
-  // OSMesa cannot create or bind one.
+  // Creates an OpenGL 3.3+ core-profile context, loading libOSMesa first if
+  // no context was made before (loadOsMesa). Throws std::runtime_error if
+  // the library is missing or cannot create or bind one.
   OsMesaContext();
   ~OsMesaContext();
   OsMesaContext(const OsMesaContext&) = delete;

@@ -11,13 +11,13 @@ constexpr GLsizei kVertexStride_bytes = kFloatsPerVertex * sizeof(float);
 }  // namespace
 
 OverlayVertices::OverlayVertices() {
-  glBindVertexArray(vertex_array_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, buffer_.get());
-  glEnableVertexAttribArray(kPositionAttribute);
-  glVertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes, nullptr);
-  glEnableVertexAttribArray(kColourAttribute);
-  glVertexAttribPointer(kColourAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes,
-                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  gl::BindVertexArray(vertex_array_.get());
+  gl::BindBuffer(GL_ARRAY_BUFFER, buffer_.get());
+  gl::EnableVertexAttribArray(kPositionAttribute);
+  gl::VertexAttribPointer(kPositionAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes, nullptr);
+  gl::EnableVertexAttribArray(kColourAttribute);
+  gl::VertexAttribPointer(kColourAttribute, 3, GL_FLOAT, GL_FALSE, kVertexStride_bytes,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
 }
 
 void OverlayVertices::clear() { vertices_.clear(); }
@@ -30,11 +30,11 @@ void OverlayVertices::draw(GLenum mode) {
   if (vertices_.empty()) {
     return;
   }
-  glBindVertexArray(vertex_array_.get());
-  glBindBuffer(GL_ARRAY_BUFFER, buffer_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(float)),
-               vertices_.data(), GL_STREAM_DRAW);
-  glDrawArrays(mode, 0, static_cast<GLsizei>(vertices_.size() / kFloatsPerVertex));
+  gl::BindVertexArray(vertex_array_.get());
+  gl::BindBuffer(GL_ARRAY_BUFFER, buffer_.get());
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(float)),
+                 vertices_.data(), GL_STREAM_DRAW);
+  gl::DrawArrays(mode, 0, static_cast<GLsizei>(vertices_.size() / kFloatsPerVertex));
 }
 
 }  // namespace rowsim::render

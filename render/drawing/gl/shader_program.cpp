@@ -8,31 +8,31 @@ namespace {
 
 std::string shaderLog(GLuint shader) {
   GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  gl::GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
   std::vector<char> log(static_cast<std::size_t>(length) + 1, '\0');
-  glGetShaderInfoLog(shader, length, nullptr, log.data());
+  gl::GetShaderInfoLog(shader, length, nullptr, log.data());
   return log.data();
 }
 
 std::string programLog(GLuint program) {
   GLint length = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  gl::GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
   std::vector<char> log(static_cast<std::size_t>(length) + 1, '\0');
-  glGetProgramInfoLog(program, length, nullptr, log.data());
+  gl::GetProgramInfoLog(program, length, nullptr, log.data());
   return log.data();
 }
 
 // Returns a compiled shader; the caller deletes it.
 GLuint compile(const std::string& name, GLenum stage, const std::string& source) {
-  const GLuint shader = glCreateShader(stage);
+  const GLuint shader = gl::CreateShader(stage);
   const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
+  gl::ShaderSource(shader, 1, &text, nullptr);
+  gl::CompileShader(shader);
   GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl::GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
     const std::string log = shaderLog(shader);
-    glDeleteShader(shader);
+    gl::DeleteShader(shader);
     throw std::runtime_error("GLSL " +
                              std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
                              " shader of program '" + name + "' failed to compile: " + log);
@@ -49,31 +49,31 @@ ShaderProgram::ShaderProgram(const std::string& name, const std::string& vertex_
   try {
     fragment = compile(name, GL_FRAGMENT_SHADER, fragment_source);
   } catch (...) {
-    glDeleteShader(vertex);
+    gl::DeleteShader(vertex);
     throw;
   }
-  program_ = glCreateProgram();
-  glAttachShader(program_, vertex);
-  glAttachShader(program_, fragment);
-  glLinkProgram(program_);
+  program_ = gl::CreateProgram();
+  gl::AttachShader(program_, vertex);
+  gl::AttachShader(program_, fragment);
+  gl::LinkProgram(program_);
   // The linked program keeps what it needs; the shader objects can go now.
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  gl::DeleteShader(vertex);
+  gl::DeleteShader(fragment);
   GLint ok = GL_FALSE;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  gl::GetProgramiv(program_, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
     const std::string log = programLog(program_);
-    glDeleteProgram(program_);
+    gl::DeleteProgram(program_);
     throw std::runtime_error("GLSL program '" + name + "' failed to link: " + log);
   }
 }
 
-ShaderProgram::~ShaderProgram() { glDeleteProgram(program_); }
+ShaderProgram::~ShaderProgram() { gl::DeleteProgram(program_); }
 
-void ShaderProgram::use() const { glUseProgram(program_); }
+void ShaderProgram::use() const { gl::UseProgram(program_); }
 
 GLint ShaderProgram::uniform(const char* uniform_name) const {
-  return glGetUniformLocation(program_, uniform_name);
+  return gl::GetUniformLocation(program_, uniform_name);
 }
 
 }  // namespace rowsim::render
