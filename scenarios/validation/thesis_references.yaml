@@ -15,8 +15,9 @@
 #                 ratio_band  second over first of `runs` in the band
 #                 and the frequency-response and grid checks named after
 #                 what they test
-#   run / runs  validate's run keys (sim/app/validate_command.cpp); a scenario
-#               file of scenarios/ or a case of a sweep file
+#   run / runs  run keys: one of `runs` below, a case of a sweep file
+#               (grid_..., crank_...) or a run beyond the thesis
+#               (beyond_<target>_<speed>)
 #   metric      a name from `rowsim metrics` (docs/metrics.md)
 #   thesis      the thesis's number, in the metric's unit, or
 #   thesis_text what the thesis says where it gives no single number
@@ -54,6 +55,24 @@ runs:
   soybean_1.5: {scenario: field/soybean_1.5.yaml}
 step_grid: indoor/step_grid.yaml
 frequency_response: indoor/frequency_response.yaml
+
+# Runs beyond the thesis (skipped with `--no-beyond`): each target's
+# reference run driven faster, over at most `seeds_at_most` of validate's
+# seeds, as run keys beyond_<target>_<speed> (beyond_groove_2.0). The table
+# "Beyond the thesis" shows the reference run first, then these.
+beyond:
+  seeds_at_most: 3
+  speeds_m_s: [2.0, 2.5, 3.0]
+  targets: {groove: groove_1.5, soybean: soybean_1.5}
+
+# Chapter 2's requirements, checked against the beyond runs at `speed_m_s`
+# (one of beyond.speeds_m_s) and the frequency response: the actuator
+# speed the survey asks for (text: the thesis column) and the band of
+# lateral variation the loop must track, shown at its ends and middle.
+requirements:
+  speed_m_s: 2.0
+  actuator_speed_text: "66 (seeding, transplanting), 100 (cultivation)"
+  tracking_band_hz: [0.12, 0.18]
 
 rows:
   # Table 6.2 (N = 3, D = 10 mm); the controller delay and dead time are

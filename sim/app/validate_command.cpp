@@ -25,10 +25,6 @@
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/scenario.hpp"
 
-#ifndef ROWSIM_DATA_DIR
-#error "ROWSIM_DATA_DIR must name the repository root"
-#endif
-
 namespace rowsim::app {
 namespace {
 
@@ -220,13 +216,17 @@ void addExperiments(Validation& v, const ValidateRequest& r, const ThesisReferen
     v.add(key, grids.frequency_response.base, caseSets(c), K);
   }
   if (!r.no_beyond) {
-    const auto field = std::filesystem::path(ROWSIM_DATA_DIR) / "scenarios" / "field";
-    for (const char* speed_text : {"2.0", "2.5", "3.0"}) {
-      const std::string speed = std::string("tractor.speed_m_s=") + speed_text;
-      v.add(std::string("beyond_groove_") + speed_text, field / "line_marker_1.5.yaml", {speed},
-            big_grid_seeds);
-      v.add(std::string("beyond_soybean_") + speed_text, field / "soybean_1.5.yaml", {speed},
-            big_grid_seeds);
+    const BeyondRuns& beyond = refs.beyond;
+    for (const std::string& speed : beyond.speeds_m_s) {
+      for (const auto& [target, reference] : beyond.targets) {
+        const ReferenceRun& run =
+            *std::find_if(refs.runs.begin(), refs.runs.end(),
+                          [&](const ReferenceRun& r) { return r.key == reference; });
+        std::vector<std::string> sets = run.sets;
+        sets.push_back("tractor.speed_m_s=" + speed);
+        v.add(BeyondRuns::runKey(target, speed), run.scenario, sets,
+              std::min(K, beyond.seeds_at_most));
+      }
     }
   }
 }
@@ -467,19 +467,25 @@ void evaluate(Validation& v, const ReferenceRow& ref, const Measured& m) {
   }
 }
 
-// face_s: time between two scans [s]; reaction_s: the thesis's controller
+// The reference runs driven faster. reaction_s: the thesis's controller
 // delay plus dead time [s], the travel before the implement moves.
-void beyondRows(Validation& v, double face_s, double reaction_s) {
+void beyondRows(Validation& v, const BeyondRuns& beyond, double reaction_s) {
+  const scenario::Scenario& first = v.scenarioOf(beyond.targets.front().second);
   std::ostringstream md;
-  md << "### Beyond the thesis: faster travel (weave of the 1.5 m/s runs)\n\n| target | speed "
+  md << "### Beyond the thesis: faster travel (weave of the " << numberText(first.tractor.speed_m_s)
+     << " m/s runs)\n\n| target | speed "
         "[m/s] | implement RMS [mm] | implement max [mm] | detection RMS [mm] | faces with target "
         "[-] | valve at rated flow [-] | scan spacing [mm] | travel during delay + dead time [mm] "
         "|\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const char* target : {"groove", "soybean"}) {
-    for (const char* speed_text : {"1.5", "2.0", "2.5", "3.0"}) {
-      const std::string key = std::string(speed_text) == "1.5"
-                                  ? std::string(target) + "_" + speed_text
-                                  : std::string("beyond_") + target + "_" + speed_text;
+  for (const auto& [target, reference] : beyond.targets) {
+    const scenario::Scenario& s = v.scenarioOf(reference);
+    // One face of the run's mirror [s].
+    const double face_s = 60.0 / s.sensor.mirror_rpm / s.sensor.mirror_faces;
+    std::vector<std::pair<std::string, std::string>> rows{
+        {numberText(s.tractor.speed_m_s), reference}};
+    for (const std::string& speed : beyond.speeds_m_s)
+      rows.emplace_back(speed, BeyondRuns::runKey(target, speed));
+    for (const auto& [speed_text, key] : rows) {
       const double speed = std::stod(speed_text);
       md << "| " << target << " | " << speed_text << " | "
          << v.meanSpread(key, metric::kImplementRms.name) << " | "
@@ -512,17 +518,18 @@ double gainAt(const std::vector<metrics::BodePoint>& points, double f_hz) {
 // 2.0 m/s against 6.6 cm/s (seeding, transplanting) and 10 cm/s
 // (cultivation) and against what the modelled valve delivers; the closed
 // loop's gain over the 0.12-0.18 Hz the thesis asks it to track.
-void requirementRows(Validation& v, const Measured& m, const scenario::HydraulicsParams& valve_ran,
-                     bool with_beyond) {
+void requirementRows(Validation& v, const Measured& m, const ThesisReferences& refs,
+                     const scenario::HydraulicsParams& valve_ran, bool with_beyond) {
+  const Requirements& req = refs.requirements;
   std::ostringstream md;
   md << "### Requirements (chapter 2)\n\n| requirement | thesis | rowsim |\n| --- | --- | --- |\n";
-  for (const char* target : {"groove", "soybean"}) {
-    md << "| actuator speed the weave demands at 2.0 m/s, " << target
-       << " (95th percentile of the tractor's lateral speed, station to station) [mm/s] | 66 "
-          "(seeding, transplanting), 100 (cultivation) | "
-       << (with_beyond
-               ? v.meanSpread(std::string("beyond_") + target + "_2.0", metric::kWeaveSpeedP95.name)
-               : std::string("needs the 2.0 m/s runs (without --no-beyond)"))
+  for (const auto& target : refs.beyond.targets) {
+    md << "| actuator speed the weave demands at " << req.speed_m_s << " m/s, " << target.first
+       << " (95th percentile of the tractor's lateral speed, station to station) [mm/s] | "
+       << req.actuator_speed_text << " | "
+       << (with_beyond ? v.meanSpread(BeyondRuns::runKey(target.first, req.speed_m_s),
+                                      metric::kWeaveSpeedP95.name)
+                       : "needs the " + req.speed_m_s + " m/s runs (without --no-beyond)")
        << " |\n";
   }
   const hydraulics::ValveParams valve = run::valveParams(valve_ran);
@@ -530,12 +537,15 @@ void requirementRows(Validation& v, const Measured& m, const scenario::Hydraulic
      << numberText(valve.speed_per_volt_m_s * valve.v_max_v * 1e3) << " mm/s at "
      << numberText(valve.v_max_v) << " V before that) [mm/s] | at least the demand | "
      << numberText(valve.max_speed_m_s * 1e3) << " |\n";
+  // The band's ends and middle.
+  const double lo_hz = req.tracking_band_lo_hz;
+  const double hi_hz = req.tracking_band_hi_hz;
   std::ostringstream gains;
-  for (const double f_hz : {0.12, 0.15, 0.18}) {
-    gains << (f_hz == 0.12 ? "" : ", ") << numberText(gainAt(m.reference, f_hz), 2) << " dB at "
+  for (const double f_hz : {lo_hz, 0.5 * (lo_hz + hi_hz), hi_hz}) {
+    gains << (f_hz == lo_hz ? "" : ", ") << numberText(gainAt(m.reference, f_hz), 2) << " dB at "
           << f_hz << " Hz";
   }
-  md << "| closed-loop gain over 0.12-0.18 Hz (frequency response, dead band "
+  md << "| closed-loop gain over " << lo_hz << "-" << hi_hz << " Hz (frequency response, dead band "
      << m.reference_deadband_mm
      << " mm, between measured points) | tracks lateral variation there | " << gains.str()
      << " |\n\n";
@@ -577,8 +587,9 @@ void addValidateCommand(CLI::App& app, ValidateRequest& request) {
       ->add_option("--seeds", request.seeds,
                    "seeds per experiment (the thesis bands apply to the mean)")
       ->check(CLI::Range(1, 100));
-  validate->add_flag("--no-beyond", request.no_beyond,
-                     "skip the runs beyond the thesis (2.0-3.0 m/s)");
+  validate->add_flag(
+      "--no-beyond", request.no_beyond,
+      "skip the runs beyond the thesis (faster travel: thesis_references.yaml's beyond)");
   validate->add_flag("--quiet", request.quiet, "no progress on the terminal");
   validate->add_option("--set", request.sets,
                        "override a scenario key in every run, e.g. --set "
@@ -626,9 +637,9 @@ int validateCommand(const ValidateRequest& request) {
     // The mirror: 140 rpm, six faces.
     const double reaction_s = *referenceRow(refs.rows, "step_60mm.controller_delay").thesis +
                               *referenceRow(refs.rows, "step_60mm.dead_time").thesis;
-    beyondRows(v, 60.0 / 140.0 / 6.0, reaction_s);
+    beyondRows(v, refs.beyond, reaction_s);
   }
-  requirementRows(v, m, v.scenarioOf(refs.runs.front().key).hydraulics, !request.no_beyond);
+  requirementRows(v, m, refs, v.scenarioOf(refs.runs.front().key).hydraulics, !request.no_beyond);
 
   const std::string md = markdown(v, request);
   std::ofstream(folder.staging() / "validation.md") << md;

@@ -103,6 +103,67 @@ ReferenceRow readRow(const YAML::Node& node, const std::string& where) {
   return row;
 }
 
+const ReferenceRun* findRun(const std::vector<ReferenceRun>& runs, const std::string& key) {
+  for (const ReferenceRun& run : runs) {
+    if (run.key == key) return &run;
+  }
+  return nullptr;
+}
+
+BeyondRuns readBeyond(const YAML::Node& node, const std::vector<ReferenceRun>& runs,
+                      const std::string& where) {
+  if (!node.IsMap()) throw InputError(where, "expected a mapping");
+  for (const char* required : {"seeds_at_most", "speeds_m_s", "targets"}) {
+    if (!node[required]) throw InputError(where, std::string("missing ") + required);
+  }
+  BeyondRuns beyond;
+  const double seeds = number(node["seeds_at_most"], where + ".seeds_at_most");
+  if (seeds < 1 || seeds != static_cast<int>(seeds))
+    throw InputError(where + ".seeds_at_most", "expected a whole number of seeds, at least 1");
+  beyond.seeds_at_most = static_cast<int>(seeds);
+  const YAML::Node& speeds = node["speeds_m_s"];
+  if (!speeds.IsSequence() || speeds.size() == 0)
+    throw InputError(where + ".speeds_m_s", "expected a list of travel speeds [m/s]");
+  for (const auto& speed : speeds) {
+    const double v = number(speed, where + ".speeds_m_s");
+    // tractor.speed_m_s's range (sim/scenario/schema.cpp).
+    if (!(v > 0.0 && v <= 3.5))
+      throw InputError(where + ".speeds_m_s", "expected speeds in (0, 3.5] m/s");
+    beyond.speeds_m_s.push_back(speed.as<std::string>());
+  }
+  const YAML::Node& targets = node["targets"];
+  if (!targets.IsMap() || targets.size() == 0)
+    throw InputError(where + ".targets", "expected target: run key pairs");
+  for (const auto& entry : targets) {
+    const std::string target = entry.first.as<std::string>();
+    const std::string key = entry.second.as<std::string>();
+    if (findRun(runs, key) == nullptr)
+      throw InputError(where + ".targets." + target, "'" + key + "' is not one of runs");
+    beyond.targets.emplace_back(target, key);
+  }
+  return beyond;
+}
+
+Requirements readRequirements(const YAML::Node& node, const BeyondRuns& beyond,
+                              const std::string& where) {
+  if (!node.IsMap()) throw InputError(where, "expected a mapping");
+  for (const char* required : {"speed_m_s", "actuator_speed_text", "tracking_band_hz"}) {
+    if (!node[required]) throw InputError(where, std::string("missing ") + required);
+  }
+  Requirements req;
+  req.speed_m_s = node["speed_m_s"].as<std::string>();
+  if (std::find(beyond.speeds_m_s.begin(), beyond.speeds_m_s.end(), req.speed_m_s) ==
+      beyond.speeds_m_s.end())
+    throw InputError(where + ".speed_m_s", "expected one of beyond.speeds_m_s, as written there");
+  req.actuator_speed_text = node["actuator_speed_text"].as<std::string>();
+  const auto [lo, hi] = pair(node["tracking_band_hz"], where + ".tracking_band_hz");
+  if (!(lo > 0.0 && hi > lo))
+    throw InputError(where + ".tracking_band_hz", "expected [from, to] Hz with 0 < from < to");
+  req.tracking_band_lo_hz = lo;
+  req.tracking_band_hi_hz = hi;
+  return req;
+}
+
 }  // namespace
 
 std::string shortNumber(double value, int significant_digits) {
@@ -133,7 +194,8 @@ double ReferenceRow::parameter(const std::string& name) const {
 
 ThesisReferences loadReferences(const std::filesystem::path& file) {
   const YAML::Node root = scenario::readYamlFile(file, "thesis reference");
-  for (const char* required : {"runs", "step_grid", "frequency_response", "rows"}) {
+  for (const char* required :
+       {"runs", "step_grid", "frequency_response", "beyond", "requirements", "rows"}) {
     if (!root[required]) throw InputError(file, std::string("missing ") + required);
   }
   const std::filesystem::path scenarios = file.parent_path().parent_path();
@@ -150,6 +212,13 @@ ThesisReferences loadReferences(const std::filesystem::path& file) {
     refs.frequency_response = scenarios / root["frequency_response"].as<std::string>();
   } catch (const YAML::Exception& e) {
     throw InputError(file, std::string("runs: ") + e.what());
+  }
+  try {
+    refs.beyond = readBeyond(root["beyond"], refs.runs, file.string() + ": beyond");
+    refs.requirements =
+        readRequirements(root["requirements"], refs.beyond, file.string() + ": requirements");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, std::string("beyond, requirements: ") + e.what());
   }
   std::set<std::string> ids;
   for (std::size_t i = 0; i < root["rows"].size(); ++i) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/metrics/bode.hpp"
@@ -86,10 +87,36 @@ struct ReferenceRun {
   std::vector<std::string> sets;
 };
 
+// The runs beyond the thesis: each target's reference run at faster travel.
+struct BeyondRuns {
+  int seeds_at_most = 0;  // of validate's seeds [-, >= 1]
+  // The speeds as the file writes them ("2.0"), for the run keys and
+  // tractor.speed_m_s [m/s, each in (0, 3.5]].
+  std::vector<std::string> speeds_m_s;
+  // Target name ("groove") and the run key it drives faster ("groove_1.5"),
+  // in file order.
+  std::vector<std::pair<std::string, std::string>> targets;
+
+  // beyond_<target>_<speed>.
+  static std::string runKey(const std::string& target, const std::string& speed_m_s) {
+    return "beyond_" + target + "_" + speed_m_s;
+  }
+};
+
+// Chapter 2's requirements.
+struct Requirements {
+  std::string speed_m_s;            // travel they are for, one of BeyondRuns::speeds_m_s [m/s]
+  std::string actuator_speed_text;  // the actuator speed asked for, the thesis column
+  double tracking_band_lo_hz = 0;   // lateral variation to track, from [Hz, > 0]
+  double tracking_band_hi_hz = 0;   // to [Hz, > tracking_band_lo_hz]
+};
+
 struct ThesisReferences {
   std::vector<ReferenceRun> runs;
   std::filesystem::path step_grid;           // figure 6.5's sweep file
   std::filesystem::path frequency_response;  // table 6.1's sweep file
+  BeyondRuns beyond;
+  Requirements requirements;
   std::vector<ReferenceRow> rows;
 };
 
