@@ -9,7 +9,13 @@ source off (the groove: the clean V; soybean: flat soil, a regular row of
 identical plants, a noiseless sensor and a valve without hysteresis), the
 loop's own error. Prints the Markdown tables of docs/error-budget.md.
 
-    python3 scenarios/validation/error_budget.py build/rowsim [--target groove|soybean] [--seeds 10] [-j 2]
+With --unevenness, the field's swells instead (field.unevenness, ISO 8608
+classes A-D against none, on the target's default field): what each class
+adds to the implement's mean square, seed by seed against the same seed
+without swells (the same driver's weave), and its standard error over the
+seeds.
+
+    python3 scenarios/validation/error_budget.py build/rowsim [--target groove|soybean] [--unevenness] [--seeds 10] [-j 2]
 """
 import argparse
 import concurrent.futures
@@ -38,6 +44,7 @@ TARGETS = {
     }),
 }
 SCENARIO, SOURCES = TARGETS["groove"]
+UNEVENNESS_CLASSES = ["none", "A", "B", "C", "D"]
 
 
 def configurations():
@@ -57,31 +64,68 @@ def run(rowsim, speed, seed, sets, folder):
     for s in sets:
         cmd += ["--set", s]
     # Exit 1: the run finished but missed its scenario's `expect` bounds.
-    if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode not in (0, 1):
-        raise RuntimeError("failed: " + " ".join(cmd))
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode not in (0, 1):
+        raise RuntimeError("failed: " + " ".join(cmd) + "\n" + done.stderr)
     return json.loads((out / "summary.json").read_text())["metrics"]
+
+
+def run_all(rowsim, configs, seeds, jobs):
+    """{(name, speed): [metrics of seeds 1..seeds]} for configs [(name, sets)]."""
+    table = {}
+    with tempfile.TemporaryDirectory(prefix="rowsim_budget_") as tmp, \
+            concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        futures = {}
+        for name, sets in configs:
+            for speed in SPEEDS:
+                for seed in range(1, seeds + 1):
+                    futures[(name, speed, seed)] = pool.submit(run, rowsim, speed, seed, sets,
+                                                               pathlib.Path(tmp))
+        for (name, speed, seed), job in futures.items():
+            table.setdefault((name, speed), []).append(job.result())
+    return table
+
+
+def unevenness_budget(args):
+    configs = [(c, [f"field.unevenness={c}"]) for c in UNEVENNESS_CLASSES]
+    table = run_all(args.rowsim, configs, args.seeds, args.j)
+    print(f"Added to the implement's mean square [mm^2] by the field's swells, {args.target}: "
+          f"mean over seeds 1-{args.seeds} of each seed's RMS^2 less the same seed's without "
+          "swells, +- its standard error; detection RMS [mm]\n")
+    print("| field.unevenness | " + " | ".join(f"{s} m/s: added RMS^2; detection" for s in SPEEDS)
+          + " |")
+    print("| --- | " + " | ".join("---" for _ in SPEEDS) + " |")
+    for c in UNEVENNESS_CLASSES:
+        cells = []
+        for speed in SPEEDS:
+            base = [m["implement_rms_mm"] ** 2 for m in table[("none", speed)]]
+            this = [m["implement_rms_mm"] ** 2 for m in table[(c, speed)]]
+            detection = statistics.mean(m["detection_rms_mm"] for m in table[(c, speed)])
+            if c == "none":
+                cells.append(f"{statistics.mean(base):.0f} (without swells); "
+                             f"{detection:.1f}")
+                continue
+            added = [a - b for a, b in zip(this, base)]
+            error = statistics.stdev(added) / len(added) ** 0.5
+            cells.append(f"{statistics.mean(added):+.0f} +- {error:.0f}; {detection:.1f}")
+        print(f"| {c} | " + " | ".join(cells) + " |")
+    return 0
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("rowsim")
     parser.add_argument("--target", choices=sorted(TARGETS), default="groove")
+    parser.add_argument("--unevenness", action="store_true",
+                        help="the field's swells by ISO 8608 class instead of the sources")
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("-j", type=int, default=2)
     args = parser.parse_args()
     global SCENARIO, SOURCES
     SCENARIO, SOURCES = TARGETS[args.target]
-    table = {}
-    with tempfile.TemporaryDirectory(prefix="rowsim_budget_") as tmp, \
-            concurrent.futures.ThreadPoolExecutor(args.j) as pool:
-        jobs = {}
-        for name, sets in configurations():
-            for speed in SPEEDS:
-                for seed in range(1, args.seeds + 1):
-                    jobs[(name, speed, seed)] = pool.submit(run, args.rowsim, speed, seed, sets,
-                                                            pathlib.Path(tmp))
-        for (name, speed, seed), job in jobs.items():
-            table.setdefault((name, speed), []).append(job.result())
+    if args.unevenness:
+        return unevenness_budget(args)
+    table = run_all(args.rowsim, list(configurations()), args.seeds, args.j)
 
     def mean(name, speed, metric, square=False):
         values = [m[metric] ** 2 if square else m[metric] for m in table[(name, speed)]]

@@ -13,6 +13,7 @@ enum class Stream : std::uint64_t {
   kWeave = 3,
   kRangeNoise = 4,
   kMirrorPhase = 5,
+  kUnevenness = 6,
 };
 
 // The SplitMix64 finaliser of seed + (stream + 1) x the golden ratio:

@@ -1,6 +1,6 @@
 # rowsim_field: the field the tractor drives over: target line, terrain
 # heights (harrowed soil, line-marker groove, on a measured elevation model
-# read with GDAL) and soybean plants with weeds.
+# read with GDAL or on an ISO 8608 unevenness) and soybean plants with weeds.
 
 # The measured elevation model's reader, with GDAL and its hundred libraries,
 # in a module of its own: rowsim opens it (elevation_raster.cpp) only when a
@@ -18,6 +18,7 @@ add_library(rowsim_field
   gaussian_random_field.cpp
   elevation_model.cpp
   elevation_raster.cpp
+  unevenness.cpp
   terrain.cpp
   field_tiles.cpp
   plant_mesh.cpp

@@ -199,6 +199,7 @@ class SteppedRun {
     state["distance_m"] = row.distance_m;
     state["tractor_y_m"] = row.tractor_y_m;
     state["tractor_nominal_y_m"] = row.tractor_nominal_y_m;
+    state["implement_x_m"] = sim.implement().X_WS().translation().x();
     state["implement_y_m"] = sim.implement().X_WS().translation().y();
     state["target_y_m"] = row.target_y_m;
     state["slide_m"] = sim.implement().slidePosition_m();

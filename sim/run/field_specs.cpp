@@ -8,6 +8,7 @@
 #include "sim/core/seeds.hpp"
 #include "sim/core/units.hpp"
 #include "sim/field/elevation_raster.hpp"
+#include "sim/field/unevenness.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace rowsim::run {
@@ -109,6 +110,18 @@ FieldSpecs fieldSpecs(const scenario::Scenario& s) {
         s.resolve(s.field.terrain), "field.terrain",
         {s.field.terrain_origin_x_m, s.field.terrain_origin_y_m, s.field.terrain_heading_deg},
         {terrain.x_min_m, terrain.x_max_m, terrain.y_min_m, terrain.y_max_m});
+  }
+  if (s.field.unevenness != field::UnevennessClass::kNone) {
+    // Over the terrain's extent, from the run's own stream: tiles made in
+    // any order interpolate one surface.
+    field::UnevennessSpec unevenness;
+    unevenness.psd_m3 = field::unevennessPsd_m3(s.field.unevenness);
+    unevenness.x_min_m = terrain.x_min_m;
+    unevenness.x_max_m = terrain.x_max_m;
+    unevenness.y_min_m = terrain.y_min_m;
+    unevenness.y_max_m = terrain.y_max_m;
+    terrain.measured = std::make_shared<const field::ElevationModel>(
+        field::generateUnevenness(unevenness, streamSeed(s.sim.seed, Stream::kUnevenness)));
   }
   if (!groove) specs.plants = plantSpec(s, specs.line);
   return specs;

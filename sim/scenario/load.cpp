@@ -792,6 +792,9 @@ void validateScenario(const Scenario& s) {
           "field.length_m must be at least tractor.run_up_m + tractor.run_length_m + 4 m "
           "(the tractor's length and the sensor's lead) = " +
               std::to_string(needed_m) + " m");
+  require(s.field.unevenness == field::UnevennessClass::kNone || s.field.terrain.empty(),
+          "field.unevenness generates the swells a measured field.terrain already holds: set "
+          "one of them ('none' with a terrain)");
   require(s.driver.mode != DriverMode::kReplay || !s.driver.track_csv.empty(),
           "driver.mode 'replay' needs driver.track_csv");
   if (s.sim.type == SimType::kField && s.driver.mode == DriverMode::kReplay) checkReplayTrack(s);

@@ -47,6 +47,9 @@ std::vector<KeySpec> makeKeys() {
       ROWSIM_KEY("field.terrain_heading_deg", field.terrain_heading_deg, "deg", -360, 360,
                  "the row's direction (world +x) in field.terrain's CRS: degrees clockwise from "
                  "grid north"),
+      ROWSIM_CHOICE("field.unevenness", field.unevenness, field::kUnevennessClassNames,
+                    "unevenness at 0.5-20 m wavelengths by its ISO 8608 class (A smoothest), "
+                    "rolling and pitching the machine; none: flat there. Not with field.terrain"),
       ROWSIM_KEY("field.roughness_rms_mm", field.roughness_rms_mm, "mm", 0, 50,
                  "harrowed soil height RMS"),
       ROWSIM_KEY("field.roughness_correlation_mm", field.roughness_correlation_mm, "mm", 5, 1000,

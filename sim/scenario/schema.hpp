@@ -16,9 +16,9 @@ namespace rowsim::scenario {
 
 // Where a key's value lives inside a Scenario. A run kind (an enum) is one
 // of its key's choices, the choice's index being the enum's value.
-using ValueRef =
-    std::variant<double*, int*, bool*, std::string*, std::optional<double>*, std::uint64_t*,
-                 SimType*, FieldTarget*, RigMotion*, RigTarget*, DriverMode*, field::SoybeanStage*>;
+using ValueRef = std::variant<double*, int*, bool*, std::string*, std::optional<double>*,
+                              std::uint64_t*, SimType*, FieldTarget*, RigMotion*, RigTarget*,
+                              DriverMode*, field::SoybeanStage*, field::UnevennessClass*>;
 
 struct KeySpec {
   const char* key;   // dotted name, e.g. "sensor.mirror_rpm"

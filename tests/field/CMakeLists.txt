@@ -10,6 +10,7 @@ add_executable(field_test
   plant_field_test.cpp
   soybean_plant_test.cpp
   field_tiles_test.cpp
+  unevenness_test.cpp
 )
 # GDAL writes the GeoTIFFs the elevation tests read.
 target_link_libraries(field_test PRIVATE rowsim_field GDAL::GDAL GTest::gtest_main)

@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
+#include <optional>
 #include <tuple>
+
+#include "sim/field/unevenness.hpp"
 
 namespace rowsim::field {
 namespace {
@@ -116,6 +120,30 @@ TEST(TiledField, AShortFieldIsByteIdenticalTiledAndWhole) {
           << "terrain in " << tile_m << " m tiles";
       expectSamePlants(got.plants, reference.plants);
     }
+  }
+}
+
+// The unevenness is one surface over the field, drawn before any tile: a
+// groove field on it is the same tiled and whole.
+TEST(TiledField, AnUnevenGrooveFieldIsByteIdenticalTiledAndWhole) {
+  TerrainSpec terrain = shortTerrain();
+  terrain.groove = true;
+  UnevennessSpec unevenness;
+  unevenness.psd_m3 = unevennessPsd_m3(UnevennessClass::kD);
+  unevenness.x_min_m = terrain.x_min_m;
+  unevenness.x_max_m = terrain.x_max_m;
+  unevenness.y_min_m = terrain.y_min_m;
+  unevenness.y_max_m = terrain.y_max_m;
+  terrain.measured = std::make_shared<const ElevationModel>(generateUnevenness(unevenness, 3));
+  const std::optional<PlantFieldSpec> no_plants;  // a groove field: no plants
+  const FieldTile whole = TiledField(terrain, 11, no_plants, 12, 100.0).makeTile(0);
+  EXPECT_EQ(whole.terrain.z_m, generateTerrain(terrain, 11).z_m);
+  for (const double tile_m : {0.37, 2.5}) {
+    const Stitched got = stitch(TiledField(terrain, 11, no_plants, 12, tile_m), true);
+    EXPECT_EQ(std::memcmp(got.terrain.z_m.data(), whole.terrain.z_m.data(),
+                          whole.terrain.z_m.size() * sizeof(float)),
+              0)
+        << "terrain in " << tile_m << " m tiles";
   }
 }
 

@@ -33,6 +33,10 @@ def test_state_moves_with_the_commands(short):
     assert now["t_s"] > start["t_s"] + 2.0
     # the tractor starts from rest toward 1.0 m/s
     assert now["distance_m"] > start["distance_m"] + 0.5
+    # the sensor rides behind the tractor: its world x moves as the travel does (1e-3 m: the
+    # implement's yaw shifts it by far less)
+    assert (now["implement_x_m"] - start["implement_x_m"]) == pytest.approx(
+        now["distance_m"] - start["distance_m"], abs=1e-3)
     assert now["slide_m"] > start["slide_m"] + 0.05  # the slide went left (+y)
     assert now["voltage_v"] == 8.0
     assert now["faces"] == 30

@@ -131,7 +131,8 @@ class Simulation:
 
     def state(self):
         """Where things stand now (world y, m, + left): t_s, distance_m,
-        tractor_y_m, tractor_nominal_y_m, implement_y_m (the sensor), target_y_m
+        tractor_y_m, tractor_nominal_y_m, implement_x_m and implement_y_m (the
+        sensor, world x and y), target_y_m
         (the row at the sensor), slide_m, voltage_v, faces, done."""
         return self._run.state()
 
