@@ -245,7 +245,15 @@ INSTANTIATE_TEST_SUITE_P(
                    "run --set field.terrain=" + std::string(ROWSIM_SOURCE_DIR) +
                        "/tests/data/surveyed_terrain.tif",
                    {"surveyed_terrain.tif", "does not overlap the run", "field.terrain_origin_x_m",
-                    "the raster covers easting 612335.6 to 612375.6"}}),
+                    "the raster covers easting 612335.6 to 612375.6"}},
+        // 15. The field's swells: a class, and not over a terrain that holds its own.
+        StrictCase{"unevenness_unknown_class",
+                   "run --set field.unevenness=F",
+                   {"field.unevenness", "'none' 'A' 'B' 'C' 'D' 'E'"}},
+        StrictCase{"unevenness_over_a_terrain",
+                   "run --set field.unevenness=C --set field.terrain=" +
+                       std::string(ROWSIM_SOURCE_DIR) + "/tests/data/surveyed_terrain.tif",
+                   {"field.unevenness", "a measured field.terrain already holds"}}),
     [](const ::testing::TestParamInfo<StrictCase>& info) { return std::string(info.param.name); });
 
 // Cases that need a file made at run time.
