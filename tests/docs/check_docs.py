@@ -2,9 +2,12 @@
 under docs/ or a comment in the sources names exists, and every
 `build/rowsim ...` command line in README.md and docs/ names a command and
 options that command has (each option looked up in `rowsim <command>
---help`).
+--help`), and every default a doc states for a scenario key is the key's
+default in `rowsim keys` (docs/models.md and docs/calibration.md: "`key`
+(8)", "(`key`, `name`", "`key`, default V1", and a table row whose first
+cell names "(`key`)" with the figure in the second).
 
-    python3 tests/docs/check_docs.py ROOT ROWSIM paths|commands
+    python3 tests/docs/check_docs.py ROOT ROWSIM paths|commands|defaults
 
 Exit 1 with each broken path or option and where it is named.
 """
@@ -106,9 +109,75 @@ def check_commands(root, rowsim):
     return 1 if bad else 0
 
 
+KEY = r"`((?:sim|field|tractor|implement|sensor|hydraulics|controller|driver|rig|render|models)\.[a-z_0-9]+)`"
+NUMBER = r"[-+]?[0-9]*\.?[0-9]+(?:e[-+]?[0-9]+)?"
+# What the docs state as a key's default.
+STATED = [
+    re.compile(KEY + r" \((" + NUMBER + r")\)"),          # `field.groove_fill_mm` (5)
+    re.compile(r"\(" + KEY + r", `([^`]+)`"),              # (`tractor.chassis_link`, `chassis`
+    re.compile(KEY + r", default ([A-Za-z0-9_.]+)"),        # `field.plant_stage`, default V1
+    re.compile(r"^\| [^|]*\(" + KEY + r"\) \| (" + NUMBER + r")"),  # | dead time (`key`) | 0.057 s
+]
+DEFAULT_DOCS = ["docs/models.md", "docs/calibration.md"]
+# A table row whose first cell is only keys and whose second gives their
+# values in order: | `a`, `b` | 8 mm, 60 mm | (docs/calibration.md).
+KEYS_ROW = re.compile(r"^\| ((?:" + KEY + r"(?:, )?)+) \| ([^|]+) \|")
+
+
+def stated_defaults(line):
+    """(key, stated default) pairs a doc line states."""
+    for pattern in STATED:
+        for match in pattern.finditer(line):
+            yield match.group(1), match.group(2).rstrip(".")
+    row = KEYS_ROW.match(line)
+    if row:
+        keys = re.findall(KEY, row.group(1))
+        values = [re.match(NUMBER, v.strip()) for v in row.group(3).split(",")]
+        if len(values) == len(keys) and all(values):
+            yield from zip(keys, (v.group(0) for v in values))
+
+
+def key_defaults(rowsim):
+    """{key: default as `rowsim keys` prints it}."""
+    table = subprocess.run([rowsim, "keys"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    defaults = {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 3 and cells[0].startswith("`"):
+            defaults[cells[0].strip("`")] = cells[2]
+    return defaults
+
+
+def same(stated, default):
+    try:
+        return float(stated) == float(default)
+    except ValueError:
+        return stated == default or default.startswith(stated + ",")
+
+
+def check_defaults(root, rowsim):
+    defaults = key_defaults(rowsim)
+    bad = 0
+    for name in DEFAULT_DOCS:
+        for number, line in enumerate((root / name).read_text().splitlines(), 1):
+            for key, stated in stated_defaults(line):
+                if key not in defaults:
+                    print("%s:%d: %s is no scenario key" % (name, number, key))
+                    bad += 1
+                elif not same(stated, defaults[key]):
+                    print("%s:%d: says %s's default is %s; rowsim keys: %s" %
+                          (name, number, key, stated, defaults[key]))
+                    bad += 1
+    return 1 if bad else 0
+
+
 def main():
     root, rowsim, what = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3]
-    return check_paths(root) if what == "paths" else check_commands(root, rowsim)
+    if what == "paths":
+        return check_paths(root)
+    if what == "defaults":
+        return check_defaults(root, rowsim)
+    return check_commands(root, rowsim)
 
 
 if __name__ == "__main__":
