@@ -72,6 +72,7 @@ add_library(rowsim_app
   app/case_engine.cpp
   app/yaml_overrides.cpp
   app/sweep.cpp
+  app/spec_file.cpp
   app/sweep_command.cpp
   app/tune_spec.cpp
   app/tune_command.cpp

@@ -12,8 +12,10 @@
 #include "sim/app/model_check_command.hpp"
 #include "sim/app/run_command.hpp"
 #include "sim/app/run_pipeline.hpp"
+#include "sim/app/sweep.hpp"
 #include "sim/app/sweep_command.hpp"
 #include "sim/app/tune_command.hpp"
+#include "sim/app/tune_spec.hpp"
 #include "sim/app/validate_command.hpp"
 #include "sim/core/fault_report.hpp"
 #include "sim/core/input_error.hpp"
@@ -70,7 +72,11 @@ int runCommandLine(int argc, char** argv) {
   rowsim::app::addValidateCommand(app, validate);
   rowsim::app::ModelCheckRequest model_check;
   rowsim::app::addModelCheckCommand(app, model_check);
-  CLI::App* keys = app.add_subcommand("keys", "Print every scenario key as a Markdown table");
+  CLI::App* keys = app.add_subcommand(
+      "keys", "Print every key of a scenario (or of a sweep or tune file) as a Markdown table");
+  std::string keys_of = "scenario";
+  keys->add_option("file", keys_of, "which file's keys: scenario (the default), sweep or tune")
+      ->check(CLI::IsMember({"scenario", "sweep", "tune"}));
   CLI::App* metrics =
       app.add_subcommand("metrics", "Print every metric a run reports as a Markdown table");
 
@@ -95,7 +101,9 @@ int runCommandLine(int argc, char** argv) {
     if (app.got_subcommand("validate")) return rowsim::app::validateCommand(validate);
     if (app.got_subcommand("model-check")) return rowsim::app::modelCheckCommand(model_check);
     if (keys->parsed()) {
-      std::cout << rowsim::scenario::keysMarkdown();
+      std::cout << (keys_of == "sweep"  ? rowsim::app::sweepFileKeysMarkdown()
+                    : keys_of == "tune" ? rowsim::app::tuneFileKeysMarkdown()
+                                        : rowsim::scenario::keysMarkdown());
       return 0;
     }
     if (metrics->parsed()) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "sim/app/spec_file.hpp"
 #include "sim/app/yaml_overrides.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/scenario/load.hpp"
@@ -38,62 +39,104 @@ std::size_t caseCount(const std::vector<GridKey>& grid, std::size_t listed) {
   return count;
 }
 
-}  // namespace
-
-SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
-  const YAML::Node root = scenario::readYamlFile(file, "sweep");
-  if (!root.IsMap()) throw InputError(file, "expected a mapping with base and grid and/or cases");
-  requireUniqueKeys(file, root, "at the top level");
+// What a sweep file's keys fill in as it is read.
+struct SweepReading {
   SweepSpec spec;
-  spec.source = std::filesystem::absolute(file);
-  spec.name = file.stem().string();
   bool named = false;
   Settings common;
   std::vector<GridKey> grid;
   std::vector<Settings> listed;
-  for (const auto& item : root) {
-    const std::string key = keyName(file, item.first);
-    if (key == "name") {
-      spec.name = textOf(file, item.first, item.second);
-      const std::string problem = scenario::nameProblem(spec.name);
-      if (!problem.empty()) {
-        throw InputError(at(file, item.second),
-                         "key 'name': '" + spec.name + "' cannot name the sweep: " + problem);
-      }
-      named = true;
-    } else if (key == "description") {
-      textOf(file, item.first, item.second);
-    } else if (key == "base") {
-      spec.base = spec.source.parent_path() / textOf(file, item.first, item.second);
-    } else if (key == "set") {
-      common = overrides(file, item.second, "in 'set'");
-    } else if (key == "grid") {
-      if (!item.second.IsMap())
-        throw InputError(at(file, item.second), "grid: expected key: [values]");
-      requireUniqueKeys(file, item.second, "in 'grid'");
-      for (const auto& g : item.second) {
-        const std::string& k = keyName(file, g.first);
-        if (!g.second.IsSequence() || g.second.size() == 0) {
-          throw InputError(at(file, g.second.IsNull() ? g.first : g.second),
-                           "grid." + k + ": expected a list of values");
-        }
-        GridKey entry{k, at(file, g.first), {}};
-        for (const auto& v : g.second) entry.values.push_back(setting(file, g.first, v));
-        grid.push_back(entry);
-      }
-    } else if (key == "cases") {
-      if (!item.second.IsSequence())
-        throw InputError(at(file, item.second), "cases: expected a list");
-      for (const auto& c : item.second) {
-        listed.push_back(overrides(file, c, "in case " + std::to_string(listed.size() + 1)));
-      }
-    } else {
-      throw InputError(
-          at(file, item.first),
-          "unknown key '" + key + "'; expected name, description, base, set, grid or cases");
-    }
-  }
-  if (!named) {
+};
+
+std::vector<SpecFileKey> sweepFileKeys(const std::filesystem::path& file, SweepReading& r) {
+  return {
+      {"name",
+       {},
+       "a text value",
+       "the sweep's name in its results (default: the file's stem)",
+       "",
+       [&file, &r](const YAML::Node& key, const YAML::Node& value) {
+         r.spec.name = textOf(file, key, value);
+         const std::string problem = scenario::nameProblem(r.spec.name);
+         if (!problem.empty()) {
+           throw InputError(at(file, value),
+                            "key 'name': '" + r.spec.name + "' cannot name the sweep: " + problem);
+         }
+         r.named = true;
+       }},
+      {"description",
+       {},
+       "a text value",
+       "free text",
+       "",
+       [&file](const YAML::Node& key, const YAML::Node& value) { textOf(file, key, value); }},
+      {"base",
+       {},
+       "a scenario file, relative to this file",
+       "the scenario every case starts from",
+       "the scenario the cases start from",
+       [&file, &r](const YAML::Node& key, const YAML::Node& value) {
+         r.spec.base = r.spec.source.parent_path() / textOf(file, key, value);
+       }},
+      {"set",
+       {},
+       "`key: value` of scenario keys",
+       "overrides for every case",
+       "",
+       [&file, &r](const YAML::Node&, const YAML::Node& value) {
+         r.common = overrides(file, value, "in 'set'");
+       }},
+      {"grid",
+       {},
+       "`key: [values]` of scenario keys",
+       "every combination of the values",
+       "",
+       [&file, &r](const YAML::Node&, const YAML::Node& value) {
+         if (!value.IsMap()) throw InputError(at(file, value), "grid: expected key: [values]");
+         requireUniqueKeys(file, value, "in 'grid'");
+         for (const auto& g : value) {
+           const std::string& k = keyName(file, g.first);
+           if (!g.second.IsSequence() || g.second.size() == 0) {
+             throw InputError(at(file, g.second.IsNull() ? g.first : g.second),
+                              "grid." + k + ": expected a list of values");
+           }
+           GridKey entry{k, at(file, g.first), {}};
+           for (const auto& v : g.second) entry.values.push_back(setting(file, g.first, v));
+           r.grid.push_back(entry);
+         }
+       }},
+      {"cases",
+       {},
+       "a list of `key: value` maps",
+       "cases of their own (on top of each grid point)",
+       "",
+       [&file, &r](const YAML::Node&, const YAML::Node& value) {
+         if (!value.IsSequence()) throw InputError(at(file, value), "cases: expected a list");
+         for (const auto& c : value) {
+           r.listed.push_back(overrides(file, c, "in case " + std::to_string(r.listed.size() + 1)));
+         }
+       }},
+  };
+}
+
+}  // namespace
+
+std::string sweepFileKeysMarkdown() {
+  SweepReading unused;
+  return specFileKeysMarkdown(sweepFileKeys({}, unused));
+}
+
+SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
+  const YAML::Node root = scenario::readYamlFile(file, "sweep");
+  SweepReading r;
+  r.spec.source = std::filesystem::absolute(file);
+  r.spec.name = file.stem().string();
+  readSpecFile(file, root, sweepFileKeys(file, r), "a mapping with base and grid and/or cases");
+  SweepSpec& spec = r.spec;
+  const Settings& common = r.common;
+  const std::vector<GridKey>& grid = r.grid;
+  const std::vector<Settings>& listed = r.listed;
+  if (!r.named) {
     const std::string problem = scenario::nameProblem(spec.name);
     if (!problem.empty()) {
       throw InputError(file, "the sweep is named after its file, but '" + spec.name +
@@ -118,8 +161,6 @@ SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
       }
     }
   }
-  if (spec.base.empty())
-    throw InputError(file, "missing 'base': the scenario the cases start from");
   const std::size_t count = caseCount(grid, listed.size());
   if (count > max_cases) {
     const std::string shown = count == std::numeric_limits<std::size_t>::max()
@@ -194,7 +235,7 @@ SweepSpec loadSweep(const std::filesystem::path& file, std::size_t max_cases) {
     }
     spec.cases.push_back(c);
   }
-  return spec;
+  return std::move(spec);
 }
 
 }  // namespace rowsim::app

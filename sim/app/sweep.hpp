@@ -39,8 +39,11 @@ struct SweepSpec {
 };
 
 // Throws InputError naming the file, line and key, also when the sweep has
-// more than `max_cases` cases.
+// more than `max_cases` cases. Its keys: sweepFileKeysMarkdown().
 SweepSpec loadSweep(const std::filesystem::path& file,
                     std::size_t max_cases = kDefaultMaxSweepCases);
+
+// A sweep file's top-level keys as a Markdown table (`rowsim keys sweep`).
+std::string sweepFileKeysMarkdown();
 
 }  // namespace rowsim::app

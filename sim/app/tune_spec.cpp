@@ -8,6 +8,7 @@
 #include <sstream>
 #include <variant>
 
+#include "sim/app/spec_file.hpp"
 #include "sim/app/yaml_overrides.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/metrics/metric_table.hpp"
@@ -115,111 +116,185 @@ TuneParameter parameterOf(const fs::path& file, const YAML::Node& key_node,
   return p;
 }
 
+// What a tune file's keys fill in as it is read.
+struct TuneReading {
+  TuneSpec spec;
+  Settings common;
+};
+
+std::vector<SpecFileKey> tuneFileKeys(const fs::path& file, TuneReading& r) {
+  TuneSpec& spec = r.spec;
+  return {
+      {"name",
+       {},
+       "a text value",
+       "the tune's name in its results (default: the file's stem)",
+       "",
+       [&file, &spec](const YAML::Node& key, const YAML::Node& v) {
+         spec.name = textOf(file, key, v);
+         const std::string problem = scenario::nameProblem(spec.name);
+         if (!problem.empty()) {
+           throw InputError(at(file, v),
+                            "key 'name': '" + spec.name + "' cannot name it: " + problem);
+         }
+       }},
+      {"description",
+       {},
+       "a text value",
+       "free text",
+       "",
+       [&file](const YAML::Node& key, const YAML::Node& v) { textOf(file, key, v); }},
+      {"scenarios",
+       {"scenario"},
+       "a scenario file or a list of them, relative to this file",
+       "what each candidate runs, every scenario once a seed",
+       "what to tune on",
+       [&file, &spec](const YAML::Node& key, const YAML::Node& v) {
+         const std::string name = key.Scalar();
+         const YAML::Node list = v.IsSequence() ? v : YAML::Node();
+         if (v.IsScalar()) {
+           spec.scenarios.push_back(spec.source.parent_path() / textOf(file, key, v));
+         } else if (list && list.size() > 0) {
+           for (const auto& s : list) {
+             spec.scenarios.push_back(spec.source.parent_path() / textOf(file, key, s));
+           }
+         } else {
+           throw InputError(at(file, v.IsNull() ? key : v),
+                            name + ": expected a scenario file or a list of them");
+         }
+       }},
+      {"set",
+       {},
+       "`key: value` of scenario keys",
+       "overrides for every run",
+       "",
+       [&file, &r](const YAML::Node&, const YAML::Node& v) {
+         r.common = overrides(file, v, "in 'set'");
+       }},
+      {"parameters",
+       {},
+       "`key: {kind: integer or real, min: A, max: B}` of numeric scenario keys",
+       "what the search varies, within each key's own range",
+       "what to search",
+       [&file, &spec](const YAML::Node& key, const YAML::Node& v) {
+         if (!v.IsMap() || v.size() == 0) {
+           throw InputError(at(file, v.IsNull() ? key : v),
+                            "parameters: expected key: {kind, min, max} for each searched key");
+         }
+         requireUniqueKeys(file, v, "in 'parameters'");
+         for (const auto& p : v) spec.parameters.push_back(parameterOf(file, p.first, p.second));
+       }},
+      {"objective",
+       {},
+       "`metric: weight`",
+       "what to minimise: the weighted sum of run metrics",
+       "what to minimise",
+       [&file, &spec](const YAML::Node& key, const YAML::Node& v) {
+         if (!v.IsMap() || v.size() == 0) {
+           throw InputError(at(file, v.IsNull() ? key : v),
+                            "objective: expected metric: weight for each term");
+         }
+         requireUniqueKeys(file, v, "in 'objective'");
+         for (const auto& t : v) {
+           spec.objective.push_back(
+               {keyName(file, t.first), numberOf(file, t.second, "objective." + t.first.Scalar())});
+         }
+       }},
+      {"constraints",
+       {},
+       "`metric: {min: A, max: B}`",
+       "bounds on a metric's mean over the seeds, per scenario; a candidate that breaks one gets "
+       "the penalty",
+       "",
+       [&file, &spec](const YAML::Node&, const YAML::Node& v) {
+         if (!v.IsMap()) throw InputError(at(file, v), "constraints: expected metric: {min, max}");
+         requireUniqueKeys(file, v, "in 'constraints'");
+         for (const auto& c : v) {
+           TuneConstraint constraint{keyName(file, c.first), std::nullopt, std::nullopt};
+           if (!c.second.IsMap() || c.second.size() == 0) {
+             throw InputError(at(file, c.first), "constraints." + constraint.metric +
+                                                     ": expected {min: A} and/or {max: B}");
+           }
+           for (const auto& bound : c.second) {
+             const std::string& which = keyName(file, bound.first);
+             const std::string what = "constraints." + constraint.metric + "." + which;
+             if (which == "min") {
+               constraint.min = numberOf(file, bound.second, what);
+             } else if (which == "max") {
+               constraint.max = numberOf(file, bound.second, what);
+             } else {
+               throw InputError(at(file, bound.first), what + ": unknown; expected min or max");
+             }
+           }
+           spec.constraints.push_back(constraint);
+         }
+       }},
+      {"seeds",
+       {},
+       "a whole number, 1 to 100",
+       "seeds 1..K each candidate runs, the same for every candidate (default 3)",
+       "",
+       [&file, &spec](const YAML::Node&, const YAML::Node& v) {
+         spec.seeds = static_cast<int>(wholeNumberOf(file, v, "seeds", 1, 100));
+       }},
+      {"holdout_seeds",
+       {},
+       "a whole number, 1 to 100",
+       "fresh seeds K+1..K+H the best candidate and the base are run on after the search (default "
+       "5)",
+       "",
+       [&file, &spec](const YAML::Node&, const YAML::Node& v) {
+         spec.holdout_seeds = static_cast<int>(wholeNumberOf(file, v, "holdout_seeds", 1, 100));
+       }},
+      {"budget",
+       {},
+       "a whole number of runs, 1 to 1000000",
+       "the runs the search may spend",
+       "how many runs the search may spend",
+       [&file, &spec](const YAML::Node&, const YAML::Node& v) {
+         spec.budget_runs = static_cast<std::size_t>(wholeNumberOf(file, v, "budget", 1, 1000000));
+       }},
+      {"method",
+       {},
+       "sbplx, bobyqa, neldermead, cobyla or direct",
+       "NLopt's algorithm for the real keys (default sbplx)",
+       "",
+       [&file, &spec](const YAML::Node& key, const YAML::Node& v) {
+         spec.method = textOf(file, key, v);
+         if (std::find(kMethods.begin(), kMethods.end(), spec.method) == kMethods.end()) {
+           throw InputError(at(file, v),
+                            "method: '" + spec.method +
+                                "' is not one of sbplx, bobyqa, neldermead, cobyla, direct");
+         }
+       }},
+      {"penalty",
+       {},
+       "a number >= 0",
+       "added to the objective per unit of a constraint's relative violation (default 100)",
+       "",
+       [&file, &spec](const YAML::Node&, const YAML::Node& v) {
+         spec.penalty = numberOf(file, v, "penalty");
+         if (spec.penalty < 0) throw InputError(at(file, v), "penalty: expected a number >= 0");
+       }},
+  };
+}
+
 }  // namespace
+
+std::string tuneFileKeysMarkdown() {
+  TuneReading unused;
+  return specFileKeysMarkdown(tuneFileKeys({}, unused));
+}
 
 TuneSpec loadTune(const fs::path& file) {
   const YAML::Node root = scenario::readYamlFile(file, "tune");
-  if (!root.IsMap()) {
-    throw InputError(file, "expected a mapping with scenarios, parameters, objective and budget");
-  }
-  requireUniqueKeys(file, root, "at the top level");
-  TuneSpec spec;
-  spec.source = fs::absolute(file);
-  spec.name = file.stem().string();
-  Settings common;
-  bool has_budget = false;
-  for (const auto& item : root) {
-    const std::string key = keyName(file, item.first);
-    const YAML::Node& v = item.second;
-    if (key == "name") {
-      spec.name = textOf(file, item.first, v);
-      const std::string problem = scenario::nameProblem(spec.name);
-      if (!problem.empty()) {
-        throw InputError(at(file, v), "key 'name': '" + spec.name + "' cannot name it: " + problem);
-      }
-    } else if (key == "description") {
-      textOf(file, item.first, v);
-    } else if (key == "scenarios" || key == "scenario") {
-      const YAML::Node list = v.IsSequence() ? v : YAML::Node();
-      if (v.IsScalar()) {
-        spec.scenarios.push_back(spec.source.parent_path() / textOf(file, item.first, v));
-      } else if (list && list.size() > 0) {
-        for (const auto& s : list) {
-          spec.scenarios.push_back(spec.source.parent_path() / textOf(file, item.first, s));
-        }
-      } else {
-        throw InputError(at(file, v.IsNull() ? item.first : v),
-                         key + ": expected a scenario file or a list of them");
-      }
-    } else if (key == "set") {
-      common = overrides(file, v, "in 'set'");
-    } else if (key == "parameters") {
-      if (!v.IsMap() || v.size() == 0) {
-        throw InputError(at(file, v.IsNull() ? item.first : v),
-                         "parameters: expected key: {kind, min, max} for each searched key");
-      }
-      requireUniqueKeys(file, v, "in 'parameters'");
-      for (const auto& p : v) spec.parameters.push_back(parameterOf(file, p.first, p.second));
-    } else if (key == "objective") {
-      if (!v.IsMap() || v.size() == 0) {
-        throw InputError(at(file, v.IsNull() ? item.first : v),
-                         "objective: expected metric: weight for each term");
-      }
-      requireUniqueKeys(file, v, "in 'objective'");
-      for (const auto& t : v) {
-        spec.objective.push_back(
-            {keyName(file, t.first), numberOf(file, t.second, "objective." + t.first.Scalar())});
-      }
-    } else if (key == "constraints") {
-      if (!v.IsMap()) throw InputError(at(file, v), "constraints: expected metric: {min, max}");
-      requireUniqueKeys(file, v, "in 'constraints'");
-      for (const auto& c : v) {
-        TuneConstraint constraint{keyName(file, c.first), std::nullopt, std::nullopt};
-        if (!c.second.IsMap() || c.second.size() == 0) {
-          throw InputError(at(file, c.first), "constraints." + constraint.metric +
-                                                  ": expected {min: A} and/or {max: B}");
-        }
-        for (const auto& bound : c.second) {
-          const std::string& which = keyName(file, bound.first);
-          const std::string what = "constraints." + constraint.metric + "." + which;
-          if (which == "min") {
-            constraint.min = numberOf(file, bound.second, what);
-          } else if (which == "max") {
-            constraint.max = numberOf(file, bound.second, what);
-          } else {
-            throw InputError(at(file, bound.first), what + ": unknown; expected min or max");
-          }
-        }
-        spec.constraints.push_back(constraint);
-      }
-    } else if (key == "seeds") {
-      spec.seeds = static_cast<int>(wholeNumberOf(file, v, "seeds", 1, 100));
-    } else if (key == "holdout_seeds") {
-      spec.holdout_seeds = static_cast<int>(wholeNumberOf(file, v, "holdout_seeds", 1, 100));
-    } else if (key == "budget") {
-      spec.budget_runs = static_cast<std::size_t>(wholeNumberOf(file, v, "budget", 1, 1000000));
-      has_budget = true;
-    } else if (key == "method") {
-      spec.method = textOf(file, item.first, v);
-      if (std::find(kMethods.begin(), kMethods.end(), spec.method) == kMethods.end()) {
-        throw InputError(at(file, v),
-                         "method: '" + spec.method +
-                             "' is not one of sbplx, bobyqa, neldermead, cobyla, direct");
-      }
-    } else if (key == "penalty") {
-      spec.penalty = numberOf(file, v, "penalty");
-      if (spec.penalty < 0) throw InputError(at(file, v), "penalty: expected a number >= 0");
-    } else {
-      throw InputError(at(file, item.first),
-                       "unknown key '" + key +
-                           "'; expected name, description, scenarios, set, parameters, objective, "
-                           "constraints, seeds, holdout_seeds, budget, method or penalty");
-    }
-  }
-  if (spec.scenarios.empty()) throw InputError(file, "missing 'scenarios': what to tune on");
-  if (spec.parameters.empty()) throw InputError(file, "missing 'parameters': what to search");
-  if (spec.objective.empty()) throw InputError(file, "missing 'objective': what to minimise");
-  if (!has_budget) throw InputError(file, "missing 'budget': how many runs the search may spend");
+  TuneReading r;
+  r.spec.source = fs::absolute(file);
+  r.spec.name = file.stem().string();
+  readSpecFile(file, root, tuneFileKeys(file, r),
+               "a mapping with scenarios, parameters, objective and budget");
+  TuneSpec& spec = r.spec;
+  const Settings& common = r.common;
   for (const Setting& s : common) {
     for (const TuneParameter& p : spec.parameters) {
       if (s.key == p.key) {
@@ -273,7 +348,7 @@ TuneSpec loadTune(const fs::path& file) {
           file, "two scenarios named " + s.stem().string() + ": their results would share a name");
     }
   }
-  return spec;
+  return std::move(spec);
 }
 
 }  // namespace rowsim::app

@@ -66,7 +66,11 @@ struct TuneSpec {
   }
 };
 
-// Throws InputError naming the file, line and key.
+// Throws InputError naming the file, line and key. Its keys:
+// tuneFileKeysMarkdown().
 TuneSpec loadTune(const std::filesystem::path& file);
+
+// A tune file's top-level keys as a Markdown table (`rowsim keys tune`).
+std::string tuneFileKeysMarkdown();
 
 }  // namespace rowsim::app
