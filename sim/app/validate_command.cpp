@@ -218,13 +218,15 @@ void addExperiments(Validation& v, const ValidateRequest& r, const ThesisReferen
   if (!r.no_beyond) {
     const BeyondRuns& beyond = refs.beyond;
     for (const std::string& speed : beyond.speeds_m_s) {
-      for (const auto& [target, reference] : beyond.targets) {
+      for (const auto& target : beyond.targets) {
+        // The file's reader made sure the run exists.
+        const std::string& reference = target.second;
         const ReferenceRun& run =
             *std::find_if(refs.runs.begin(), refs.runs.end(),
-                          [&](const ReferenceRun& r) { return r.key == reference; });
+                          [&reference](const ReferenceRun& r) { return r.key == reference; });
         std::vector<std::string> sets = run.sets;
         sets.push_back("tractor.speed_m_s=" + speed);
-        v.add(BeyondRuns::runKey(target, speed), run.scenario, sets,
+        v.add(BeyondRuns::runKey(target.first, speed), run.scenario, sets,
               std::min(K, beyond.seeds_at_most));
       }
     }
