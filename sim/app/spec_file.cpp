@@ -3,10 +3,49 @@
 #include <algorithm>
 #include <sstream>
 
-#include "sim/app/yaml_overrides.hpp"
 #include "sim/core/input_error.hpp"
+#include "sim/scenario/load.hpp"
 
 namespace rowsim::app {
+
+SpecFileKey nameKey(const std::filesystem::path& file, const std::string& study,
+                    const std::string& in_error, std::string& name, bool* named) {
+  return {"name",
+          {},
+          "a text value",
+          study + "'s name in its results (default: the file's stem)",
+          "",
+          [&file, in_error, &name, named](const YAML::Node& key, const YAML::Node& value) {
+            name = textOf(file, key, value);
+            const std::string problem = scenario::nameProblem(name);
+            if (!problem.empty()) {
+              throw InputError(at(file, value), "key 'name': '" + name + "' cannot name " +
+                                                    in_error + ": " + problem);
+            }
+            if (named != nullptr) *named = true;
+          }};
+}
+
+SpecFileKey descriptionKey(const std::filesystem::path& file) {
+  return {"description",
+          {},
+          "a text value",
+          "free text",
+          "",
+          [&file](const YAML::Node& key, const YAML::Node& value) { textOf(file, key, value); }};
+}
+
+SpecFileKey setKey(const std::filesystem::path& file, const std::string& meaning,
+                   Settings& common) {
+  return {"set",
+          {},
+          "`key: value` of scenario keys",
+          meaning,
+          "",
+          [&file, &common](const YAML::Node&, const YAML::Node& value) {
+            common = overrides(file, value, "in 'set'");
+          }};
+}
 
 std::string specKeyList(const std::vector<SpecFileKey>& keys) {
   std::string list;

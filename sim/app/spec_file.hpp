@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/app/yaml_overrides.hpp"
+
 namespace rowsim::app {
 
 struct SpecFileKey {
@@ -24,6 +26,16 @@ struct SpecFileKey {
   // Reads the key's value (its key node for "file:line" of the key).
   std::function<void(const YAML::Node& key_node, const YAML::Node& value)> read;
 };
+
+// The keys every study's file has. `name`: the study's name in its results,
+// checked as a name (`study` names it in the docs, "the sweep"; `in_error`
+// in the error, "the sweep" or "it"); *named, if given, is set when the file
+// names it. `description`: free text. `set`: the overrides of every run,
+// `meaning` for the docs.
+SpecFileKey nameKey(const std::filesystem::path& file, const std::string& study,
+                    const std::string& in_error, std::string& name, bool* named = nullptr);
+SpecFileKey descriptionKey(const std::filesystem::path& file);
+SpecFileKey setKey(const std::filesystem::path& file, const std::string& meaning, Settings& common);
 
 // Reads `root` (a spec file's parsed top level) as a mapping of `keys`, each
 // at most once, in file order. InputError naming the file (and line) for a

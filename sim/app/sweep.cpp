@@ -50,26 +50,8 @@ struct SweepReading {
 
 std::vector<SpecFileKey> sweepFileKeys(const std::filesystem::path& file, SweepReading& r) {
   return {
-      {"name",
-       {},
-       "a text value",
-       "the sweep's name in its results (default: the file's stem)",
-       "",
-       [&file, &r](const YAML::Node& key, const YAML::Node& value) {
-         r.spec.name = textOf(file, key, value);
-         const std::string problem = scenario::nameProblem(r.spec.name);
-         if (!problem.empty()) {
-           throw InputError(at(file, value),
-                            "key 'name': '" + r.spec.name + "' cannot name the sweep: " + problem);
-         }
-         r.named = true;
-       }},
-      {"description",
-       {},
-       "a text value",
-       "free text",
-       "",
-       [&file](const YAML::Node& key, const YAML::Node& value) { textOf(file, key, value); }},
+      nameKey(file, "the sweep", "the sweep", r.spec.name, &r.named),
+      descriptionKey(file),
       {"base",
        {},
        "a scenario file, relative to this file",
@@ -78,14 +60,7 @@ std::vector<SpecFileKey> sweepFileKeys(const std::filesystem::path& file, SweepR
        [&file, &r](const YAML::Node& key, const YAML::Node& value) {
          r.spec.base = r.spec.source.parent_path() / textOf(file, key, value);
        }},
-      {"set",
-       {},
-       "`key: value` of scenario keys",
-       "overrides for every case",
-       "",
-       [&file, &r](const YAML::Node&, const YAML::Node& value) {
-         r.common = overrides(file, value, "in 'set'");
-       }},
+      setKey(file, "overrides for every case", r.common),
       {"grid",
        {},
        "`key: [values]` of scenario keys",

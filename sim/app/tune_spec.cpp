@@ -125,25 +125,8 @@ struct TuneReading {
 std::vector<SpecFileKey> tuneFileKeys(const fs::path& file, TuneReading& r) {
   TuneSpec& spec = r.spec;
   return {
-      {"name",
-       {},
-       "a text value",
-       "the tune's name in its results (default: the file's stem)",
-       "",
-       [&file, &spec](const YAML::Node& key, const YAML::Node& v) {
-         spec.name = textOf(file, key, v);
-         const std::string problem = scenario::nameProblem(spec.name);
-         if (!problem.empty()) {
-           throw InputError(at(file, v),
-                            "key 'name': '" + spec.name + "' cannot name it: " + problem);
-         }
-       }},
-      {"description",
-       {},
-       "a text value",
-       "free text",
-       "",
-       [&file](const YAML::Node& key, const YAML::Node& v) { textOf(file, key, v); }},
+      nameKey(file, "the tune", "it", spec.name),
+      descriptionKey(file),
       {"scenarios",
        {"scenario"},
        "a scenario file or a list of them, relative to this file",
@@ -163,14 +146,7 @@ std::vector<SpecFileKey> tuneFileKeys(const fs::path& file, TuneReading& r) {
                             name + ": expected a scenario file or a list of them");
          }
        }},
-      {"set",
-       {},
-       "`key: value` of scenario keys",
-       "overrides for every run",
-       "",
-       [&file, &r](const YAML::Node&, const YAML::Node& v) {
-         r.common = overrides(file, v, "in 'set'");
-       }},
+      setKey(file, "overrides for every run", r.common),
       {"parameters",
        {},
        "`key: {kind: integer or real, min: A, max: B}` of numeric scenario keys",
