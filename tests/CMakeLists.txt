@@ -14,8 +14,8 @@ function(rowsim_room_test room executable)
 endfunction()
 
 # Tests by room, as the rooms of docs/architecture.md.
-foreach(part core fault_plugins drawing reports metrics geometry field model scenario hydraulics sensor
-             driver world control run app validation soak cosim cluster python golden docs)
+foreach(part os input process fault_plugins drawing reports metrics geometry field model scenario
+             hydraulics sensor driver world controller_link run app validation soak cosim cluster python golden docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

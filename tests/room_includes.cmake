@@ -4,11 +4,19 @@
 # another room's private dependencies.
 
 # Each room's targets.
-set(room_targets_core rowsim_core rowsim_os rowsim_input rowsim_fault_report rowsim_process)
+# A room is a folder under sim/: sim/app's folders are rooms of their own
+# ("app/files", ...), sim/app itself holds main.cpp.
+set(room_targets_core rowsim_core)
+set(room_targets_os rowsim_os rowsim_fault_report)
 set(room_targets_run rowsim_part_params rowsim_run)
 set(room_targets_app rowsim_app)
-set(rooms core run app)
-foreach(room scenario field geometry model world hydraulics sensor driver control metrics)
+set(rooms core os run app)
+foreach(part files pipeline engines studies commands)
+  set(room_targets_app/${part} rowsim_app_${part})
+  list(APPEND rooms app/${part})
+endforeach()
+foreach(room input process scenario field geometry model world hydraulics sensor driver
+             controller_link metrics)
   set(room_targets_${room} rowsim_${room})
   list(APPEND rooms ${room})
 endforeach()

@@ -1,13 +1,13 @@
 # The thesis's reference values that `rowsim validate` checks: one row of
 # the validation table each, in the table's order. Read by
-# sim/app/validation_references.cpp; nothing here is repeated in C++.
+# sim/app/studies/validation_references.cpp; nothing here is repeated in C++.
 #
 # Every row:
 #   id          stable name (tests/validation/known_deviations.txt uses it)
 #   experiment  the table's first column
 #   source      where the thesis gives the value (table, figure, chapter)
 #   quantity    the table's second column, with the unit in brackets
-#   check       how the row is evaluated (`evaluate` in sim/app/validate_command.cpp):
+#   check       how the row is evaluated (`evaluate` in sim/app/commands/validate_command.cpp):
 #                 band        mean over seeds of `metric` of run `run` in the band
 #                 report      that mean shown, no band
 #                 increasing  the means of `runs` rise in order
@@ -27,7 +27,7 @@
 #               band_text where the check is not a range
 #
 # A scenario file's own `expect` bound on the same metric must contain this
-# band (tests/app/thesis_references_test.cpp): one seed scatters more than
+# band (tests/app/studies/thesis_references_test.cpp): one seed scatters more than
 # the mean over seeds, so a scenario's bound may be wider, never narrower.
 
 # The runs the rows name (under scenarios/), each repeated over validate's

@@ -8,20 +8,21 @@
 #include <cstring>
 #include <iostream>
 
-#include "sim/app/bench_command.hpp"
-#include "sim/app/model_check_command.hpp"
-#include "sim/app/run_command.hpp"
-#include "sim/app/run_pipeline.hpp"
-#include "sim/app/sweep.hpp"
-#include "sim/app/sweep_command.hpp"
-#include "sim/app/tune_command.hpp"
-#include "sim/app/tune_spec.hpp"
-#include "sim/app/validate_command.hpp"
-#include "sim/core/fault_report.hpp"
+#include "sim/app/commands/bench_command.hpp"
+#include "sim/app/commands/model_check_command.hpp"
+#include "sim/app/commands/run_command.hpp"
+#include "sim/app/commands/sweep_command.hpp"
+#include "sim/app/commands/tune_command.hpp"
+#include "sim/app/commands/validate_command.hpp"
+#include "sim/app/files/version.hpp"
+#include "sim/app/pipeline/run_pipeline.hpp"
+#include "sim/app/studies/sweep.hpp"
+#include "sim/app/studies/tune_spec.hpp"
 #include "sim/core/input_error.hpp"
-#include "sim/core/interrupt.hpp"
-#include "sim/core/malloc_tunables.hpp"
 #include "sim/metrics/metric_table.hpp"
+#include "sim/os/fault_report.hpp"
+#include "sim/os/interrupt.hpp"
+#include "sim/os/malloc_tunables.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace {

@@ -8,12 +8,12 @@
 #include <string>
 
 #include "sim/core/input_error.hpp"
-#include "sim/core/interrupt.hpp"
 #include "sim/field/plant_mesh.hpp"
 #include "sim/field/plant_shapes.hpp"
 #include "sim/field/random_draws.hpp"
 #include "sim/field/soybean_plant.hpp"
 #include "sim/field/spec_checks.hpp"
+#include "sim/os/interrupt.hpp"
 
 namespace rowsim::field {
 namespace {

@@ -9,9 +9,9 @@
 #include <limits>
 #include <string>
 
-#include "sim/core/forked_call.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
+#include "sim/os/forked_call.hpp"
 
 namespace rowsim::geometry {
 namespace {

@@ -25,7 +25,7 @@ struct TriangleMesh {
 // are dropped. Coordinates are taken as written in the file and read as
 // metres: no unit scaling, and no up-axis conversion (a Collada file's
 // up_axis is ignored). assimp runs in a forked child process (see
-// sim/core/forked_call.hpp) under meshImportTimeLimit(the file's size), so
+// sim/os/forked_call.hpp) under meshImportTimeLimit(the file's size), so
 // a file that crashes it or makes it loop is an error, not a crash or a
 // hang of rowsim. Throws rowsim::InputError naming the file when it is
 // missing, cannot be read, crashes or outlasts the importer, or holds no

@@ -3,15 +3,15 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "sim/control/controller_factory.hpp"
+#include "sim/controller_link/controller_factory.hpp"
 
 namespace rowsim::python {
 
 // The controller side of the hand-over: a face's scan out to the caller,
 // its command back.
-class FaceStepper::HandoffLink final : public control::ControllerLink {
+class FaceStepper::HandoffLink final : public controller_link::ControllerLink {
  public:
-  HandoffLink(control::LinkSettings settings, FaceStepper& stepper)
+  HandoffLink(controller_link::LinkSettings settings, FaceStepper& stepper)
       : ControllerLink(std::move(settings)), stepper_(stepper) {}
 
  protected:
@@ -104,7 +104,7 @@ const FaceScan* FaceStepper::reset(const WaitHook& hook) {
   // Built on the caller's thread: a scenario that cannot be built (a missing
   // mesh, a controller key out of range) is an error of reset() itself.
   sim_ = std::make_unique<run::Simulation>(scenario_, threads_, [this](const std::string&) {
-    return std::make_unique<HandoffLink>(control::linkSettings(scenario_), *this);
+    return std::make_unique<HandoffLink>(controller_link::linkSettings(scenario_), *this);
   });
   std::unique_lock<std::mutex> lock(mutex_);
   phase_ = Phase::kRunning;

@@ -14,13 +14,14 @@
 
 #include "render/drawing/recording/run_recording.hpp"
 #include "render/reports/run/run_report.hpp"
-#include "sim/app/run_pipeline.hpp"
-#include "sim/control/controller_factory.hpp"
-#include "sim/control/controller_fault.hpp"
-#include "sim/control/controller_spec.hpp"
+#include "sim/app/files/version.hpp"
+#include "sim/app/pipeline/run_pipeline.hpp"
+#include "sim/controller_link/controller_factory.hpp"
+#include "sim/controller_link/controller_fault.hpp"
+#include "sim/controller_link/controller_spec.hpp"
 #include "sim/core/input_error.hpp"
-#include "sim/core/interrupt.hpp"
-#include "sim/core/seed_text.hpp"
+#include "sim/input/seed_text.hpp"
+#include "sim/os/interrupt.hpp"
 #include "sim/python/face_stepper.hpp"
 #include "sim/python/host_error.hpp"
 #include "sim/python/python_controller.hpp"
@@ -85,7 +86,7 @@ py::dict runScenario(const scenario::Scenario& base, const std::optional<std::st
                      const std::optional<std::string>& out, bool render, bool report,
                      std::optional<int> threads, bool quiet) {
   scenario::Scenario s = withSeed(base, seed);
-  if (spec) control::applyControllerSpec(s.controller, *spec);
+  if (spec) controller_link::applyControllerSpec(s.controller, *spec);
   if (render) s.render.enabled = true;
   scenario::validateScenario(s);
   if (s.render.enabled) {
@@ -112,7 +113,7 @@ py::dict runScenario(const scenario::Scenario& base, const std::optional<std::st
                      "threads: expected 1 or 2, got " + std::to_string(options.threads));
   }
   if (!controller.is_none()) {
-    control::LinkSettings settings = control::linkSettings(s);
+    controller_link::LinkSettings settings = controller_link::linkSettings(s);
     settings.name = pythonControllerName(controller);
     const py::handle object = controller;
     options.controller = [settings, object, error](const std::string& config) {
@@ -240,8 +241,8 @@ PYBIND11_MODULE(_rowsim, m) {
   m.attr("__version__") = app::rowsimVersion();
 
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
-  static py::exception<control::ControllerFault> controller_error(m, "ControllerError",
-                                                                  PyExc_RuntimeError);
+  static py::exception<controller_link::ControllerFault> controller_error(m, "ControllerError",
+                                                                          PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -249,7 +250,7 @@ PYBIND11_MODULE(_rowsim, m) {
       PyErr_SetNone(PyExc_KeyboardInterrupt);
     } catch (const InputError& e) {
       input_error(e.what());
-    } catch (const control::ControllerFault& e) {
+    } catch (const controller_link::ControllerFault& e) {
       controller_error(e.what());
     }
   });

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/control/controller_fault.hpp"
+#include "sim/controller_link/controller_fault.hpp"
 
 namespace py = pybind11;
 
@@ -84,7 +84,7 @@ std::string pythonControllerName(py::handle controller) {
          std::string(py::str(type.attr("__qualname__")));
 }
 
-PythonController::PythonController(control::LinkSettings settings, py::handle controller,
+PythonController::PythonController(controller_link::LinkSettings settings, py::handle controller,
                                    const std::string& config, HostError& error)
     : ControllerLink(std::move(settings)), error_(error) {
   py::gil_scoped_acquire gil;
@@ -135,7 +135,7 @@ rg_command PythonController::exchange(const rg_scan& scan, std::uint64_t face) {
   try {
     command = toCommand(answer);
   } catch (const std::invalid_argument& e) {
-    throw control::ControllerFault(name(), when, e.what());
+    throw controller_link::ControllerFault(name(), when, e.what());
   }
   return command;
 }

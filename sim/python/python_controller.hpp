@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/control/controller_link.hpp"
+#include "sim/controller_link/controller_link.hpp"
 #include "sim/python/host_error.hpp"
 
 namespace rowsim::python {
@@ -38,13 +38,13 @@ Scan toScan(const rg_scan& scan);
 // std::invalid_argument saying what was expected.
 rg_command toCommand(pybind11::handle answer);
 
-class PythonController final : public control::ControllerLink {
+class PythonController final : public controller_link::ControllerLink {
  public:
   // With the GIL free or held. Calls configure(config) (when the object has
   // it; config is the rowguide.h string the scenario gives any controller)
   // and then reset(); a Python exception in either is kept in `error` and
   // thrown as PythonRaised.
-  PythonController(control::LinkSettings settings, pybind11::handle controller,
+  PythonController(controller_link::LinkSettings settings, pybind11::handle controller,
                    const std::string& config, HostError& error);
   ~PythonController() override;
 

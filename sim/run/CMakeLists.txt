@@ -24,6 +24,6 @@ add_library(rowsim_run
 )
 target_link_libraries(rowsim_run
   PUBLIC rowsim_core rowsim_scenario rowsim_part_params rowsim_hydraulics rowsim_sensor
-         rowsim_driver rowsim_world rowsim_control rowsim_field rowsim_geometry rowsim_model
+         rowsim_driver rowsim_world rowsim_controller_link rowsim_field rowsim_geometry rowsim_model
          PkgConfig::BULLET Eigen3::Eigen nlohmann_json::nlohmann_json rowsim_metrics
   PRIVATE rowsim_input rowsim_fault_report rowsim_os)

@@ -7,7 +7,7 @@
 #include <tuple>
 #include <utility>
 
-#include "sim/core/interrupt.hpp"
+#include "sim/os/interrupt.hpp"
 #include "sim/sensor/laser_reach.hpp"
 #include "sim/world/collision_groups.hpp"
 

@@ -19,9 +19,9 @@
 #include <optional>
 #include <vector>
 
-#include "sim/core/background_worker.hpp"
 #include "sim/field/field_tiles.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
+#include "sim/os/background_worker.hpp"
 #include "sim/run/field_scene.hpp"
 #include "sim/sensor/laser_reach.hpp"
 #include "sim/world/physics_world.hpp"

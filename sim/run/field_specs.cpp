@@ -4,11 +4,11 @@
 #include <memory>
 #include <vector>
 
-#include "sim/core/csv_table.hpp"
 #include "sim/core/seeds.hpp"
 #include "sim/core/units.hpp"
 #include "sim/field/elevation_raster.hpp"
 #include "sim/field/unevenness.hpp"
+#include "sim/input/csv_table.hpp"
 #include "sim/scenario/load.hpp"
 
 namespace rowsim::run {

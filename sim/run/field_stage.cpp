@@ -8,7 +8,6 @@
 #include <limits>
 #include <optional>
 
-#include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seeds.hpp"
 #include "sim/core/units.hpp"
@@ -16,6 +15,7 @@
 #include "sim/driver/throttle.hpp"
 #include "sim/driver/weave.hpp"
 #include "sim/field/terrain.hpp"
+#include "sim/input/csv_table.hpp"
 #include "sim/model/robot_description.hpp"
 #include "sim/run/field_scene.hpp"
 #include "sim/run/field_scenery.hpp"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/core/name_list.hpp"
 #include "sim/core/units.hpp"
+#include "sim/input/name_list.hpp"
 
 namespace rowsim::run {
 

@@ -13,12 +13,12 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seeds.hpp"
 #include "sim/core/units.hpp"
 #include "sim/field/plant_field.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
+#include "sim/input/csv_table.hpp"
 #include "sim/run/stage.hpp"
 #include "sim/world/collision_groups.hpp"
 #include "sim/world/rig_models.hpp"

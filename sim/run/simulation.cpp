@@ -5,14 +5,14 @@
 #include <limits>
 #include <sstream>
 
-#include "sim/control/controller_factory.hpp"
-#include "sim/control/controller_fault.hpp"
-#include "sim/control/controller_spec.hpp"
-#include "sim/core/fault_report.hpp"
+#include "sim/controller_link/controller_factory.hpp"
+#include "sim/controller_link/controller_fault.hpp"
+#include "sim/controller_link/controller_spec.hpp"
 #include "sim/core/input_error.hpp"
 #include "sim/core/seeds.hpp"
 #include "sim/core/units.hpp"
 #include "sim/model/robot_description.hpp"
+#include "sim/os/fault_report.hpp"
 #include "sim/run/metrics.hpp"
 #include "sim/run/part_params.hpp"
 #include "sim/world/collision_groups.hpp"
@@ -117,10 +117,12 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads,
   }
   controller_config_ = run::controllerConfig(scenario_);
   {
-    const FaultContext context("controller " + control::controllerName(scenario_.controller) +
+    const FaultContext context("controller " +
+                               controller_link::controllerName(scenario_.controller) +
                                " (while it starts)");
-    controller_ = make_controller ? make_controller(controller_config_)
-                                  : control::makeControllerLink(scenario_, controller_config_);
+    controller_ = make_controller
+                      ? make_controller(controller_config_)
+                      : controller_link::makeControllerLink(scenario_, controller_config_);
   }
   // Room for the planned run's trace rows (and a little more), so that the
   // loop does not copy them as they grow.
@@ -287,7 +289,7 @@ void Simulation::checkCommand(const rg_command& command, std::size_t face, doubl
   message << "returned a non-finite " << what << " ("
           << (what[0] == 'v' ? command.voltage_v : command.target_y_m)
           << "); the run is stopped, no results";
-  throw control::ControllerFault(controller_->name(), when.str(), message.str());
+  throw controller_link::ControllerFault(controller_->name(), when.str(), message.str());
 }
 
 void Simulation::recordTrace() {

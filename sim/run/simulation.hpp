@@ -39,7 +39,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/control/controller_link.hpp"
+#include "sim/controller_link/controller_link.hpp"
 #include "sim/hydraulics/cylinder.hpp"
 #include "sim/hydraulics/valve.hpp"
 #include "sim/run/records.hpp"
@@ -55,7 +55,7 @@ namespace rowsim::run {
 // in place of the one the scenario's controller keys ask for (a controller
 // written in Python, sim/python).
 using ControllerFactory =
-    std::function<std::unique_ptr<control::ControllerLink>(const std::string& config)>;
+    std::function<std::unique_ptr<controller_link::ControllerLink>(const std::string& config)>;
 
 class Simulation {
  public:
@@ -147,7 +147,7 @@ class Simulation {
   std::deque<FaceEnd> face_ends_;  // of the scanner's ended faces, oldest first
   bool faces_may_wait_ = false;
   std::string controller_config_;
-  std::unique_ptr<control::ControllerLink> controller_;
+  std::unique_ptr<controller_link::ControllerLink> controller_;
   hydraulics::ValveParams valve_params_;
   hydraulics::ValveState valve_state_;
   hydraulics::CylinderParams cylinder_params_;

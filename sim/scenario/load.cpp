@@ -14,14 +14,14 @@
 #include <type_traits>
 #include <vector>
 
-#include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
-#include "sim/core/input_file.hpp"
-#include "sim/core/name_list.hpp"
-#include "sim/core/seed_text.hpp"
 #include "sim/core/units.hpp"
 #include "sim/field/cubic_spline.hpp"
 #include "sim/field/elevation_raster.hpp"
+#include "sim/input/csv_table.hpp"
+#include "sim/input/input_file.hpp"
+#include "sim/input/name_list.hpp"
+#include "sim/input/seed_text.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/schema.hpp"
 

@@ -1,9 +1,8 @@
-# sim/app: the command-line tool's parts; the shipped scenarios are read from
-# the source tree.
-rowsim_room_test(app rowsim_app_tests output_folder_test.cpp sweep_file_test.cpp spec_file_test.cpp case_plan_test.cpp
-  thesis_references_test.cpp
-  LIBS rowsim_app)
-target_compile_definitions(rowsim_app_tests PRIVATE ROWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# sim/app: the command-line tool's parts, their tests by folder as sim/app's;
+# the shipped scenarios are read from the source tree.
+foreach(part files engines studies)
+  add_subdirectory(${part})
+endforeach()
 
 # GDAL and its hundred libraries load only for a run with field.terrain
 # (sim/field/gdal_raster_module.cpp): the rowsim executable itself must not
@@ -30,7 +29,7 @@ set_tests_properties(app.VersionIsWhatSummariesRecord PROPERTIES LABELS unit)
 
 # Debuggers, tracers and the loader run rowsim as it is: a short command
 # never starts itself again, and a run does not under them
-# (sim/core/malloc_tunables.hpp). gdb and valgrind where they are installed.
+# (sim/os/malloc_tunables.hpp). gdb and valgrind where they are installed.
 # Not in the sanitizer tree: valgrind cannot run an AddressSanitizer build,
 # and LeakSanitizer refuses to run under ptrace (gdb).
 if(NOT ROWSIM_SANITIZE)

@@ -2,7 +2,7 @@
 // child ended, stderr passed through prefixed, no SIGPIPE, and a child that
 // is always ended and reaped, even one that ignores SIGTERM.
 
-#include "sim/core/child_process.hpp"
+#include "sim/process/child_process.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "sim/core/interrupt.hpp"
+#include "sim/os/interrupt.hpp"
 #include "tests/support/deadline.hpp"
 #include "tests/support/temp_folder_test.hpp"
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "run_comparison.hpp"
-#include "sim/core/child_process.hpp"
+#include "sim/process/child_process.hpp"
 
 namespace rowsim::test {
 namespace {

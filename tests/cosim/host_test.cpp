@@ -14,7 +14,7 @@
 
 #include "rowguide/cosim_protocol.h"
 #include "rowguide/rowguide.h"
-#include "sim/core/child_process.hpp"
+#include "sim/process/child_process.hpp"
 #include "tests/cosim/protocol_peer.hpp"
 
 namespace cosim = rowguide::cosim;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rowguide/cosim_protocol.h"
-#include "sim/core/child_process.hpp"
+#include "sim/process/child_process.hpp"
 
 namespace rowsim {
 namespace cosim = rowguide::cosim;

@@ -1,6 +1,6 @@
 // exec:COMMAND is split as a POSIX shell splits words, without a shell.
 
-#include "sim/core/shell_words.hpp"
+#include "sim/process/shell_words.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // loopback address, a refused connection retried until its deadline, and a
 // peer that closes. Nothing listens anywhere but 127.0.0.1.
 
-#include "sim/core/tcp_connection.hpp"
+#include "sim/process/tcp_connection.hpp"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/core/executable_search.hpp"
+#include "sim/process/executable_search.hpp"
 #include "tests/support/scoped_environment.hpp"
 
 namespace rowsim::render {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "sim/core/executable_search.hpp"
+#include "sim/process/executable_search.hpp"
 #include "tests/support/scoped_environment.hpp"
 
 namespace rowsim::render {

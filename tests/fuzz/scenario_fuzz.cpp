@@ -1,5 +1,5 @@
 // Fuzz target: a scenario file and `--set` overrides, handled as `rowsim run`
-// handles them (sim/app/run_command.cpp). The input is the YAML text, then
+// handles them (sim/app/commands/run_command.cpp). The input is the YAML text, then
 // optionally a line "# --set" and one key=value override per line. The only
 // acceptable failure is an InputError.
 

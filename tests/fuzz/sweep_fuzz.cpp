@@ -1,4 +1,4 @@
-// Fuzz target: a sweep file (sim/app/sweep.hpp loadSweep). The input is the
+// Fuzz target: a sweep file (sim/app/studies/sweep.hpp loadSweep). The input is the
 // sweep file's text; it sits beside copies of the shipped indoor scenarios,
 // so `base: step_base.yaml` or `base: crank_base.yaml` finds its base. The
 // only acceptable failure is an InputError.
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/app/sweep.hpp"
+#include "sim/app/studies/sweep.hpp"
 #include "sim/core/input_error.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 

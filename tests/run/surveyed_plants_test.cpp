@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/core/csv_table.hpp"
+#include "sim/input/csv_table.hpp"
 #include "sim/run/field_scene.hpp"
 #include "sim/run/records.hpp"
 #include "sim/run/simulation.hpp"

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "run_helpers.hpp"
-#include "sim/core/malloc_tunables.hpp"
+#include "sim/os/malloc_tunables.hpp"
 
 namespace rowsim::test {
 namespace {

@@ -16,10 +16,10 @@
 #include <utility>
 #include <vector>
 
-#include "sim/core/csv_table.hpp"
 #include "sim/core/input_error.hpp"
-#include "sim/core/input_file.hpp"
-#include "sim/core/seed_text.hpp"
+#include "sim/input/csv_table.hpp"
+#include "sim/input/input_file.hpp"
+#include "sim/input/seed_text.hpp"
 #include "sim/metrics/metric_table.hpp"
 #include "sim/scenario/load.hpp"
 #include "sim/scenario/schema.hpp"

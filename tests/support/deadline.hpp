@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-#include "sim/core/interruptible_wait.hpp"
+#include "sim/os/interruptible_wait.hpp"
 
 namespace rowsim::test {
 

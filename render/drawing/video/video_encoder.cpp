@@ -6,7 +6,7 @@
 #include <string>
 
 #include "render/drawing/video/video_settings.hpp"
-#include "sim/core/child_process.hpp"
+#include "sim/process/child_process.hpp"
 
 namespace rowsim::render {
 namespace {

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/core/executable_search.hpp"
+#include "sim/process/executable_search.hpp"
 
 namespace rowsim::render {
 

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "sim/core/child_process.hpp"
-#include "sim/core/executable_search.hpp"
+#include "sim/process/child_process.hpp"
+#include "sim/process/executable_search.hpp"
 
 namespace rowsim::plot {
 namespace {

@@ -1,0 +1,96 @@
+# sim/app: the rowsim command line, one target per folder, each linking only
+# the folders before it: files <- pipeline <- engines <- studies <- commands
+# <- main.cpp (the subcommand table).
+
+# The version summaries record: git describe where the source is a clone.
+find_package(Git QUIET)
+set(ROWSIM_VERSION_STRING "${PROJECT_VERSION}")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+                  OUTPUT_VARIABLE rowsim_git OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(rowsim_git)
+    set(ROWSIM_VERSION_STRING "${PROJECT_VERSION}+${rowsim_git}")
+  endif()
+endif()
+# The tests check `rowsim --version` against it.
+set(ROWSIM_VERSION_STRING "${ROWSIM_VERSION_STRING}" CACHE INTERNAL "the version rowsim reports")
+
+# files/: what rowsim writes and reads of its own: the atomic output folder,
+# the spec-file reader (sweep and tune files by key table), --set overrides
+# on YAML, the version it stamps.
+add_library(rowsim_app_files
+  files/output_folder.cpp
+  files/spec_file.cpp
+  files/yaml_overrides.cpp
+  files/version.cpp
+)
+target_link_libraries(rowsim_app_files PUBLIC rowsim_scenario rowsim_core yaml-cpp
+                                              nlohmann_json::nlohmann_json)
+target_compile_definitions(rowsim_app_files PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}")
+
+# pipeline/: one run from a scenario to its output folder: simulate, check
+# the expectations, write the files, show progress; a plugin's run watched
+# from a forked parent.
+add_library(rowsim_app_pipeline
+  pipeline/run_pipeline.cpp
+  pipeline/watched_run.cpp
+  pipeline/progress.cpp
+  pipeline/expectations.cpp
+)
+target_link_libraries(rowsim_app_pipeline PUBLIC rowsim_app_files rowsim_run rowsim_scenario
+                                                 rowsim_metrics rowsim_fault_report rowsim_os)
+
+# engines/: where a study's cases run: the parallel local case runner and
+# Slurm job arrays over a case plan (docs/cluster.md).
+add_library(rowsim_app_engines
+  engines/case_runner.cpp
+  engines/case_plan.cpp
+  engines/case_engine.cpp
+  engines/slurm_engine.cpp
+)
+target_link_libraries(rowsim_app_engines PUBLIC rowsim_app_pipeline rowsim_app_files rowsim_process
+                                                rowsim_os CLI11::CLI11)
+
+# studies/: what a study is: sweep and tune specs, the thesis's references,
+# the benches' measurements.
+add_library(rowsim_app_studies
+  studies/sweep.cpp
+  studies/tune_spec.cpp
+  studies/validation_references.cpp
+  studies/startup_bench.cpp
+  studies/length_bench.cpp
+  studies/transport_bench.cpp
+)
+target_link_libraries(rowsim_app_studies PUBLIC
+  rowsim_app_engines rowsim_app_files rowsim_run rowsim_scenario rowsim_metrics
+  rowsim_controller_link rowsim_world rowsim_process rowsim_os yaml-cpp)
+target_compile_definitions(rowsim_app_studies PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
+
+# commands/: each subcommand, CLI11 options to a request to a call: run,
+# sweep (and sweep-case), tune, validate, bench, model-check, keys and
+# metrics.
+add_library(rowsim_app_commands
+  commands/run_command.cpp
+  commands/sweep_command.cpp
+  commands/tune_command.cpp
+  commands/validate_command.cpp
+  commands/bench_command.cpp
+  commands/model_check_command.cpp
+  commands/metrics_table.cpp
+)
+target_link_libraries(rowsim_app_commands PUBLIC
+  rowsim_app_studies rowsim_app_engines rowsim_app_pipeline rowsim_app_files
+  rowsim_drawing rowsim_reports CLI11::CLI11
+  rowsim_run rowsim_scenario rowsim_controller_link rowsim_sensor rowsim_world rowsim_metrics
+  rowsim_model rowsim_input rowsim_fault_report rowsim_os rowsim_process yaml-cpp
+  nlohmann_json::nlohmann_json PkgConfig::NLOPT)
+
+# rowsim_app: the whole command line as one target (the Python package and
+# the tests link it).
+add_library(rowsim_app INTERFACE)
+target_link_libraries(rowsim_app INTERFACE rowsim_app_commands)
+
+add_executable(rowsim main.cpp)
+target_link_libraries(rowsim PRIVATE rowsim_app)
+add_dependencies(rowsim rowguide-host)
+set_target_properties(rowsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
