@@ -51,7 +51,7 @@ class SceneGround : public world::GroundSurface {
   const FieldScene& scene_;
 };
 
-class FieldStage : public Stage {
+class FieldStage final : public Stage, public StageRecorder {
  public:
   FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world)
       : s_(s),
@@ -120,7 +120,7 @@ class FieldStage : public Stage {
     return field::baseHeight_m(scene_.terrain, x_m, y_m);
   }
 
-  void beforeStep(double t_s, double dt_s) override {
+  void drive(double t_s, double dt_s) override {
     scenery_->admitPlantsNear(implement_->X_WS());
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const driver::DriverView view{X_WC.translation().x(), X_WC.translation().y(),
@@ -133,11 +133,18 @@ class FieldStage : public Stage {
     tractor_->drive(steer_rad, force_n);
   }
 
-  void afterStep(double, double t1_s, double) override {
+  // The tiles from behind the rearmost to ahead of the foremost of the
+  // tractor and the sensor.
+  void keepScenery() override {
+    const double x_tractor_m = tractor_->X_WC().translation().x();
+    const double x_sensor_m = implement_->X_WS().translation().x();
+    scenery_->keep(std::min(x_tractor_m, x_sensor_m), std::max(x_tractor_m, x_sensor_m));
+  }
+  StageRecorder& recorder() override { return *this; }
+
+  void record(double, double t1_s, double) override {
     const Eigen::Isometry3d X_WC = tractor_->X_WC();
     const Eigen::Isometry3d X_WS = implement_->X_WS();
-    scenery_->keep(std::min(X_WC.translation().x(), X_WS.translation().x()),
-                   std::max(X_WC.translation().x(), X_WS.translation().x()));
     const double x = X_WC.translation().x();
     const double tractor_offset = X_WC.translation().y() - nominalY_m(x);
     const double implement_offset =

@@ -38,7 +38,7 @@ constexpr double kWindowGap_m = 0.040;     // solid plate between the two window
 constexpr double kWindowMargin_m = 0.010;  // window wider than the V-model on each side
 constexpr double kPlateHeight_m = 0.003;   // plate thickness over the board
 
-class RigStage : public Stage {
+class RigStage final : public Stage, public StageRecorder {
  public:
   RigStage(const scenario::Scenario& s, world::PhysicsWorld& world) : s_(s), world_(world) {
     if (s.rig.motion == scenario::RigMotion::kStep &&
@@ -104,7 +104,7 @@ class RigStage : public Stage {
 
   double soilHeight_m(double, double) const override { return 0.0; }  // the board's top
 
-  void beforeStep(double t_s, double dt_s) override {
+  void drive(double t_s, double dt_s) override {
     // Kinematic props take the pose of the step's end, which is when the
     // laser's rays of this step are cast.
     const double t_end = t_s + dt_s;
@@ -113,7 +113,9 @@ class RigStage : public Stage {
     moving.X_WM = plate_ ? atBoard(0.0, platePosition_m(t_end)) : atBoard(targetMotion_m(t_end));
     world_.setKinematicPose(plate_ ? plate_ : board_, moving.X_WM);
   }
-  void afterStep(double, double t1_s, double voltage_v) override {
+  StageRecorder& recorder() override { return *this; }
+
+  void record(double, double t1_s, double voltage_v) override {
     series_.t_s.push_back(t1_s);
     series_.target_y_m.push_back(targetY_m(t1_s));
     series_.implement_y_m.push_back(implement_->X_WS().translation().y());

@@ -80,6 +80,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads,
   implement_ = std::make_unique<world::Implement>(world_, urdf, implementRoles(scenario_.implement),
                                                   stage_->mount());
   stage_->attach(*implement_);
+  recorder_ = &stage_->recorder();
   valve_params_ = valveParams(scenario_.hydraulics);
   cylinder_params_ = cylinderParams(scenario_.hydraulics, scenario_.implement.stroke_mm);
   slide_friction_ = slideFriction(scenario_.implement);
@@ -126,8 +127,8 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads,
   }
   // Room for the planned run's trace rows (and a little more), so that the
   // loop does not copy them as they grow.
-  trace_.reserve(static_cast<std::size_t>(
-                     std::ceil(stage_->plannedDuration_s() * scenario_.sim.trace_rate_hz * 1.05)) +
+  trace_.reserve(static_cast<std::size_t>(std::ceil(recorder_->plannedDuration_s() *
+                                                    scenario_.sim.trace_rate_hz * 1.05)) +
                  16);
   recordTrace();
 }
@@ -141,9 +142,9 @@ const sensor::LaserScanner& Simulation::scanner() const {
   return *scanner_;
 }
 
-bool Simulation::finished() const { return stage_->finished(time_s()); }
+bool Simulation::finished() const { return recorder_->finished(time_s()); }
 
-double Simulation::progress() const { return stage_->progress(time_s()); }
+double Simulation::progress() const { return recorder_->progress(time_s()); }
 
 // One physics step, t0 -> t0 + dt, as named phases in the order they run;
 // each reads only what the world holds or what an earlier phase wrote.
@@ -157,16 +158,23 @@ void Simulation::step() {
   const double t1_s = time_s();
   sweepLaser(t0_s, t1_s, X_WS0, implement_->X_WS());
   handleEndedFaces(false);
-  stage_->afterStep(t0_s, t1_s, voltage_v_);
+  keepScenery();
+  recordStage(t0_s, t1_s);
   recordTrace();
   if (finished()) finishRun();
 }
 
-void Simulation::driveStage(double t0_s) { stage_->beforeStep(t0_s, dt_s_); }
+void Simulation::driveStage(double t0_s) { stage_->drive(t0_s, dt_s_); }
+
+void Simulation::keepScenery() { stage_->keepScenery(); }
+
+void Simulation::recordStage(double t0_s, double t1_s) {
+  recorder_->record(t0_s, t1_s, voltage_v_);
+}
 
 double Simulation::openValve(double t0_s) {
   cylinder_speed_m_s_ = hydraulics::stepValve(valve_params_, valve_state_, t0_s, dt_s_);
-  if (stage_->measuring(t0_s)) {
+  if (recorder_->measuring(t0_s)) {
     ++measured_steps_;
     if (std::abs(cylinder_speed_m_s_) >= valve_params_.max_speed_m_s * (1.0 - 1e-9))
       ++saturated_steps_;
@@ -193,14 +201,14 @@ void Simulation::stepPhysics() {
 void Simulation::sweepLaser(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                             const Eigen::Isometry3d& X_WS1) {
   const auto truth = [this](double t, const Eigen::Isometry3d& X_WS) {
-    return stage_->targetRelative_m(t, X_WS);
+    return recorder_->targetRelative_m(t, X_WS);
   };
   scanner_->sweep(t0_s, t1_s, X_WS0, X_WS1, *laser_rays_, truth);
   // A face that ended has its last rays cast while it waits.
   if (face_ends_.size() < scanner_->endedFaces()) world_.flushRays();
   while (face_ends_.size() < scanner_->endedFaces()) {
     face_ends_.push_back({X_WS1.translation().y(),
-                          stage_->measuring(scanner_->endedFaceEnd_s(face_ends_.size())),
+                          recorder_->measuring(scanner_->endedFaceEnd_s(face_ends_.size())),
                           trace_.size()});
   }
 }
@@ -299,7 +307,7 @@ void Simulation::recordTrace() {
   const Eigen::Isometry3d X_WS = implement_->X_WS();
   TraceRow row{};
   row.t_s = t;
-  stage_->fillTrace(t, X_WS, row);
+  recorder_->fillTrace(t, X_WS, row);
   row.implement_y_m = X_WS.translation().y();
   row.detected_y_m = detected_world_y_m_;
   row.voltage_v = voltage_v_;

@@ -26,8 +26,10 @@
 //                  as its command cannot have reached the spool: the trace
 //                  rows recorded meanwhile are brought up to date then, so the
 //                  results are the same bit for bit.
-//   stage afterStep  the stage reads the world at t1: the field's stations
-//                  and poses, the rig's series.
+//   keepScenery    the scenery follows the machine: a field's tiles made
+//                  ahead and dropped behind (Stage). Reads the poses at t1.
+//   recordStage    the stage's recorder reads the world at t1: the field's
+//                  stations and travel, the rig's series (StageRecorder).
 //   recordTrace    a trace row at the trace rate.
 //   finishRun      (after the last step) the last faces, the controller's goodbye.
 
@@ -87,7 +89,8 @@ class Simulation {
 
   // For renderers (read only).
   const scenario::Scenario& scenario() const { return scenario_; }
-  const Stage& stage() const { return *stage_; }
+  // What the stage recorded and tells of the run (read only).
+  const StageRecorder& stage() const { return *recorder_; }
   const world::Implement& implement() const { return *implement_; }
   // The scanner with its face in progress complete so far (the rays cast
   // beside the physics are waited for: what they answer does not depend on
@@ -107,7 +110,7 @@ class Simulation {
   // while the face waits for its rays.
   struct FaceEnd {
     double sensor_y_m;      // the sensor's position then [m, world y]
-    bool in_run;            // stage_->measuring(the face's end)
+    bool in_run;            // recorder_->measuring(the face's end)
     std::size_t trace_row;  // the first trace row recorded since
   };
   // Hands the ended faces to the controller: all of them, or (`all` false,
@@ -127,6 +130,8 @@ class Simulation {
   // X_WS0, X_WS1: the sensor's pose at t0_s and t1_s [world].
   void sweepLaser(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS0,
                   const Eigen::Isometry3d& X_WS1);
+  void keepScenery();
+  void recordStage(double t0_s, double t1_s);
   void finishRun();
   // Throws naming the controller, the face and the time when a command holds
   // a non-finite number: it must never reach the valve or the results.
@@ -141,6 +146,7 @@ class Simulation {
   std::int64_t saturated_steps_ = 0;  // of those, with the valve at its rated flow
   world::PhysicsWorld world_;
   std::unique_ptr<Stage> stage_;
+  StageRecorder* recorder_ = nullptr;  // the stage's, from attach on
   std::unique_ptr<world::Implement> implement_;
   std::unique_ptr<sensor::RaySource> laser_rays_;  // the scanner's rays, through world_
   std::unique_ptr<sensor::LaserScanner> scanner_;
