@@ -3,7 +3,6 @@
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "sim/world/bullet_eigen.hpp"
 #include "sim/world/collision_groups.hpp"
@@ -179,29 +178,8 @@ void PhysicsWorld::addVehicle(std::unique_ptr<btActionInterface> vehicle) {
   actions_.push_back(std::move(vehicle));
 }
 
-namespace {
-// Adds the wall time of its scope to `total_s` when `on` [s].
-class ScopeTimer {
- public:
-  ScopeTimer(bool on, double& total_s) : on_(on), total_s_(total_s) {
-    if (on_) start_ = std::chrono::steady_clock::now();
-  }
-  ~ScopeTimer() {
-    if (on_)
-      total_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-  ScopeTimer(const ScopeTimer&) = delete;
-  ScopeTimer& operator=(const ScopeTimer&) = delete;
-
- private:
-  bool on_;
-  double& total_s_;
-  std::chrono::steady_clock::time_point start_;
-};
-}  // namespace
-
 RayAnswer PhysicsWorld::cast(const RayQuery& ray) {
-  const ScopeTimer timer(timing_, work_time_.rays_s);
+  if (probe_ != nullptr) probe_->castBegins();
   const btVector3 from = toBt(ray.origin_W);
   const btVector3 to = toBt(Eigen::Vector3d(ray.origin_W + ray.direction_W * ray.max_m));
   btCollisionWorld::ClosestRayResultCallback hit(from, to);
@@ -213,13 +191,14 @@ RayAnswer PhysicsWorld::cast(const RayQuery& ray) {
     answer.hit = true;
     answer.distance_m = static_cast<double>(hit.m_closestHitFraction) * ray.max_m;
   }
+  if (probe_ != nullptr) probe_->castEnds();
   return answer;
 }
 
 RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& direction_W,
                                 double max_m, int mask) {
   const RayQuery ray{origin_W, direction_W, max_m, mask};
-  if (recorded_rays_ != nullptr) recorded_rays_->push_back(ray);
+  if (probe_ != nullptr) probe_->rayAsked(ray);
   rays_.settle();
   return cast(ray);
 }
@@ -227,13 +206,14 @@ RayAnswer PhysicsWorld::castRay(const Eigen::Vector3d& origin_W, const Eigen::Ve
 void PhysicsWorld::castRaysOnThread() { rays_.castOnOwnThread(); }
 
 std::int64_t PhysicsWorld::askRay(const RayQuery& ray) {
-  if (recorded_rays_ != nullptr) recorded_rays_->push_back(ray);
+  if (probe_ != nullptr) probe_->rayAsked(ray);
   return rays_.ask(ray);
 }
 
 void PhysicsWorld::step(double dt_s) {
-  const ScopeTimer timer(timing_, work_time_.steps_s);
+  if (probe_ != nullptr) probe_->stepBegins();
   dynamics_->stepSimulation(static_cast<btScalar>(dt_s), 1, static_cast<btScalar>(dt_s));
+  if (probe_ != nullptr) probe_->stepEnds();
 }
 
 }  // namespace rowsim::world

@@ -21,6 +21,7 @@
 #include "sim/geometry/triangle_mesh.hpp"
 #include "sim/world/ray_query.hpp"
 #include "sim/world/ray_queue.hpp"
+#include "sim/world/work_probe.hpp"
 
 namespace rowsim::world {
 
@@ -112,23 +113,11 @@ class PhysicsWorld {
   // One fixed step of dt_s, passed to Bullet explicitly (one substep).
   void step(double dt_s);
 
-  // Bullet's own work in this world, the wall time of step() and of each
-  // ray's cast summed while timing is on (rowsim bench: Bullet's share of a
-  // run as it runs, cache effects included; rays cast on their own thread
-  // are timed there) [s]. Read it after the rays are in (castRay settles).
-  struct WorkTime {
-    double steps_s = 0;
-    double rays_s = 0;
-  };
-  void timeWork(bool on) { timing_ = on; }
-  const WorkTime& workTime() {
-    rays_.settle();
-    return work_time_;
-  }
-
-  // Appends every ray asked or cast from now on to `into` (null: none;
-  // rowsim bench casts a run's rays again in a bare world).
-  void recordRays(std::vector<RayQuery>* into) { recorded_rays_ = into; }
+  // Has `probe` watch every step and ray from now on (null: none), as
+  // rowsim bench times Bullet's share of a run and records its rays. Set
+  // it before the first step; it must outlive the world's last ray
+  // (settleRays).
+  void watchWork(WorkProbe* probe) { probe_ = probe; }
 
  private:
   enum class Room { kMachine, kScenery };
@@ -149,9 +138,7 @@ class PhysicsWorld {
   std::vector<OwnedBody> bodies_;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints_;
   std::vector<std::unique_ptr<btActionInterface>> actions_;
-  bool timing_ = false;
-  std::vector<RayQuery>* recorded_rays_ = nullptr;
-  WorkTime work_time_;  // rays_s written where the rays are cast
+  WorkProbe* probe_ = nullptr;  // called on the stepping thread and where rays are cast
   // Last: its thread reads the scenery, so it stops before the rest goes.
   RayQueue rays_;
 };

@@ -36,10 +36,40 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+// Bullet's own work in a run as it runs: the wall time of each step and of
+// each ray's cast, summed (cache effects included; rays cast on their own
+// thread are timed there) [s].
+struct WorkTime {
+  double steps_s = 0;
+  double rays_s = 0;
+};
+
+class WorkTimer final : public world::WorkProbe {
+ public:
+  void stepBegins() override { step_start_ = Clock::now(); }
+  void stepEnds() override { time_.steps_s += seconds(step_start_, Clock::now()); }
+  void castBegins() override { cast_start_ = Clock::now(); }
+  void castEnds() override { time_.rays_s += seconds(cast_start_, Clock::now()); }
+  // Read once the world's rays are in (PhysicsWorld::settleRays).
+  const WorkTime& time() const { return time_; }
+
+ private:
+  Clock::time_point step_start_;  // the stepping thread's
+  Clock::time_point cast_start_;  // the casting thread's
+  WorkTime time_;
+};
+
+// Every ray a run asks, in order (to cast them again in a bare world).
+class RayRecorder final : public world::WorkProbe {
+ public:
+  void rayAsked(const world::RayQuery& ray) override { rays.push_back(ray); }
+  std::vector<world::RayQuery> rays;
+};
+
 struct Timing {
   double setup_s = 0, loop_s = 0, steps_s = 0, rays_s = 0, pose_rays_s = 0;
-  double one_thread_loop_s = 0;           // the loop with every ray cast on the stepping thread
-  world::PhysicsWorld::WorkTime in_loop;  // Bullet's work timed inside the run's loop
+  double one_thread_loop_s = 0;  // the loop with every ray cast on the stepping thread
+  WorkTime in_loop;              // Bullet's work timed inside the run's loop
   std::int64_t steps = 0, rays = 0;
   double sim_time_s = 0;
 };
@@ -88,11 +118,12 @@ double castAgain(const scenario::Scenario& s, const std::vector<world::RayQuery>
 // Every ray a run of the scenario casts, in order (the run is the same
 // every time: the same scenario and seed).
 std::vector<world::RayQuery> raysOfRun(const scenario::Scenario& s) {
-  std::vector<world::RayQuery> rays;
+  RayRecorder recorder;
   run::Simulation sim(s);
-  sim.physics().recordRays(&rays);
+  sim.physics().watchWork(&recorder);
   while (!sim.finished()) sim.step();
-  return rays;
+  sim.physics().settleRays();
+  return std::move(recorder.rays);
 }
 
 double loopTime_s(const scenario::Scenario& s, int threads) {
@@ -120,10 +151,12 @@ Timing measure(const scenario::Scenario& s, const std::vector<world::RayQuery>& 
   {
     // Bullet's calls timed where the run makes them, on one thread, in a
     // run of their own (the timers cost the loop a little).
+    WorkTimer timer;
     run::Simulation sim(s);
-    sim.physics().timeWork(true);
+    sim.physics().watchWork(&timer);
     while (!sim.finished()) sim.step();
-    t.in_loop = sim.physics().workTime();
+    sim.physics().settleRays();
+    t.in_loop = timer.time();
   }
   // The same work, bare: a fresh world of the same scenario stepped as many
   // times (the machine at rest: Bullet's work per step is the same), and
