@@ -25,8 +25,8 @@ class BackgroundWorker {
   // Queues `job` (callable with no argument) and returns its future; the
   // job's exception, if any, is rethrown by the future's get(). The thread
   // starts with the first job, so a worker that is never posted to never
-  // exists (rowsim forks during a run's set-up, and a process that forks
-  // should have one thread).
+  // exists: a fork without exec (a mesh import's child) must come before
+  // it, as a process that forks should have one thread.
   template <class Job>
   std::future<std::invoke_result_t<Job&>> post(Job job) {
     std::packaged_task<std::invoke_result_t<Job&>()> task(std::move(job));

@@ -73,8 +73,11 @@ class ForkedChild {
     }
     pid_ = -1;
   }
-  // Reaps it if it ends before the deadline.
+  // Reaps it if it ends before the deadline. A child that has sent its
+  // answer is exiting: it is looked for again after 0.1 ms, then at twice
+  // the interval, up to every 5 ms (a fixed 5 ms cost every import that).
   std::optional<ExitStatus> waitUntil(Deadline deadline) {
+    std::chrono::microseconds interval{100};
     for (;;) {
       int status = 0;
       const pid_t result = ::waitpid(pid_, &status, WNOHANG);
@@ -83,7 +86,8 @@ class ForkedChild {
         return fromWaitStatus(status);
       }
       if (Clock::now() >= deadline) return std::nullopt;
-      sleepUntil(std::min(deadline, Clock::now() + std::chrono::milliseconds(5)));
+      sleepUntil(std::min(deadline, Clock::now() + interval));
+      interval = std::min<std::chrono::microseconds>(2 * interval, std::chrono::milliseconds(5));
     }
   }
 

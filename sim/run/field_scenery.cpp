@@ -83,12 +83,32 @@ FieldScenery::~FieldScenery() = default;
 void FieldScenery::prepare(double x_m) {
   const std::int64_t first = field_.tileIndexAt(x_m - kSceneryBehind_m);
   const std::int64_t last = field_.tileIndexAt(x_m + kSceneryAhead_m);
-  for (std::int64_t index = first; index <= last; ++index) addTile(makeReadyTile(index));
+  const std::int64_t next = std::min(last + 1, field_.tileCount() - 1);
+  // Each tile is a function of the seed and its index alone: the worker
+  // makes every other one while this thread makes the rest, and they join
+  // the world in index order, as if one thread had made them all.
+  std::map<std::int64_t, std::future<ReadyTile>> made_there;
+  for (std::int64_t index = first + 1; index <= next; index += 2) {
+    made_there.emplace(index, worker_.post([this, index] { return makeReadyTile(index); }));
+  }
+  std::map<std::int64_t, ReadyTile> made_here;
+  for (std::int64_t index = first; index <= next; index += 2) {
+    made_here.emplace(index, makeReadyTile(index));
+  }
+  for (std::int64_t index = first; index <= last; ++index) {
+    const auto here = made_here.find(index);
+    addTile(here != made_here.end() ? std::move(here->second) : made_there.at(index).get());
+  }
   tilesChanged();
-  if (last + 1 < field_.tileCount()) {
-    std::promise<ReadyTile> made;
-    made.set_value(makeReadyTile(last + 1));
-    coming_.emplace_back(last + 1, made.get_future());
+  if (next > last) {
+    // The next tile the run will need, so that the worker starts a tile ahead.
+    if (const auto here = made_here.find(next); here != made_here.end()) {
+      std::promise<ReadyTile> made;
+      made.set_value(std::move(here->second));
+      coming_.emplace_back(next, made.get_future());
+    } else {
+      coming_.emplace_back(next, std::move(made_there.at(next)));
+    }
   }
 }
 

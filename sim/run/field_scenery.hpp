@@ -38,9 +38,10 @@ class FieldScenery {
   FieldScenery(const FieldScenery&) = delete;
   FieldScenery& operator=(const FieldScenery&) = delete;
 
-  // Set-up: makes, on this thread, the tiles from kSceneryBehind_m behind
-  // x_m to kSceneryAhead_m ahead of it, and the next tile the run will
-  // need, so that the worker starts a tile ahead.
+  // Set-up: makes the tiles from kSceneryBehind_m behind x_m to
+  // kSceneryAhead_m ahead of it, and the next tile the run will need, so
+  // that the worker starts a tile ahead; half of them on the worker, which
+  // starts here (a fork without exec, as a mesh import's, must come before).
   void prepare(double x_m);
 
   // Keeps the tiles from kSceneryBehind_m behind x_rear_m to

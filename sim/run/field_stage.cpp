@@ -57,6 +57,10 @@ class FieldStage final : public Stage, public StageRecorder {
       : s_(s),
         world_(world),
         stations_(kStartX_m + s.tractor.run_up_m, s.tractor.run_length_m, s.sim.station_spacing_m) {
+    // Its meshes are imported in forked children: before the scenery's
+    // worker thread starts (prepare).
+    const model::RobotDescription urdf =
+        model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders());
     FieldSpecs specs = fieldSpecs(s);
     scene_.line = specs.line;
     scene_.terrain = specs.terrain;
@@ -73,8 +77,6 @@ class FieldStage final : public Stage, public StageRecorder {
     run_end_x_m_ = run_start_x_m_ + s.tractor.run_length_m;
     makeDriverPath();
 
-    const model::RobotDescription urdf =
-        model::loadRobotDescription(s.resolve(s.tractor.urdf), s.packageFolders());
     // On the driver's path at the start, level, as high as the ground
     // beneath the tractor's wheels stands (a measured terrain slopes).
     Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();

@@ -73,10 +73,12 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads,
       dt_s_(1.0 / scenario.sim.physics_rate_hz),
       world_(scenario.sim.solver_iterations),
       detected_world_y_m_(kNaN) {
-  stage_ = scenario_.sim.type == scenario::SimType::kRig ? makeRigStage(scenario_, world_)
-                                                         : makeFieldStage(scenario_, world_);
+  // Its meshes are imported in forked children: before the stage starts a
+  // thread (a field's scenery worker).
   const model::RobotDescription urdf = model::loadRobotDescription(
       scenario_.resolve(scenario_.implement.urdf), scenario_.packageFolders());
+  stage_ = scenario_.sim.type == scenario::SimType::kRig ? makeRigStage(scenario_, world_)
+                                                         : makeFieldStage(scenario_, world_);
   implement_ = std::make_unique<world::Implement>(world_, urdf, implementRoles(scenario_.implement),
                                                   stage_->mount());
   stage_->attach(*implement_);

@@ -1,6 +1,8 @@
 #include "sim/app/engines/case_runner.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,10 +17,12 @@
 #include <stdexcept>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "sim/app/files/output_folder.hpp"
 #include "sim/app/pipeline/run_pipeline.hpp"
 #include "sim/os/interrupt.hpp"
+#include "sim/os/interruptible_wait.hpp"
 #include "sim/os/malloc_tunables.hpp"
 
 namespace rowsim::app {
@@ -104,6 +108,45 @@ void stopCases(const std::map<pid_t, std::size_t>& running, int signal_number) {
   }
 }
 
+// The running cases' pidfds, each readable once its case has ended: the
+// runner sleeps until a case ends instead of polling (a core idle for half
+// a polling interval after every case).
+class CaseEndings {
+ public:
+  CaseEndings() = default;
+  ~CaseEndings() {
+    for (const auto& [pid, fd] : fds_) ::close(fd);
+  }
+  CaseEndings(const CaseEndings&) = delete;
+  CaseEndings& operator=(const CaseEndings&) = delete;
+
+  // A kernel without pidfds (before Linux 5.3) leaves the case to the poll.
+  void watch(pid_t pid) {
+    // Through syscall(2): glibc 2.36's <sys/pidfd.h> declares pidfd_open
+    // without C linkage, so C++ cannot link it.
+    const int fd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+    if (fd >= 0) fds_[pid] = fd;
+  }
+  void forget(pid_t pid) {
+    if (const auto it = fds_.find(pid); it != fds_.end()) {
+      ::close(it->second);
+      fds_.erase(it);
+    }
+  }
+  // Returns when a watched case has ended, a signal came (EINTR: no
+  // SA_RESTART on SIGINT, SIGTERM, SIGHUP), or `slice` passed.
+  void waitForOne(std::chrono::milliseconds slice) const {
+    std::vector<pollfd> polled;
+    for (const auto& [pid, fd] : fds_) polled.push_back({fd, POLLIN, 0});
+    ::poll(polled.data(), polled.size(), static_cast<int>(slice.count()));
+  }
+  // Whether every running case is watched (else the runner polls often).
+  bool watchesAll(std::size_t running) const { return fds_.size() == running; }
+
+ private:
+  std::map<pid_t, int> fds_;
+};
+
 std::string describeExit(int status) {
   if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
   return "exit code " + std::to_string(WEXITSTATUS(status));
@@ -136,6 +179,7 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
   const std::filesystem::path exe = selfExecutable();
   std::vector<CaseResult> results(cases.size());
   std::map<pid_t, std::size_t> running;
+  CaseEndings endings;
   std::size_t next = 0;
   std::size_t done = 0;
   const bool show = !quiet && ::isatty(STDERR_FILENO) == 1;
@@ -145,7 +189,9 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
   while (done < cases.size()) {
     while (next < cases.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       std::filesystem::create_directories(cases[next].out.parent_path());
-      running[launch(exe, cases[next], logOf(next), threads)] = next;
+      const pid_t pid = launch(exe, cases[next], logOf(next), threads);
+      running[pid] = next;
+      endings.watch(pid);
       ++next;
     }
     if (const int signal_number = interruptSignal()) {
@@ -153,10 +199,12 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
       throw Interrupted(signal_number);
     }
     int status = 0;
-    // Polled, so a signal is noticed within a few milliseconds.
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid == 0 || (pid < 0 && errno == EINTR)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      // A signal is noticed within a slice: 100 ms while every case's end
+      // wakes the wait, else 10 ms.
+      endings.waitForOne(endings.watchesAll(running.size()) ? kWaitSlice
+                                                            : std::chrono::milliseconds(10));
       continue;
     }
     if (pid < 0) throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
@@ -164,6 +212,7 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
     if (it == running.end()) continue;
     const std::size_t i = it->second;
     running.erase(it);
+    endings.forget(pid);
     std::string log = readFile(logOf(i));
     if (log.find_first_not_of(" \n") == std::string::npos) {
       log = "the case printed nothing and ended with " + describeExit(status) + "\n";
