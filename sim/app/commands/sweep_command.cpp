@@ -472,8 +472,10 @@ int sweepCommand(const SweepRequest& request) {
     std::cerr << spec.name << ": " << cases.size() << " cases, " << request.engine.jobs
               << " at a time\n";
   }
+  // The local engine, as validate and tune run theirs (on Slurm a sweep is
+  // submitted above: detached, its results collected by a job of its own).
   const std::vector<CaseResult> results =
-      runCases(cases, request.engine.jobs, caseThreads(request.engine.jobs), request.quiet);
+      runCasesOn(request.engine, cases, folder.staging(), spec.name, request.quiet);
   const int worst = writeSweepOutputs(spec, cases, results, folder.staging());
   folder.commit();
   if (!request.quiet) printSweepOutcome(folder.target());
