@@ -52,9 +52,10 @@ target_link_libraries(rowsim_app_engines PUBLIC rowsim_app_pipeline rowsim_app_f
                                                 rowsim_os CLI11::CLI11)
 
 # studies/: what a study is: sweep and tune specs, the thesis's references,
-# the benches' measurements.
+# the benches' measurements; a sweep's run on an engine and its outputs.
 add_library(rowsim_app_studies
   studies/sweep.cpp
+  studies/sweep_study.cpp
   studies/tune_spec.cpp
   studies/validation_references.cpp
   studies/startup_bench.cpp
@@ -63,7 +64,7 @@ add_library(rowsim_app_studies
 )
 target_link_libraries(rowsim_app_studies PUBLIC
   rowsim_app_engines rowsim_app_files rowsim_run rowsim_scenario rowsim_metrics
-  rowsim_controller_link rowsim_world rowsim_process rowsim_os yaml-cpp)
+  rowsim_controller_link rowsim_world rowsim_process rowsim_input rowsim_os rowsim_reports yaml-cpp)
 target_compile_definitions(rowsim_app_studies PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 
 # commands/: each subcommand, CLI11 options to a request to a call: run,
