@@ -51,11 +51,14 @@ add_library(rowsim_app_engines
 target_link_libraries(rowsim_app_engines PUBLIC rowsim_app_pipeline rowsim_app_files rowsim_process
                                                 rowsim_os CLI11::CLI11)
 
-# studies/: what a study is: sweep and tune specs, the thesis's references,
-# the benches' measurements; a sweep's run on an engine and its outputs.
+# studies/: what a study is and how it runs: sweep and tune specs, the
+# thesis's references, the benches' measurements; a sweep's, validate's and
+# tune's run on an engine (the tune search through NLopt) and their outputs.
 add_library(rowsim_app_studies
   studies/sweep.cpp
   studies/sweep_study.cpp
+  studies/validation_study.cpp
+  studies/tune_study.cpp
   studies/tune_spec.cpp
   studies/validation_references.cpp
   studies/startup_bench.cpp
@@ -64,12 +67,13 @@ add_library(rowsim_app_studies
 )
 target_link_libraries(rowsim_app_studies PUBLIC
   rowsim_app_engines rowsim_app_files rowsim_run rowsim_scenario rowsim_metrics
-  rowsim_controller_link rowsim_world rowsim_process rowsim_input rowsim_os rowsim_reports yaml-cpp)
+  rowsim_controller_link rowsim_world rowsim_process rowsim_input rowsim_os rowsim_reports yaml-cpp
+  PkgConfig::NLOPT)
 target_compile_definitions(rowsim_app_studies PRIVATE ROWSIM_DATA_DIR="${PROJECT_SOURCE_DIR}")
 
 # commands/: each subcommand, CLI11 options to a request to a call: run,
 # sweep (and sweep-case), tune, validate, bench, model-check, keys and
-# metrics.
+# metrics (run, bench and model-check do their work here: one run each).
 add_library(rowsim_app_commands
   commands/run_command.cpp
   commands/sweep_command.cpp
@@ -84,7 +88,7 @@ target_link_libraries(rowsim_app_commands PUBLIC
   rowsim_drawing rowsim_reports CLI11::CLI11
   rowsim_run rowsim_scenario rowsim_controller_link rowsim_sensor rowsim_world rowsim_metrics
   rowsim_model rowsim_input rowsim_fault_report rowsim_os rowsim_process yaml-cpp
-  nlohmann_json::nlohmann_json PkgConfig::NLOPT)
+  nlohmann_json::nlohmann_json)
 
 # rowsim_app: the whole command line as one target (the Python package and
 # the tests link it).

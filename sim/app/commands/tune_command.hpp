@@ -9,9 +9,7 @@
 // keys as overrides), DIR/convergence.png and DIR/report.html; exit 0, or
 // 2 on an error.
 
-#include <string>
-
-#include "sim/app/engines/case_engine.hpp"
+#include "sim/app/studies/tune_study.hpp"
 
 namespace CLI {
 class App;
@@ -19,12 +17,8 @@ class App;
 
 namespace rowsim::app {
 
-struct TuneRequest {
-  std::string file;
-  std::string out_dir;  // empty: out/<tune name>
-  EngineOptions engine;
-  bool quiet = false;
-};
+// The command's options are the study's parameters.
+using TuneRequest = TuneRun;
 
 void addTuneCommand(CLI::App& app, TuneRequest& request);
 int tuneCommand(const TuneRequest& request);

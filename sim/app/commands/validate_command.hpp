@@ -5,10 +5,7 @@
 // DIR/validation.md (the table), DIR/validation.json and DIR/plots/; exit 1
 // when any band fails, 2 on an error.
 
-#include <string>
-#include <vector>
-
-#include "sim/app/engines/case_engine.hpp"
+#include "sim/app/studies/validation_study.hpp"
 
 namespace CLI {
 class App;
@@ -16,16 +13,8 @@ class App;
 
 namespace rowsim::app {
 
-struct ValidateRequest {
-  std::string out_dir = "out/validate";
-  EngineOptions engine;  // local -j N, or a Slurm job array it waits for
-  int seeds = 10;
-  bool no_beyond = false;  // skip the runs beyond the thesis (2.0-3.0 m/s)
-  bool quiet = false;
-  // KEY=VALUE for every run (e.g. another valve's figures), given before
-  // each experiment's own keys, so an experiment's grid still sets its own.
-  std::vector<std::string> sets;
-};
+// The command's options are the study's parameters.
+using ValidateRequest = ValidationRun;
 
 void addValidateCommand(CLI::App& app, ValidateRequest& request);
 int validateCommand(const ValidateRequest& request);
