@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "sim/os/interrupt.hpp"
 #include "sim/sensor/laser_reach.hpp"
@@ -87,29 +88,23 @@ void FieldScenery::prepare(double x_m) {
   // Each tile is a function of the seed and its index alone: the worker
   // makes every other one while this thread makes the rest, and they join
   // the world in index order, as if one thread had made them all.
-  std::map<std::int64_t, std::future<ReadyTile>> made_there;
-  for (std::int64_t index = first + 1; index <= next; index += 2) {
-    made_there.emplace(index, worker_.post([this, index] { return makeReadyTile(index); }));
+  std::vector<std::future<ReadyTile>> tiles;  // first .. next
+  for (std::int64_t index = first; index <= next; ++index) {
+    tiles.push_back((index - first) % 2 == 1
+                        ? worker_.post([this, index] { return makeReadyTile(index); })
+                        : std::future<ReadyTile>());
   }
-  std::map<std::int64_t, ReadyTile> made_here;
   for (std::int64_t index = first; index <= next; index += 2) {
-    made_here.emplace(index, makeReadyTile(index));
+    std::promise<ReadyTile> made;
+    made.set_value(makeReadyTile(index));
+    tiles[static_cast<std::size_t>(index - first)] = made.get_future();
   }
   for (std::int64_t index = first; index <= last; ++index) {
-    const auto here = made_here.find(index);
-    addTile(here != made_here.end() ? std::move(here->second) : made_there.at(index).get());
+    addTile(tiles[static_cast<std::size_t>(index - first)].get());
   }
   tilesChanged();
-  if (next > last) {
-    // The next tile the run will need, so that the worker starts a tile ahead.
-    if (const auto here = made_here.find(next); here != made_here.end()) {
-      std::promise<ReadyTile> made;
-      made.set_value(std::move(here->second));
-      coming_.emplace_back(next, made.get_future());
-    } else {
-      coming_.emplace_back(next, std::move(made_there.at(next)));
-    }
-  }
+  // The next tile the run will need, so that the worker starts a tile ahead.
+  if (next > last) coming_.emplace_back(next, std::move(tiles.back()));
 }
 
 void FieldScenery::keep(double x_rear_m, double x_front_m) {
