@@ -13,14 +13,23 @@
 
 namespace rowsim::run {
 
-// The field stage keeps the tiles from this far behind the rearmost of the
-// tractor's rear axle and the laser sensor to this far ahead of the
-// foremost [m, along world x]. Behind: the renderer's window reaches 3 m
-// behind the sensor, moved in 1 m steps. Ahead: the front wheels (about
-// 1.6 m ahead of the rear axle) and the renderer's window, 7 m ahead of the
-// sensor plus its 1 m step.
+// The field stage keeps the tiles from kSceneryBehind_m behind the rearmost
+// of the tractor's rear axle and the laser sensor to ahead of the foremost
+// [m, along world x]. Behind: the renderer's window reaches 3 m behind the
+// sensor, moved in 1 m steps. Ahead: as far as the physics asks of the
+// ground (the front tyres' patches, the laser's fan) and kSceneryMargin_m
+// more, or, while a renderer draws the run, kViewAhead_m: its window, 7 m
+// ahead of the sensor plus its 1 m step. The results are the same either
+// way: no tyre and no ray reaches a tile beyond the physics' reach.
 inline constexpr double kSceneryBehind_m = 5.0;
-inline constexpr double kSceneryAhead_m = 10.0;
+inline constexpr double kViewAhead_m = 10.0;
+// Beyond the farthest tyre patch or laser ray ahead [m]: the tractor's yaw
+// (a front wheel 0.6 m off its centre line moves 0.1 m ahead at 10 deg),
+// its pitch and a step's travel (0.05 m at 10 m/s) move either by less.
+inline constexpr double kSceneryMargin_m = 1.0;
+
+// Who looks at a field's scenery: only the physics, or a renderer too.
+enum class SceneryViewer { kPhysics, kRenderer };
 
 struct FieldScene {
   field::TargetLine line;      // the target line

@@ -76,14 +76,14 @@ struct FieldScenery::Leftovers {
 };
 
 FieldScenery::FieldScenery(field::TiledField field, FieldScene& scene, world::PhysicsWorld& world,
-                           const sensor::LaserParams& laser)
-    : field_(std::move(field)), scene_(scene), world_(world), fan_(laser) {}
+                           const sensor::LaserParams& laser, double ahead_m)
+    : field_(std::move(field)), scene_(scene), world_(world), fan_(laser), ahead_m_(ahead_m) {}
 
 FieldScenery::~FieldScenery() = default;
 
 void FieldScenery::prepare(double x_m) {
   const std::int64_t first = field_.tileIndexAt(x_m - kSceneryBehind_m);
-  const std::int64_t last = field_.tileIndexAt(x_m + kSceneryAhead_m);
+  const std::int64_t last = field_.tileIndexAt(x_m + ahead_m_);
   const std::int64_t next = std::min(last + 1, field_.tileCount() - 1);
   // Each tile is a function of the seed and its index alone: the worker
   // makes every other one while this thread makes the rest, and they join
@@ -109,7 +109,7 @@ void FieldScenery::prepare(double x_m) {
 
 void FieldScenery::keep(double x_rear_m, double x_front_m) {
   const std::int64_t first = field_.tileIndexAt(x_rear_m - kSceneryBehind_m);
-  const std::int64_t last = field_.tileIndexAt(x_front_m + kSceneryAhead_m);
+  const std::int64_t last = field_.tileIndexAt(x_front_m + ahead_m_);
   bool changed = false;
   while (!scene_.tiles.empty() && scene_.tiles.front().index < first) {
     changed = true;

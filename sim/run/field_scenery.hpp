@@ -31,23 +31,24 @@ namespace rowsim::run {
 class FieldScenery {
  public:
   // Makes scene.tiles from `field`; the scene's line is the target line.
-  // `laser` says how far the sensor's rays reach.
+  // `laser` says how far the sensor's rays reach; ahead_m how far ahead of
+  // the machine the tiles stand [m, along world x] (field_scene.hpp).
   FieldScenery(field::TiledField field, FieldScene& scene, world::PhysicsWorld& world,
-               const sensor::LaserParams& laser);
+               const sensor::LaserParams& laser, double ahead_m);
   ~FieldScenery();
   FieldScenery(const FieldScenery&) = delete;
   FieldScenery& operator=(const FieldScenery&) = delete;
 
-  // Set-up: makes the tiles from kSceneryBehind_m behind x_m to
-  // kSceneryAhead_m ahead of it, and the next tile the run will need, so
-  // that the worker starts a tile ahead; half of them on the worker, which
+  // Set-up: makes the tiles from kSceneryBehind_m behind x_m to ahead_m
+  // ahead of it [m, world x], and the next tile the run will need, so that
+  // the worker starts a tile ahead; half of them on the worker, which
   // starts here (a fork without exec, as a mesh import's, must come before).
   void prepare(double x_m);
 
-  // Keeps the tiles from kSceneryBehind_m behind x_rear_m to
-  // kSceneryAhead_m ahead of x_front_m [m, world x]: those ahead join the
-  // world (taken from the worker, or made here if it has not made them),
-  // those behind leave it, and the worker is asked for the next ones.
+  // Keeps the tiles from kSceneryBehind_m behind x_rear_m to ahead_m
+  // ahead of x_front_m [m, world x]: those ahead join the world
+  // (taken from the worker, or made here if it has not made them), those
+  // behind leave it, and the worker is asked for the next ones.
   void keep(double x_rear_m, double x_front_m);
 
   // Before the rays of a step cast from about X_WS [m, world]: every
@@ -86,6 +87,7 @@ class FieldScenery {
   // Tiles asked of the worker (or made at set-up), in index order after
   // the live ones.
   std::deque<std::pair<std::int64_t, std::future<ReadyTile>>> coming_;
+  double ahead_m_;          // tiles stand this far ahead of the machine's foremost point [m]
   double lowest_m_ = 0;     // the lowest point of the live tiles' terrain and plants [m, world z]
   int waiting_ = 0;         // the live tiles' plant meshes not yet in the world
   double slack_m_ = 0;      // how far the fan may move before a waiting mesh could come near [m]

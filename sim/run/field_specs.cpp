@@ -18,8 +18,8 @@ namespace {
 // its scatter along the row stay on the terrain.
 constexpr double kPlantEndMargin_m = 0.3;
 // Tiles of the field generated at a time [m]: small against the scenery
-// kept (kSceneryBehind_m + kSceneryAhead_m), so little more is held than
-// needed; any length gives the same field.
+// kept (kSceneryBehind_m behind, about 3 m ahead: field_scene.hpp), so
+// little more is held than needed; any length gives the same field.
 constexpr double kTileLength_m = 2.0;
 
 // field.plants_csv's plants on the field (checked when the scenario was

@@ -23,6 +23,7 @@
 #include "sim/run/part_params.hpp"
 #include "sim/run/stage.hpp"
 #include "sim/run/station_sampler.hpp"
+#include "sim/sensor/laser_reach.hpp"
 #include "sim/world/collision_groups.hpp"
 #include "sim/world/tractor.hpp"
 
@@ -40,6 +41,19 @@ constexpr double kStallGrace_s = 10.0;
 constexpr double kFootprintHalfLength_m = 2.0;
 constexpr double kFootprintHalfWidth_m = 0.8;
 
+// How far ahead of the machine's foremost point (its rear axle, or the
+// sensor) the physics asks of the ground [m, along the tractor's x]: to the
+// front edge of the foremost tyre, or the laser fan's farthest ray, and
+// kSceneryMargin_m beyond.
+double physicsReachAhead_m(const world::TractorGeometry& tractor,
+                           const sensor::LaserParams& laser) {
+  double reach_m = sensor::LaserFan(laser).radius_m();
+  for (const world::WheelGeometry& wheel : tractor.wheels) {
+    reach_m = std::max(reach_m, wheel.p_C_m.x() + wheel.radius_m);
+  }
+  return reach_m + kSceneryMargin_m;
+}
+
 // The tyres stand on the live tiles' terrain (beyond them, on the nearest
 // tile's edge).
 class SceneGround : public world::GroundSurface {
@@ -53,7 +67,7 @@ class SceneGround : public world::GroundSurface {
 
 class FieldStage final : public Stage, public StageRecorder {
  public:
-  FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world)
+  FieldStage(const scenario::Scenario& s, world::PhysicsWorld& world, SceneryViewer viewer)
       : s_(s),
         world_(world),
         stations_(kStartX_m + s.tractor.run_up_m, s.tractor.run_length_m, s.sim.station_spacing_m) {
@@ -65,20 +79,14 @@ class FieldStage final : public Stage, public StageRecorder {
     scene_.line = specs.line;
     scene_.terrain = specs.terrain;
     sensor_offset_m_ = s.sensorLateralOffset_m();
-    try {
-      scenery_.emplace(tiledField(s, std::move(specs)), scene_, world_, laserParams(s.sensor));
-      scenery_->prepare(kStartX_m);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(s.source.empty() ? "scenario" : s.source.string(),
-                       std::string("field: ") + e.what());
-    }
 
     run_start_x_m_ = kStartX_m + s.tractor.run_up_m;
     run_end_x_m_ = run_start_x_m_ + s.tractor.run_length_m;
     makeDriverPath();
 
     // On the driver's path at the start, level, as high as the ground
-    // beneath the tractor's wheels stands (a measured terrain slopes).
+    // beneath the tractor's wheels stands (a measured terrain slopes). Its
+    // tyres first ask for the ground in the first step, on the tiles.
     Eigen::Isometry3d X_W_ground = Eigen::Isometry3d::Identity();
     const double start_y_m = pathY_m(kStartX_m);
     double ground_z_m = -std::numeric_limits<double>::infinity();
@@ -90,6 +98,19 @@ class FieldStage final : public Stage, public StageRecorder {
     }
     X_W_ground.translation() = Eigen::Vector3d(kStartX_m, start_y_m, ground_z_m);
     tractor_.emplace(world, urdf, tractorRoles(s.tractor), ground_, X_W_ground);
+
+    const sensor::LaserParams laser = laserParams(s.sensor);
+    const double physics_ahead_m = physicsReachAhead_m(tractor_->geometry(), laser);
+    const double ahead_m = viewer == SceneryViewer::kRenderer
+                               ? std::max(kViewAhead_m, physics_ahead_m)
+                               : physics_ahead_m;
+    try {
+      scenery_.emplace(tiledField(s, std::move(specs)), scene_, world_, laser, ahead_m);
+      scenery_->prepare(kStartX_m);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.source.empty() ? "scenario" : s.source.string(),
+                       std::string("field: ") + e.what());
+    }
 
     driver_params_.lookahead_m = s.driver.lookahead_m;
     driver_params_.reaction_time_s = s.driver.reaction_time_s;
@@ -244,8 +265,9 @@ class FieldStage final : public Stage, public StageRecorder {
 
 }  // namespace
 
-std::unique_ptr<Stage> makeFieldStage(const scenario::Scenario& s, world::PhysicsWorld& world) {
-  return std::make_unique<FieldStage>(s, world);
+std::unique_ptr<Stage> makeFieldStage(const scenario::Scenario& s, world::PhysicsWorld& world,
+                                      SceneryViewer viewer) {
+  return std::make_unique<FieldStage>(s, world, viewer);
 }
 
 }  // namespace rowsim::run

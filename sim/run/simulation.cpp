@@ -68,7 +68,7 @@ std::string controllerConfig(const scenario::Scenario& s) {
 }
 
 Simulation::Simulation(const scenario::Scenario& scenario, int threads,
-                       const ControllerFactory& make_controller)
+                       const ControllerFactory& make_controller, SceneryViewer viewer)
     : scenario_(scenario),
       dt_s_(1.0 / scenario.sim.physics_rate_hz),
       world_(scenario.sim.solver_iterations),
@@ -77,8 +77,9 @@ Simulation::Simulation(const scenario::Scenario& scenario, int threads,
   // thread (a field's scenery worker).
   const model::RobotDescription urdf = model::loadRobotDescription(
       scenario_.resolve(scenario_.implement.urdf), scenario_.packageFolders());
-  stage_ = scenario_.sim.type == scenario::SimType::kRig ? makeRigStage(scenario_, world_)
-                                                         : makeFieldStage(scenario_, world_);
+  stage_ = scenario_.sim.type == scenario::SimType::kRig
+               ? makeRigStage(scenario_, world_)
+               : makeFieldStage(scenario_, world_, viewer);
   implement_ = std::make_unique<world::Implement>(world_, urdf, implementRoles(scenario_.implement),
                                                   stage_->mount());
   stage_->attach(*implement_);

@@ -65,8 +65,11 @@ class Simulation {
   // laser rays are cast on a second thread while this one steps the
   // machine; the results are the same bit for bit (RayQueue).
   // make_controller: empty, the controller the scenario names.
+  // viewer: kRenderer where a renderer draws the run, so that a field keeps
+  // the renderer's view ahead (field_scene.hpp); the results are the same.
   explicit Simulation(const scenario::Scenario& scenario, int threads = 1,
-                      const ControllerFactory& make_controller = {});
+                      const ControllerFactory& make_controller = {},
+                      SceneryViewer viewer = SceneryViewer::kPhysics);
   ~Simulation();
 
   void step();

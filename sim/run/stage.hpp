@@ -83,7 +83,10 @@ class Stage {
   virtual StageRecorder& recorder() = 0;
 };
 
-std::unique_ptr<Stage> makeFieldStage(const scenario::Scenario& s, world::PhysicsWorld& world);
+// viewer: whether a renderer draws the field, which keeps more of it ahead
+// (field_scene.hpp); the results are the same either way.
+std::unique_ptr<Stage> makeFieldStage(const scenario::Scenario& s, world::PhysicsWorld& world,
+                                      SceneryViewer viewer);
 std::unique_ptr<Stage> makeRigStage(const scenario::Scenario& s, world::PhysicsWorld& world);
 
 }  // namespace rowsim::run

@@ -52,7 +52,9 @@ TEST(SurveyedPlants, EveryPlantStandsWhereTheSurveyPutIt) {
       ++built;
     }
   }
-  EXPECT_GT(built, 200u);  // the live tiles hold 10 m and more of three rows
+  // The live tiles at the start hold the first 6 m of three rows (about 28
+  // plants a metre).
+  EXPECT_GT(built, 120u);
 }
 
 TEST(SurveyedPlants, TheImplementFollowsTheSurveyedRow) {

@@ -95,12 +95,13 @@ double castAgain(const scenario::Scenario& s, const std::vector<world::RayQuery>
   run::FieldScene scene;
   scene.line = specs.line;
   scene.terrain = specs.terrain;
-  run::FieldScenery scenery(run::tiledField(s, std::move(specs)), scene, world,
-                            run::laserParams(s.sensor));
-  // Tiles stand from kSceneryBehind_m behind a ray's origin to
-  // kSceneryAhead_m ahead of it; a ray reaches under 1 m: they serve every
-  // ray starting within this much of it [m].
+  // A ray reaches under 1 m: tiles standing from kSceneryBehind_m behind a
+  // ray's origin to kServed_m + 1 m ahead of it serve every ray starting
+  // within kServed_m of it [m].
   constexpr double kServed_m = 4.0;
+  constexpr double kRayReach_m = 1.0;
+  run::FieldScenery scenery(run::tiledField(s, std::move(specs)), scene, world,
+                            run::laserParams(s.sensor), kServed_m + kRayReach_m);
   double total_s = 0;
   for (std::size_t begin = 0; begin < rays.size();) {
     const double x_m = rays[begin].origin_W.x();
@@ -242,7 +243,7 @@ void benchRendering(scenario::Scenario s) {
   render::checkRenderSettings(s);
   // One frame: the scene built once, then drawn as the run goes on (a
   // frame every 0.5 s of travel, so the terrain window moves as in a video).
-  run::Simulation sim(s);
+  run::Simulation sim(s, 1, {}, run::SceneryViewer::kRenderer);
   render::SceneRenderer scene(sim, s.render);
   double frame_s = 1e9;
   double assembly_s = 0;  // of the best frame

@@ -25,7 +25,10 @@ int defaultRunThreads() { return std::min(cpusAvailable(), 2); }
 SimulatedRun simulateRun(const scenario::Scenario& s, const RunOptions& options,
                          const std::filesystem::path& staging) {
   SimulatedRun result;
-  result.sim = std::make_unique<run::Simulation>(s, options.threads, options.controller);
+  // Observers draw the run: a field keeps their view ahead.
+  result.sim = std::make_unique<run::Simulation>(
+      s, options.threads, options.controller,
+      options.observers ? run::SceneryViewer::kRenderer : run::SceneryViewer::kPhysics);
   run::Simulation& sim = *result.sim;
   std::vector<std::unique_ptr<run::RunObserver>> observers;
   if (options.observers) observers = options.observers(sim, staging);
