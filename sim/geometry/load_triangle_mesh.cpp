@@ -3,13 +3,20 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/version.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "sim/core/input_error.hpp"
+#include "sim/geometry/mesh_cache.hpp"
 #include "sim/geometry/triangle_mesh.hpp"
 #include "sim/os/forked_call.hpp"
 
@@ -58,17 +65,22 @@ void appendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d&
     appendNode(scene, *node.mChildren[c], X_FN, out, file);
 }
 
+// Validation first: a malformed file (e.g. an OFF face without indices)
+// must be an error, not reach a later step's assertion, which aborts.
+constexpr unsigned int kImportSteps =
+    aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
+// What a cached import was made by (mesh_cache.hpp). Raise the revision
+// with any change to importWithAssimp, appendNode or serialize that
+// changes an answer.
+constexpr int kImportRevision = 1;
+
 // Runs assimp on `file` (in the forked child). Throws InputError.
 TriangleMesh importWithAssimp(const std::filesystem::path& file) {
   Assimp::Importer importer;
   // Keep Collada coordinates as written: rowsim is z-up, and assimp would
   // otherwise turn a Z_UP file (Blender's export) into y-up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // Validation first: a malformed file (e.g. an OFF face without indices)
-  // must be an error, not reach a later step's assertion, which aborts.
-  const aiScene* scene =
-      importer.ReadFile(file.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                           aiProcess_JoinIdenticalVertices);
+  const aiScene* scene = importer.ReadFile(file.string(), kImportSteps);
   if (scene == nullptr || scene->mRootNode == nullptr ||
       (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     throw InputError(file, std::string("cannot read mesh: ") + importer.GetErrorString());
@@ -126,6 +138,36 @@ TriangleMesh deserialize(const std::string& bytes, const std::filesystem::path& 
   return mesh;
 }
 
+std::string importerIdentity() {
+  return "assimp " + std::to_string(aiGetVersionMajor()) + "." +
+         std::to_string(aiGetVersionMinor()) + "." + std::to_string(aiGetVersionPatch()) +
+         " revision " + std::to_string(aiGetVersionRevision()) + ", steps " +
+         std::to_string(kImportSteps) + ", rowsim import " + std::to_string(kImportRevision);
+}
+
+// The cache for a file whose format holds all its geometry in the one file
+// (a glTF's buffers and a Collada's instances may lie in other files, which
+// an entry would not see change); none where no cache folder is named.
+std::optional<MeshCache> cacheFor(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".obj" && extension != ".stl" && extension != ".ply" && extension != ".off") {
+    return std::nullopt;
+  }
+  const std::optional<std::filesystem::path> folder = meshCacheFolder();
+  if (!folder) return std::nullopt;
+  return MeshCache(*folder, importerIdentity());
+}
+
+std::optional<std::string> fileBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return std::nullopt;
+  return bytes;
+}
+
 }  // namespace
 
 std::chrono::milliseconds meshImportTimeLimit(std::uintmax_t file_size_bytes) {
@@ -147,11 +189,22 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file,
     throw InputError(
         file, "mesh file not found (expected a file assimp reads: OBJ, STL, PLY, glTF, ...)");
   }
+  const std::optional<MeshCache> cache = cacheFor(file);
+  const std::optional<std::string> bytes = cache ? fileBytes(file) : std::nullopt;
+  if (bytes) {
+    if (const std::optional<std::string> answer = cache->find(*bytes)) {
+      return deserialize(*answer, file);
+    }
+  }
   const ForkedCallResult result =
       callForked([&file] { return serialize(importWithAssimp(file)); }, time_limit);
   switch (result.outcome) {
-    case ForkedCallResult::Outcome::kReturned:
-      return deserialize(result.bytes, file);
+    case ForkedCallResult::Outcome::kReturned: {
+      TriangleMesh mesh = deserialize(result.bytes, file);
+      // Kept only if the file did not change while assimp read it.
+      if (bytes && fileBytes(file) == bytes) cache->store(*bytes, result.bytes);
+      return mesh;
+    }
     case ForkedCallResult::Outcome::kThrew:
       // The child's InputError already names the file; anything else does not.
       if (result.bytes.rfind(file.string() + ": ", 0) == 0) {

@@ -27,9 +27,11 @@ struct TriangleMesh {
 // up_axis is ignored). assimp runs in a forked child process (see
 // sim/os/forked_call.hpp) under meshImportTimeLimit(the file's size), so
 // a file that crashes it or makes it loop is an error, not a crash or a
-// hang of rowsim. Throws rowsim::InputError naming the file when it is
-// missing, cannot be read, crashes or outlasts the importer, or holds no
-// triangle.
+// hang of rowsim. An OBJ, STL, PLY or OFF file imported before, by this
+// importer, is answered from the cache of imports without assimp
+// (mesh_cache.hpp), the same mesh bit for bit. Throws rowsim::InputError
+// naming the file when it is missing, cannot be read, crashes or outlasts
+// the importer, or holds no triangle.
 TriangleMesh loadTriangleMesh(const std::filesystem::path& file);
 // The same with a given time limit for the import (tests, fuzzing).
 TriangleMesh loadTriangleMesh(const std::filesystem::path& file,

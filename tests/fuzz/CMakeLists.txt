@@ -60,7 +60,10 @@ rowsim_fuzz_target(urdf LIBRARIES rowsim_model)
 # not rowsim's to fix, and LeakSanitizer would fail every run.
 # Every mesh input forks assimp's import (about 60 ms under the sanitizers):
 # 500 inputs keep the CI stage short.
-rowsim_fuzz_target(mesh LIBRARIES rowsim_geometry ENVIRONMENT ASAN_OPTIONS=detect_leaks=0 RUNS 500)
+# assimp itself, not the cache of imports (which would also keep every
+# fuzzed file that imports).
+rowsim_fuzz_target(mesh LIBRARIES rowsim_geometry ENVIRONMENT ASAN_OPTIONS=detect_leaks=0
+                   ROWSIM_CACHE_DIR= RUNS 500)
 rowsim_fuzz_target(surveyed_csv LIBRARIES rowsim_scenario)
 # GDAL keeps driver state for the process's life: not leaks of rowsim's.
 rowsim_fuzz_target(terrain LIBRARIES rowsim_field ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)

@@ -259,6 +259,51 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   EXPECT_EQ(cases, static_cast<int>(b["cases"].size()));
 }
 
+// The cache of mesh imports (sim/geometry/mesh_cache.hpp) changes no byte
+// a sweep writes: its cases run with no cache, with an empty one (each case
+// imports and stores) and with that one filled (each case answered from
+// it), and every case's CSVs are the same.
+TEST(Cli, ASweepWritesTheSameBytesWithAndWithoutTheMeshCache) {
+  const std::string sweep = std::string(SCENARIO_TEST_DIR) + "/short_field_seeds.yaml";
+  const auto cache = freshDir("mesh_cache");
+  const auto sweepInto = [&](const std::string& name) {
+    const auto out = freshDir(name);
+    const CommandResult r = runRowsim("sweep " + sweep + " -j 2 --quiet --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return out;
+  };
+  const char* was = std::getenv("ROWSIM_CACHE_DIR");
+  const std::string saved = was != nullptr ? was : "";
+  ::setenv("ROWSIM_CACHE_DIR", "", 1);
+  const auto none = sweepInto("sweep_no_cache");
+  ::setenv("ROWSIM_CACHE_DIR", cache.c_str(), 1);
+  const auto cold = sweepInto("sweep_cold_cache");
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(cache / "meshes")) {
+    EXPECT_EQ(entry.path().extension(), ".mesh") << entry.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, 2u);  // the bonnet and the leaflet
+  const auto warm = sweepInto("sweep_warm_cache");
+  if (was != nullptr) {
+    ::setenv("ROWSIM_CACHE_DIR", saved.c_str(), 1);
+  } else {
+    ::unsetenv("ROWSIM_CACHE_DIR");
+  }
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(none / "cases")) {
+    const std::filesystem::path name = entry.path().filename();
+    for (const char* file : {"trace.csv", "faces.csv", "stations.csv", "psd.csv"}) {
+      const std::string bytes = readFile(none / "cases" / name / file);
+      EXPECT_FALSE(bytes.empty()) << name << "/" << file;
+      EXPECT_EQ(bytes, readFile(cold / "cases" / name / file)) << name << "/" << file;
+      EXPECT_EQ(bytes, readFile(warm / "cases" / name / file)) << name << "/" << file;
+    }
+    ++cases;
+  }
+  EXPECT_EQ(cases, 3);
+}
+
 // rowsim tune: the same candidates whatever the worker count (every
 // candidate on the same seeds, the search deterministic), and best.yaml's
 // keys, run by hand on those seeds, give the objective tune.csv reports.
