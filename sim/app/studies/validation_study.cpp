@@ -49,15 +49,17 @@ class Validation {
       : request_(request), dir_(dir) {}
 
   // K seeds of one scenario with overrides, under runs/<key>/<seed>.
+  // plotted: validate shows its plot (copyPlots), so its first seed writes
+  // its plots and report.html; the other runs write only their files.
   void add(const std::string& key, const std::filesystem::path& scenario,
-           std::vector<std::string> sets, int seeds) {
+           std::vector<std::string> sets, int seeds, bool plotted = false) {
     for (int seed = 1; seed <= seeds; ++seed) {
       std::vector<std::string> case_sets = request_.sets;
       case_sets.insert(case_sets.end(), sets.begin(), sets.end());
       Case c{key + "#" + std::to_string(seed), scenario, case_sets,
              dir_ / "runs" / key / std::to_string(seed)};
       c.sets.push_back("sim.seed=" + std::to_string(seed));
-      c.report = seed == 1;
+      c.report = plotted && seed == 1;
       by_key_[key].push_back(cases_.size());
       cases_.push_back(c);
     }
@@ -204,7 +206,9 @@ void addExperiments(Validation& v, const ValidationRun& r, const ThesisReference
                     const Grids& grids) {
   const int K = r.seeds;
   const int big_grid_seeds = std::min(K, 3);  // the 36-case grid: at most three seeds
-  for (const ReferenceRun& run : refs.runs) v.add(run.key, run.scenario, run.sets, K);
+  for (const ReferenceRun& run : refs.runs) {
+    v.add(run.key, run.scenario, run.sets, K, run.sets.empty());
+  }
   for (const SweepCase& c : grids.step_grid.cases) {
     const std::string key = gridKey(setOf(c, "controller.moving_average"),
                                     setOf(c, "controller.deadband_mm"), setOf(c, "rig.step_mm"));
