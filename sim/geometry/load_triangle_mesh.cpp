@@ -9,8 +9,6 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <string>
@@ -160,14 +158,6 @@ std::optional<MeshCache> cacheFor(const std::filesystem::path& file) {
   return MeshCache(*folder, importerIdentity());
 }
 
-std::optional<std::string> fileBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return std::nullopt;
-  return bytes;
-}
-
 }  // namespace
 
 std::chrono::milliseconds meshImportTimeLimit(std::uintmax_t file_size_bytes) {
@@ -190,7 +180,7 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file,
         file, "mesh file not found (expected a file assimp reads: OBJ, STL, PLY, glTF, ...)");
   }
   const std::optional<MeshCache> cache = cacheFor(file);
-  const std::optional<std::string> bytes = cache ? fileBytes(file) : std::nullopt;
+  const std::optional<std::string> bytes = cache ? readFileBytes(file) : std::nullopt;
   if (bytes) {
     if (const std::optional<std::string> answer = cache->find(*bytes)) {
       return deserialize(*answer, file);
@@ -202,7 +192,7 @@ TriangleMesh loadTriangleMesh(const std::filesystem::path& file,
     case ForkedCallResult::Outcome::kReturned: {
       TriangleMesh mesh = deserialize(result.bytes, file);
       // Kept only if the file did not change while assimp read it.
-      if (bytes && fileBytes(file) == bytes) cache->store(*bytes, result.bytes);
+      if (bytes && readFileBytes(file) == bytes) cache->store(*bytes, result.bytes);
       return mesh;
     }
     case ForkedCallResult::Outcome::kThrew:

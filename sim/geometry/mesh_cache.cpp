@@ -47,14 +47,6 @@ bool readSized(const std::string& in, std::size_t& at, std::string& part) {
   return true;
 }
 
-std::optional<std::string> readWhole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return std::nullopt;
-  return bytes;
-}
-
 bool writtenByRowsim(const fs::path& entry) {
   std::ifstream in(entry, std::ios::binary);
   char head[kMagicBytes] = {};
@@ -64,6 +56,14 @@ bool writtenByRowsim(const fs::path& entry) {
 }
 
 }  // namespace
+
+std::optional<std::string> readFileBytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return std::nullopt;
+  return bytes;
+}
 
 std::optional<fs::path> meshCacheFolder() {
   if (const char* dir = std::getenv("ROWSIM_CACHE_DIR")) {
@@ -91,7 +91,7 @@ fs::path MeshCache::entryPath(const std::string& file_bytes) const {
 }
 
 std::optional<std::string> MeshCache::find(const std::string& file_bytes) const {
-  const std::optional<std::string> entry = readWhole(entryPath(file_bytes));
+  const std::optional<std::string> entry = readFileBytes(entryPath(file_bytes));
   if (!entry || entry->size() < kMagicBytes + sizeof(std::uint64_t) ||
       entry->compare(0, kMagicBytes, kMagic) != 0) {
     return std::nullopt;
@@ -123,17 +123,16 @@ void MeshCache::store(const std::string& file_bytes, const std::string& answer) 
   const std::uint64_t checksum = fnv1a(out.data(), out.size());
   out.append(reinterpret_cast<const char*>(&checksum), sizeof checksum);
   // Unique to this process: two cases storing the same entry at once each
-  // rename a whole file of their own into place.
+  // rename a whole file of their own into place. Made only if it does not
+  // exist ("x"), so no file of that name is ever written over.
   const fs::path partial =
       entry.string() + "." + std::to_string(static_cast<long>(::getpid())) + ".partial";
-  {
-    std::ofstream file(partial, std::ios::binary | std::ios::trunc);
-    file.write(out.data(), static_cast<std::streamsize>(out.size()));
-    file.close();
-    if (!file) {
-      fs::remove(partial, ec);
-      return;
-    }
+  std::FILE* file = std::fopen(partial.c_str(), "wbx");
+  if (file == nullptr) return;
+  const bool written = std::fwrite(out.data(), 1, out.size(), file) == out.size();
+  if (std::fclose(file) != 0 || !written) {
+    fs::remove(partial, ec);
+    return;
   }
   fs::rename(partial, entry, ec);
   if (ec) fs::remove(partial, ec);

@@ -24,6 +24,10 @@ namespace rowsim::geometry {
 // cache) where ROWSIM_CACHE_DIR is set but empty, or no folder is named.
 std::optional<std::filesystem::path> meshCacheFolder();
 
+// The whole content of `file` (a mesh file, an entry); none where it cannot
+// be read.
+std::optional<std::string> readFileBytes(const std::filesystem::path& file);
+
 class MeshCache {
  public:
   // importer: what reads the files, with every option that changes its

@@ -6,6 +6,7 @@
 #include "sim/geometry/mesh_cache.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -25,10 +26,7 @@ namespace fs = std::filesystem;
 
 const fs::path kLeafletFile = fs::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
 
-std::string readWhole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string readWhole(const fs::path& file) { return readFileBytes(file).value_or(""); }
 
 void writeWhole(const fs::path& file, const std::string& bytes) {
   std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
@@ -116,6 +114,17 @@ TEST_F(CacheFolderTest, AFileRowsimDidNotWriteIsLeftAsItIs) {
   writeWhole(entry, "somebody's notes");
   cache.store("v 0 0 0\n", "answer");
   EXPECT_EQ(readWhole(entry), "somebody's notes");
+  EXPECT_FALSE(cache.find("v 0 0 0\n"));
+}
+
+TEST_F(CacheFolderTest, AFileNamedLikeAPartialEntryIsNotWrittenOver) {
+  const MeshCache cache(dir_ / "meshes", "importer");
+  fs::create_directories(dir_ / "meshes");
+  const fs::path partial = cache.entryPath("v 0 0 0\n").string() + "." +
+                           std::to_string(static_cast<long>(::getpid())) + ".partial";
+  writeWhole(partial, "somebody's notes");
+  cache.store("v 0 0 0\n", "answer");
+  EXPECT_EQ(readWhole(partial), "somebody's notes");
   EXPECT_FALSE(cache.find("v 0 0 0\n"));
 }
 
