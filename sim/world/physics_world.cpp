@@ -8,9 +8,29 @@
 #include "sim/world/collision_groups.hpp"
 
 namespace rowsim::world {
+namespace {
+
+// Contact manifolds and collision algorithms Bullet keeps in pools made
+// with the world. Nothing in either world ever touches (collision_groups:
+// the machine's bodies touch nothing, the scenery is only cast at), so
+// both pools stay empty. Bullet's default, 4096 of each, is 4.6 MB that
+// the pools' constructor writes through page by page: 10 ms of every run's
+// start-up, more than a short rig run's whole step loop. Should a pair
+// ever touch, Bullet allocates beyond the pool, so the size is speed
+// only, never a result.
+constexpr int kContactPoolSize = 16;
+
+btDefaultCollisionConstructionInfo smallContactPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = kContactPoolSize;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = kContactPoolSize;
+  return info;
+}
+
+}  // namespace
 
 PhysicsWorld::PhysicsWorld(int solver_iterations)
-    : config_(std::make_unique<btDefaultCollisionConfiguration>()),
+    : config_(std::make_unique<btDefaultCollisionConfiguration>(smallContactPools())),
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
