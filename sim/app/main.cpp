@@ -14,6 +14,7 @@
 #include "sim/app/commands/sweep_command.hpp"
 #include "sim/app/commands/tune_command.hpp"
 #include "sim/app/commands/validate_command.hpp"
+#include "sim/app/engines/case_runner.hpp"
 #include "sim/app/files/version.hpp"
 #include "sim/app/pipeline/run_pipeline.hpp"
 #include "sim/app/studies/sweep.hpp"
@@ -42,16 +43,26 @@ int checkedExit(int code) {
   return 2;
 }
 
-int runCommandLine(int argc, char** argv);
+// How the command line was entered: as this process's program, or in a
+// forked copy of a study that runs one of its cases (case_runner.hpp),
+// which started with the study's malloc tunables already in effect.
+enum class Entry { kProgram, kForkedCase };
+
+int runCommandLine(int argc, char** argv, Entry entry);
 
 }  // namespace
 
-int main(int argc, char** argv) { return checkedExit(runCommandLine(argc, argv)); }
+int main(int argc, char** argv) {
+  rowsim::app::startCasesThrough([](int case_argc, char** case_argv) {
+    return checkedExit(runCommandLine(case_argc, case_argv, Entry::kForkedCase));
+  });
+  return checkedExit(runCommandLine(argc, argv, Entry::kProgram));
+}
 
 namespace {
 
-int runCommandLine(int argc, char** argv) {
-  rowsim::startWithMallocTunables(argc, argv);
+int runCommandLine(int argc, char** argv, Entry entry) {
+  if (entry == Entry::kProgram) rowsim::startWithMallocTunables(argc, argv);
   CLI::App app(
       "rowsim: physics-based co-simulation of automatic row guidance "
       "(tractor, hydraulic side-shift, polygon-mirror laser, rowguide controller)");

@@ -1,7 +1,7 @@
 # rowsim_os: what rowsim asks of the operating system everywhere: interrupt
 # handling, interruptible waits, how a child ended, a function run in a
-# forked child, a worker thread, the CPUs this process may use, glibc's
-# malloc tunables.
+# forked child, a forked copy that goes on as exec would start it, a worker
+# thread, the CPUs this process may use, glibc's malloc tunables.
 add_library(rowsim_os
   background_worker.cpp
   cpu_count.cpp
@@ -10,6 +10,7 @@ add_library(rowsim_os
   interruptible_wait.cpp
   exit_status.cpp
   forked_call.cpp
+  forked_copy.cpp
 )
 target_link_libraries(rowsim_os PUBLIC rowsim_core Threads::Threads)
 

@@ -50,7 +50,8 @@ std::optional<std::string> tunablesToStartWith(const char* caller_tunables) {
 bool commandStartsAgain(int argc, const char* const* argv) {
   if (argc < 2) return true;  // `rowsim` alone runs the built-in default
   const std::string command = argv[1];
-  return command == "run" || command == "bench" || command == "sweep-case";
+  return command == "run" || command == "bench" || command == "sweep-case" || command == "sweep" ||
+         command == "validate" || command == "tune";
 }
 
 std::string cannotStartAgain() {

@@ -35,9 +35,9 @@ std::optional<std::string> tunablesToStartWith(const char* caller_tunables);
 
 // Whether rowsim started as `argv` starts again for its tunables: the
 // commands that step a simulation (run, the default without a command,
-// bench, sweep-case), not keys, metrics, --help, --version, model-check or
-// a study's parent process (sweep, validate, tune: their cases start with
-// the tunables).
+// bench, sweep-case) and the studies (sweep, validate, tune), whose cases
+// are forked copies of them and inherit the tunables in effect; not keys,
+// metrics, --help, --version or model-check.
 bool commandStartsAgain(int argc, const char* const* argv);
 
 // Why this process cannot start itself again as it is (a tracer such as

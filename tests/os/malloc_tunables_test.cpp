@@ -1,6 +1,7 @@
 // What rowsim hands glibc at its second start: its malloc tunables after
 // the caller's, unless the caller chose malloc tunables of its own; which
-// commands start again; what a study's case starts with.
+// commands start again (those that step, and the studies whose cases are
+// forked copies of them); what an exec'd case starts with.
 
 #include "sim/os/malloc_tunables.hpp"
 
@@ -28,18 +29,17 @@ TEST(MallocTunables, LeaveTheCallersOwnMallocChoiceAlone) {
   EXPECT_EQ(tunablesToStartWith("glibc.rtld.nns=4:glibc.malloc.hugetlb=0"), std::nullopt);
 }
 
-TEST(MallocTunables, OnlyTheCommandsThatStepStartAgain) {
+TEST(MallocTunables, OnlyTheCommandsThatStepOrRunCasesStartAgain) {
   const auto startsAgain = [](std::vector<const char*> argv) {
     return commandStartsAgain(static_cast<int>(argv.size()), argv.data());
   };
   EXPECT_TRUE(startsAgain({"rowsim"}));  // the built-in default run
-  for (const char* command : {"run", "bench", "sweep-case"}) {
+  // A study's cases are forked copies of it: they inherit its tunables.
+  for (const char* command : {"run", "bench", "sweep-case", "sweep", "validate", "tune"}) {
     EXPECT_TRUE(startsAgain({"rowsim", command, "x.yaml"})) << command;
   }
-  // Short commands never win back a second start; a study's cases start
-  // with the tunables in place.
-  for (const char* command :
-       {"keys", "metrics", "--version", "--help", "model-check", "sweep", "validate", "tune"}) {
+  // Short commands never win back a second start.
+  for (const char* command : {"keys", "metrics", "--version", "--help", "model-check"}) {
     EXPECT_FALSE(startsAgain({"rowsim", command})) << command;
   }
 }

@@ -304,6 +304,41 @@ TEST(Cli, ASweepWritesTheSameBytesWithAndWithoutTheMeshCache) {
   EXPECT_EQ(cases, 3);
 }
 
+// A study's cases start as forked copies of it (case_runner.hpp), which
+// skip the exec and the libraries' loading; ROWSIM_CASE_START=exec has each
+// exec rowsim as before. Either way every case writes the same bytes.
+TEST(Cli, ASweepsCasesWriteTheSameBytesForkedOrExeced) {
+  const std::string sweep = std::string(SCENARIO_TEST_DIR) + "/short_field_seeds.yaml";
+  const auto sweepInto = [&](const std::string& name, const char* start) {
+    const auto out = freshDir(name);
+    ::setenv("ROWSIM_CASE_START", start, 1);
+    const CommandResult r = runRowsim("sweep " + sweep + " -j 2 --quiet --out " + out.string());
+    ::unsetenv("ROWSIM_CASE_START");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return out;
+  };
+  const auto forked = sweepInto("sweep_forked_cases", "fork");
+  const auto execed = sweepInto("sweep_execed_cases", "exec");
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(forked / "cases")) {
+    const std::filesystem::path name = entry.path().filename();
+    for (const char* file : {"trace.csv", "faces.csv", "stations.csv", "psd.csv"}) {
+      const std::string bytes = readFile(forked / "cases" / name / file);
+      EXPECT_FALSE(bytes.empty()) << name << "/" << file;
+      EXPECT_EQ(bytes, readFile(execed / "cases" / name / file)) << name << "/" << file;
+    }
+    nlohmann::json a = readJson(forked / "cases" / name / "summary.json");
+    nlohmann::json b = readJson(execed / "cases" / name / "summary.json");
+    for (nlohmann::json* summary : {&a, &b}) {
+      (*summary)["metrics"] = simulationMetrics((*summary)["metrics"]);
+      (*summary)["controller"].erase("timing");
+    }
+    EXPECT_EQ(a, b) << name;
+    ++cases;
+  }
+  EXPECT_EQ(cases, 3);
+}
+
 // rowsim tune: the same candidates whatever the worker count (every
 // candidate on the same seeds, the search deterministic), and best.yaml's
 // keys, run by hand on those seeds, give the objective tune.csv reports.

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -441,6 +442,37 @@ TEST(PluginFaults, ACrashAfterTheResultsKeepsThemAndSaysSo) {
   EXPECT_TRUE(contains(r.output, "after its results were complete")) << r.output;
   EXPECT_FALSE(contains(r.output, "no results were written")) << r.output;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+// A sweep's case that crashes costs that case alone, whether its cases
+// start as forked copies of the sweep (the default) or exec rowsim: the
+// other case completes, the crashed one is reported with its message, and
+// the sweep ends with exit 2.
+TEST(SweepSafety, ACrashingCaseCostsThatCaseAloneForkedOrExeced) {
+  for (const char* start : {"fork", "exec"}) {
+    const fs::path out = scratch(std::string("sweep_crashing_case_") + start);
+    const fs::path dir = out.parent_path();
+    std::ofstream(dir / "sweep.yaml")
+        << "name: crashing_case\nbase: " << ROWSIM_SOURCE_DIR
+        << "/scenarios/indoor/step_base.yaml\nset:\n  rig.duration_s: 1.5\n"
+           "grid:\n  controller.library: [\"\", \"" FAULT_PLUGIN_CRASH "\"]\n";
+    ::setenv("ROWSIM_CASE_START", start, 1);
+    const CommandResult r =
+        runRowsim("sweep " + (dir / "sweep.yaml").string() + " -j 2 --quiet --out " + out.string());
+    ::unsetenv("ROWSIM_CASE_START");
+    EXPECT_EQ(r.exit_code, 2) << start << ": " << r.output;
+    const nlohmann::json cases = readJson(out / "sweep.json")["cases"];
+    ASSERT_EQ(cases.size(), 2u) << start;
+    EXPECT_EQ(cases[0]["exit_code"], 0) << start;
+    EXPECT_TRUE(fs::exists(out / "cases" / "000" / "summary.json")) << start;
+    EXPECT_EQ(cases[1]["exit_code"], 2) << start;
+#if !defined(ROWSIM_SANITIZED)
+    EXPECT_TRUE(contains(cases[1]["error"].get<std::string>(),
+                         "crashed with SIGSEGV inside controller " FAULT_PLUGIN_CRASH))
+        << start << ": " << cases[1].dump();
+#endif
+    EXPECT_FALSE(fs::exists(out / "cases" / "001" / "summary.json")) << start;
+  }
 }
 
 // A sweep's cases each read the base scenario when they started: editing

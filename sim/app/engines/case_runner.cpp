@@ -10,8 +10,10 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -21,9 +23,14 @@
 
 #include "sim/app/files/output_folder.hpp"
 #include "sim/app/pipeline/run_pipeline.hpp"
+#include "sim/os/forked_copy.hpp"
 #include "sim/os/interrupt.hpp"
 #include "sim/os/interruptible_wait.hpp"
 #include "sim/os/malloc_tunables.hpp"
+
+#ifdef ROWSIM_SANITIZED
+#include <sanitizer/lsan_interface.h>
+#endif
 
 namespace rowsim::app {
 std::filesystem::path selfExecutable() {
@@ -34,6 +41,32 @@ std::filesystem::path selfExecutable() {
 }
 
 namespace {
+
+// What a forked copy of the runner enters (startCasesThrough); null: none.
+CommandLine g_command_line = nullptr;
+
+// Whether the next case starts as a forked copy of this process (else it
+// execs rowsim): a command line is registered, nothing runs beside this
+// thread, and ROWSIM_CASE_START does not ask for exec.
+bool startsAsForkedCopy() {
+  if (g_command_line == nullptr) return false;
+  const char* start = std::getenv("ROWSIM_CASE_START");
+  if (start != nullptr && std::string(start) == "exec") return false;
+  return isSingleThreaded();
+}
+
+// In the forked copy: the case's command line, then its end, as main's
+// would be (standard output flushed by the command line, every other stream
+// here) without the runner's own exit handlers and destructors.
+[[noreturn]] void runForkedCase(std::vector<char*>& argv) {
+  closeCloseOnExecDescriptors();
+  const int code = g_command_line(static_cast<int>(argv.size()) - 1, argv.data());
+  std::fflush(nullptr);
+#ifdef ROWSIM_SANITIZED
+  __lsan_do_leak_check();  // as at an exec'd run's exit: a leak fails the case
+#endif
+  ::_exit(code);
+}
 
 // threads: what the case may use (rowsim run --threads).
 pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesystem::path& log,
@@ -58,6 +91,11 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
   std::vector<char*> envp;
   for (auto& e : environment) envp.push_back(e.data());
   envp.push_back(nullptr);
+  const bool forked_copy = startsAsForkedCopy();
+  if (forked_copy) {
+    std::cout.flush();
+    std::fflush(nullptr);  // nothing buffered is written twice
+  }
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
@@ -70,6 +108,7 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
       ::dup2(fd, STDOUT_FILENO);
       ::close(fd);
     }
+    if (forked_copy) runForkedCase(argv);
     ::execve(argv[0], argv.data(), envp.data());
     // Into the case's log (async-signal-safe calls only, after fork).
     const char* reason = std::strerror(errno);
@@ -160,6 +199,8 @@ std::string readFile(const std::filesystem::path& file) {
 }
 
 }  // namespace
+
+void startCasesThrough(CommandLine command_line) { g_command_line = command_line; }
 
 CaseResult finishedCase(const Case& c, int exit_code, std::string log) {
   CaseResult r;

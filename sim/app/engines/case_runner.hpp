@@ -1,8 +1,9 @@
 #pragma once
 // Runs many scenario cases in parallel, each as its own `rowsim run`
-// process: a case's results do not depend on how many run beside it, a
-// crash in one cannot take the others down, and each case is exactly a run
-// a user could repeat by hand.
+// process (exec'd, or a forked copy entering the same command line): a
+// case's results do not depend on how many run beside it, a crash in one
+// cannot take the others down, and each case is exactly a run a user could
+// repeat by hand.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,21 @@ struct CaseResult {
   nlohmann::json summary;  // summary.json when the run wrote one, else null
   std::string log;         // what the run printed on stderr
 };
+
+// The command line a case enters in a forked copy of this process, as
+// `rowsim run ...` enters main (argv[0] the rowsim executable, argv[argc]
+// null): main's. Returns the exit code, standard output flushed.
+using CommandLine = int (*)(int argc, char** argv);
+
+// Lets cases start as forked copies of this process that enter
+// `command_line`, where each would otherwise exec `rowsim run`: a copy has
+// rowsim's libraries loaded and relocated already, which costs an exec'd
+// case 10 ms, as much as a short rig run's whole step loop. A copy is still
+// its own process in its own process group, so a crash or a signal costs
+// one case, and it writes what the exec'd run writes, byte for byte. Cases
+// exec instead while nothing is registered, while this process runs more
+// than one thread, or where the environment has ROWSIM_CASE_START=exec.
+void startCasesThrough(CommandLine command_line);
 
 // The running rowsim executable [absolute]: what runs every case.
 std::filesystem::path selfExecutable();
