@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sim/core/units.hpp"
+#include "sim/geometry/point_set.hpp"
 
 namespace rowsim::field {
 namespace {
@@ -139,12 +140,7 @@ double canopySpan_m(const PlantShape& shape, const geometry::TriangleMesh& leafl
     for (const Eigen::Vector3d& p_N : bladePoints_N(leaf, leaflet_L, leaflet_length_m))
       points_xy.push_back(p_N.head<2>());
   }
-  double span_squared_m2 = 0.0;
-  for (std::size_t i = 0; i < points_xy.size(); ++i) {
-    for (std::size_t j = i + 1; j < points_xy.size(); ++j)
-      span_squared_m2 = std::max(span_squared_m2, (points_xy[i] - points_xy[j]).squaredNorm());
-  }
-  return std::sqrt(span_squared_m2);
+  return std::sqrt(geometry::largestSquaredDistance_m2(points_xy));
 }
 
 void scaleLeaves(PlantShape& shape, double factor) {

@@ -184,4 +184,39 @@ double terrainHeightAt(const TerrainSpec& spec, const HeightGrid& window, std::i
                             static_cast<int>(y.index), y.fraction);
 }
 
+double terrainHeightNear(const TerrainSpec& spec, std::uint64_t seed, double x_m, double y_m) {
+  checkTerrainSpec(spec);
+  const std::int64_t columns = terrainColumns(spec);
+  const int rows = terrainRows(spec);
+  const SamplePosition x = locateSample(x_m, spec.x_min_m, spec.spacing_m, columns);
+  const std::int64_t next_column = std::min(x.index + 1, columns - 1);
+  if (spec.groove) {
+    const HeightGrid around =
+        generateTerrainColumns(spec, seed, x.index, static_cast<int>(next_column - x.index + 1));
+    return terrainHeightAt(spec, around, x.index, x_m, y_m);
+  }
+  const SamplePosition y = locateSample(y_m, spec.y_min_m, spec.spacing_m, rows);
+  const std::int64_t next_row = std::min<std::int64_t>(y.index + 1, rows - 1);
+  HeightGrid corner;
+  corner.spacing_m = spec.spacing_m;
+  corner.nx = static_cast<int>(next_column - x.index + 1);
+  corner.ny = static_cast<int>(next_row - y.index + 1);
+  corner.z_m =
+      gaussianRandomField(SampleWindow{x.index, y.index, corner.nx, corner.ny}, spec.spacing_m,
+                          spec.roughness_rms_m, spec.roughness_correlation_m, seed);
+  if (spec.measured) {
+    // Each sample's position as generateTerrainColumns computes it.
+    for (int iy = 0; iy < corner.ny; ++iy) {
+      const double sample_y_m = spec.y_min_m + static_cast<double>(y.index + iy) * corner.spacing_m;
+      for (int ix = 0; ix < corner.nx; ++ix) {
+        const double sample_x_m =
+            spec.x_min_m + static_cast<double>(x.index + ix) * corner.spacing_m;
+        float& z_m = corner.z_m[static_cast<std::size_t>(iy) * corner.nx + ix];
+        z_m = static_cast<float>(z_m + spec.measured->height_m(sample_x_m, sample_y_m));
+      }
+    }
+  }
+  return corner.interpolate(0, x.fraction, 0, y.fraction);
+}
+
 }  // namespace rowsim::field

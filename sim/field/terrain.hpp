@@ -98,4 +98,12 @@ HeightGrid generateTerrain(const TerrainSpec& spec, std::uint64_t seed);
 double terrainHeightAt(const TerrainSpec& spec, const HeightGrid& window, std::int64_t first_column,
                        double x_m, double y_m);
 
+// The height terrainHeightAt gives at (x, y) [m, world] from any window
+// that holds the four samples around the point, made from those samples
+// alone, each as every window makes it [m, world z]: a plant's foot beyond
+// its tile costs a few thousand draws instead of whole columns of the
+// field. (A grooved spec makes the two columns around the point whole: its
+// groove is cut column by column.)
+double terrainHeightNear(const TerrainSpec& spec, std::uint64_t seed, double x_m, double y_m);
+
 }  // namespace rowsim::field

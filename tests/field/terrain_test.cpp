@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
+#include "sim/field/unevenness.hpp"
 #include "tests/field/field_statistics.hpp"
 
 namespace rowsim::field {
@@ -238,6 +240,38 @@ TEST(RaggedGroove, TilesAgreeWithTheWholeField) {
   for (int iy = 0; iy < whole.ny; ++iy) {
     for (int ix = 0; ix < tile.nx; ++ix) {
       ASSERT_EQ(sampleAt(tile, ix, iy), sampleAt(whole, ix + 300, iy)) << ix << " " << iy;
+    }
+  }
+}
+
+// A plant's foot beyond its tile: the four samples around a point, made on
+// their own, give the height the whole field gives there, to the last bit,
+// on rough soil, on a measured surface and beside a ragged groove, at
+// points all over the field and beyond its edges (clamped onto them).
+TEST(GenerateTerrain, TheHeightNearAPointIsTheWholeFieldsThere) {
+  TerrainSpec rough = smallPlot();
+  TerrainSpec measured = smallPlot();
+  UnevennessSpec swells;
+  swells.psd_m3 = 256e-6;
+  swells.x_min_m = measured.x_min_m;
+  swells.x_max_m = measured.x_max_m;
+  swells.y_min_m = measured.y_min_m;
+  swells.y_max_m = measured.y_max_m;
+  measured.measured = std::make_shared<const ElevationModel>(generateUnevenness(swells, 3));
+  TerrainSpec grooved = smallPlot();
+  grooved.groove = true;
+  grooved.groove_crumble_rms_m = 0.008;
+  grooved.groove_shift_rms_m = 0.010;
+  grooved.groove_shift_correlation_m = 3.0;
+  for (const TerrainSpec& spec : {rough, measured, grooved}) {
+    const HeightGrid whole = generateTerrain(spec, 11);
+    for (int i = 0; i <= 60; ++i) {
+      // x from 0.2 m before the field to 0.2 m beyond it, y likewise.
+      const double x_m = -0.2 + 4.4 * i / 60.0 + 0.0013 * (i % 7);
+      const double y_m = -0.7 + 1.4 * ((i * 37) % 61) / 60.0;
+      ASSERT_EQ(terrainHeightNear(spec, 11, x_m, y_m), terrainHeightAt(spec, whole, 0, x_m, y_m))
+          << "x " << x_m << " y " << y_m << (spec.groove ? ", grooved" : "")
+          << (spec.measured ? ", measured" : "");
     }
   }
 }
