@@ -50,6 +50,24 @@ TEST(Cli, SameScenarioAndSeedGiveTheSameBytes) {
   EXPECT_FALSE(readFile(a / "trace.csv").empty());
 }
 
+// --summary-only (a study's case whose study reads only its summary):
+// summary.json alone, with the metrics of the run that writes everything.
+TEST(Cli, ASummaryOnlyRunWritesItsSummaryAloneWithTheSameMetrics) {
+  const auto full = freshDir("summary_only_full");
+  const auto alone = freshDir("summary_only_alone");
+  ASSERT_EQ(runRowsim(kShortRun + " --no-report --out " + full.string()).exit_code, 0);
+  ASSERT_EQ(runRowsim(kShortRun + " --summary-only --out " + alone.string()).exit_code, 0);
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(alone)) {
+    if (entry.path().filename().string().front() != '.') {  // the folder's own marker
+      files.push_back(entry.path().filename().string());
+    }
+  }
+  EXPECT_EQ(files, std::vector<std::string>{"summary.json"});
+  EXPECT_EQ(simulationMetrics(readJson(full / "summary.json")["metrics"]),
+            simulationMetrics(readJson(alone / "summary.json")["metrics"]));
+}
+
 TEST(Cli, ARosPackageTractorRunsOnItsPackagePathAndNotWithout) {
   // tests/data/ros_packages/zl1_description: the shipped tractor laid out as
   // a ROS package, its bonnet mesh a package:// URI. On the package path it

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -86,6 +87,23 @@ TEST(Validation, BandsHoldApartFromDocumentedDeviations) {
                                << row["rowsim"] << ", band " << row["band"];
   }
   EXPECT_GT(checked, 40) << "the validation table lost its rows";
+
+  // The runs whose plots validate shows keep every file; the others keep
+  // summary.json alone, all the table reads of them (--all-files: all).
+  const std::filesystem::path runs = std::filesystem::path(out) / "runs";
+  for (const char* file : {"summary.json", "trace.csv", "faces.csv", "step_response.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(runs / "step_60" / "1" / file)) << file;
+  }
+  for (const char* file : {"summary.json", "trace.csv", "faces.csv", "stations.csv", "psd.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(runs / "soybean_1.0" / "1" / file)) << file;
+  }
+  for (const char* run : {"step_60/2", "soybean_1.0/2", "crank_D10_0.25/1"}) {
+    std::set<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(runs / run)) {
+      files.insert(entry.path().filename().string());
+    }
+    EXPECT_EQ(files, (std::set<std::string>{"summary.json", ".rowsim-output.json"})) << run;
+  }
 }
 
 // Figure 6.5's score and the requirements' valve row used the default

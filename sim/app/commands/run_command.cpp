@@ -58,6 +58,9 @@ void addRunCommand(CLI::App& app, RunRequest& request) {
   run->add_flag("--render", request.render, "also render video.mp4 and PNG stills (OSMesa)");
   run->add_flag("--quiet", request.quiet, "no progress or summary on the terminal");
   run->add_flag("--no-report", request.no_report, "skip the plots and report.html");
+  run->add_flag("--summary-only", request.summary_only,
+                "write summary.json alone: no CSVs, plots or report.html (a study's case whose "
+                "study reads only its summary)");
   run->add_option("--threads", request.threads,
                   "threads the run may use: 2 casts a field's laser rays on the second, with the "
                   "same results (default: 2 where two CPUs are free to this process, else 1)")
@@ -70,7 +73,8 @@ int runScenario(const RunRequest& request, const scenario::Scenario& s,
                 const std::filesystem::path& out) {
   RunOptions options;
   options.quiet = request.quiet;
-  options.report = !request.no_report;
+  options.report = !request.no_report && !request.summary_only;
+  options.tables = !request.summary_only;
   options.threads = request.threads.value_or(defaultRunThreads());
   options.write_report = render::writeRunReport;
   if (s.render.enabled) options.observers = render::makeRenderObservers;

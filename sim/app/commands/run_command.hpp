@@ -27,6 +27,7 @@ struct RunRequest {
   bool render = false;
   bool quiet = false;
   bool no_report = false;      // skip plots and report.html (sweeps)
+  bool summary_only = false;   // summary.json alone: no CSVs, plots or report (validate's cases)
   std::optional<int> threads;  // --threads; none: defaultRunThreads()
 };
 

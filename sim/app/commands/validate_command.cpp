@@ -17,6 +17,9 @@ void addValidateCommand(CLI::App& app, ValidateRequest& request) {
       "--no-beyond", request.no_beyond,
       "skip the runs beyond the thesis (faster travel: thesis_references.yaml's beyond)");
   validate->add_flag("--quiet", request.quiet, "no progress on the terminal");
+  validate->add_flag("--all-files", request.all_files,
+                     "every run keeps its CSVs (trace, faces, stations, psd), not only the runs "
+                     "whose plots validate shows; the others keep summary.json alone");
   validate->add_option("--set", request.sets,
                        "override a scenario key in every run, e.g. --set "
                        "hydraulics.spool_hysteresis_v=0.5 (an experiment's own keys win)");

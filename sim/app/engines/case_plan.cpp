@@ -16,8 +16,13 @@ namespace {
 namespace fs = std::filesystem;
 
 nlohmann::json caseToJson(const Case& c) {
-  return {{"label", c.label}, {"scenario", c.scenario.string()}, {"origin", c.origin.string()},
-          {"sets", c.sets},   {"out", c.out.string()},           {"report", c.report}};
+  return {{"label", c.label},
+          {"scenario", c.scenario.string()},
+          {"origin", c.origin.string()},
+          {"sets", c.sets},
+          {"out", c.out.string()},
+          {"report", c.report},
+          {"summary_only", c.summary_only}};
 }
 
 Case caseFromJson(const nlohmann::json& j) {
@@ -28,6 +33,7 @@ Case caseFromJson(const nlohmann::json& j) {
   c.sets = j.at("sets").get<std::vector<std::string>>();
   c.out = j.at("out").get<std::string>();
   c.report = j.at("report").get<bool>();
+  c.summary_only = j.value("summary_only", false);  // a plan from before it: every file
   return c;
 }
 

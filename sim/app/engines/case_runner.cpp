@@ -75,6 +75,7 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
       exe.string(),   "run",     c.scenario.string(), "--out",
       c.out.string(), "--quiet", "--threads",         std::to_string(threads)};
   if (!c.report) args.push_back("--no-report");
+  if (c.summary_only) args.push_back("--summary-only");
   if (!c.origin.empty()) {
     args.push_back("--scenario-origin");
     args.push_back(c.origin.string());

@@ -18,6 +18,7 @@ struct Case {
   std::vector<std::string> sets;      // key=value overrides
   std::filesystem::path out;          // its output folder
   bool report = false;                // also write its plots and report.html
+  bool summary_only = false;          // write summary.json alone (rowsim run --summary-only)
   std::filesystem::path origin = {};  // the file `scenario` is a snapshot of; empty: none
 };
 

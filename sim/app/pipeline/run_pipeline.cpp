@@ -94,12 +94,14 @@ SimulatedRun simulateRun(const scenario::Scenario& s, const RunOptions& options,
 void writeRunFiles(const SimulatedRun& run, const std::filesystem::path& dir,
                    const RunOptions& options) {
   const run::Simulation& sim = *run.sim;
-  run::writeTraceCsv(sim, dir / "trace.csv");
-  run::writeFacesCsv(sim, dir / "faces.csv");
-  if (const auto* stations = sim.stage().stations()) {
-    run::writeStationsCsv(*stations, dir / "stations.csv");
+  if (options.tables) {
+    run::writeTraceCsv(sim, dir / "trace.csv");
+    run::writeFacesCsv(sim, dir / "faces.csv");
+    if (const auto* stations = sim.stage().stations()) {
+      run::writeStationsCsv(*stations, dir / "stations.csv");
+    }
+    if (run.spectra) run::writePsdCsv(*run.spectra, dir / "psd.csv");
   }
-  if (run.spectra) run::writePsdCsv(*run.spectra, dir / "psd.csv");
   if (options.report && options.write_report) options.write_report(sim, run.summary, dir);
   run::writeJson(run.summary, dir / "summary.json");
 }

@@ -27,6 +27,9 @@ struct RunOptions {
   bool quiet = false;  // no progress line, no summary table
   int threads = 1;     // threads the run may use (run::Simulation) [-, >= 1]
   bool report = true;  // plots and report.html
+  // The CSVs (trace, faces, stations, psd); false: summary.json alone, for
+  // a study's case whose study reads only its summary.
+  bool tables = true;
   // The controller, in place of the scenario's (empty: the scenario's).
   run::ControllerFactory controller;
   // Called after every step, e.g. to let a signal arrive in a host
@@ -62,8 +65,8 @@ struct RunOutcome {
 SimulatedRun simulateRun(const scenario::Scenario& s, const RunOptions& options,
                          const std::filesystem::path& staging = {});
 
-// The run's files (trace, faces, stations, psd, the report when asked, and
-// summary.json last) into `dir`.
+// The run's files (trace, faces, stations, psd unless options.tables is
+// false, the report when asked, and summary.json last) into `dir`.
 void writeRunFiles(const SimulatedRun& run, const std::filesystem::path& dir,
                    const RunOptions& options);
 

@@ -119,6 +119,8 @@ class Tuner {
           run.sets.push_back(spec_.parameters[i].key + "=" + values[i]);
         }
         run.sets.push_back("sim.seed=" + std::to_string(seed));
+        // A run removed once scored needs to write only what is scored.
+        run.summary_only = !keep_runs;
         cases.push_back(run);
       }
     }

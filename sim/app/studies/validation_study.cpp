@@ -50,7 +50,8 @@ class Validation {
 
   // K seeds of one scenario with overrides, under runs/<key>/<seed>.
   // plotted: validate shows its plot (copyPlots), so its first seed writes
-  // its plots and report.html; the other runs write only their files.
+  // its plots, report.html and CSVs; the other runs write their summary.json
+  // alone (all the table reads of them), or with all_files their CSVs too.
   void add(const std::string& key, const std::filesystem::path& scenario,
            std::vector<std::string> sets, int seeds, bool plotted = false) {
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -60,6 +61,7 @@ class Validation {
              dir_ / "runs" / key / std::to_string(seed)};
       c.sets.push_back("sim.seed=" + std::to_string(seed));
       c.report = plotted && seed == 1;
+      c.summary_only = !c.report && !request_.all_files;
       by_key_[key].push_back(cases_.size());
       cases_.push_back(c);
     }

@@ -18,6 +18,9 @@ struct ValidationRun {
   int seeds = 10;
   bool no_beyond = false;  // skip the runs beyond the thesis (2.0-3.0 m/s)
   bool quiet = false;
+  // Every run keeps its CSVs; else only the runs whose plots validate shows
+  // do, and the others write their summary.json alone (all validate reads).
+  bool all_files = false;
   // KEY=VALUE for every run (e.g. another valve's figures), given before
   // each experiment's own keys, so an experiment's grid still sets its own.
   std::vector<std::string> sets;

@@ -47,7 +47,9 @@ TEST_F(CasePlanTest, TasksShareTheCasesInOrder) {
 }
 
 TEST_F(CasePlanTest, APlanReadsBackAsWritten) {
-  const CasePlan p = plan(3, 2);
+  CasePlan p = plan(3, 2);
+  p.cases[0].report = true;
+  p.cases[2].summary_only = true;  // a Slurm task writes what the local runner would
   writeCasePlan(p, dir_);
   const CasePlan q = readCasePlan(dir_);
   EXPECT_EQ(q.rowsim, p.rowsim);
@@ -57,6 +59,10 @@ TEST_F(CasePlanTest, APlanReadsBackAsWritten) {
   EXPECT_EQ(q.cases[1].label, "case 1");
   EXPECT_EQ(q.cases[1].sets, std::vector<std::string>{"sim.seed=1"});
   EXPECT_EQ(q.cases[2].out, p.cases[2].out);
+  EXPECT_TRUE(q.cases[0].report);
+  EXPECT_FALSE(q.cases[1].report);
+  EXPECT_FALSE(q.cases[1].summary_only);
+  EXPECT_TRUE(q.cases[2].summary_only);
   EXPECT_EQ(q.about["name"], "test");
   EXPECT_THROW(readCasePlan(dir_ / "elsewhere"), InputError);
 }
