@@ -228,7 +228,8 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
   auto logOf = [&](std::size_t i) {
     return cases[i].out.parent_path() / ("." + cases[i].out.filename().string() + ".log");
   };
-  while (done < cases.size()) {
+  // Starts cases until `jobs` run.
+  const auto fill = [&] {
     while (next < cases.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       std::filesystem::create_directories(cases[next].out.parent_path());
       const pid_t pid = launch(exe, cases[next], logOf(next), threads);
@@ -236,10 +237,13 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
       endings.watch(pid);
       ++next;
     }
+  };
+  while (done < cases.size()) {
     if (const int signal_number = interruptSignal()) {
       stopCases(running, signal_number);
       throw Interrupted(signal_number);
     }
+    fill();
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid == 0 || (pid < 0 && errno == EINTR)) {
@@ -255,6 +259,9 @@ std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int t
     const std::size_t i = it->second;
     running.erase(it);
     endings.forget(pid);
+    // The next case starts before this one's results are read: its CPU
+    // would otherwise wait on the runner's reading (a few ms a case).
+    if (interruptSignal() == 0) fill();
     std::string log = readFile(logOf(i));
     if (log.find_first_not_of(" \n") == std::string::npos) {
       log = "the case printed nothing and ended with " + describeExit(status) + "\n";
