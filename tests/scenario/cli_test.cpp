@@ -277,32 +277,45 @@ TEST(Cli, ASweepGivesTheSameNumbersSerialAndParallel) {
   EXPECT_EQ(cases, static_cast<int>(b["cases"].size()));
 }
 
+// The 3-case field sweep tests/scenario/short_field_seeds.yaml into a
+// fresh DIR/name, as the environment now stands; it must succeed.
+std::filesystem::path sweepShortFieldSeeds(const std::string& name) {
+  const std::string sweep = std::string(SCENARIO_TEST_DIR) + "/short_field_seeds.yaml";
+  const auto out = freshDir(name);
+  const CommandResult r = runRowsim("sweep " + sweep + " -j 2 --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out;
+}
+
+// Case `name`'s CSVs in sweep folder `a` are written and equal `b`'s.
+void expectSameCaseTables(const std::filesystem::path& a, const std::filesystem::path& b,
+                          const std::filesystem::path& name) {
+  for (const char* file : {"trace.csv", "faces.csv", "stations.csv", "psd.csv"}) {
+    const std::string bytes = readFile(a / "cases" / name / file);
+    EXPECT_FALSE(bytes.empty()) << name << "/" << file;
+    EXPECT_EQ(bytes, readFile(b / "cases" / name / file)) << name << "/" << file;
+  }
+}
+
 // The cache of mesh imports (sim/geometry/mesh_cache.hpp) changes no byte
 // a sweep writes: its cases run with no cache, with an empty one (each case
 // imports and stores) and with that one filled (each case answered from
 // it), and every case's CSVs are the same.
 TEST(Cli, ASweepWritesTheSameBytesWithAndWithoutTheMeshCache) {
-  const std::string sweep = std::string(SCENARIO_TEST_DIR) + "/short_field_seeds.yaml";
   const auto cache = freshDir("mesh_cache");
-  const auto sweepInto = [&](const std::string& name) {
-    const auto out = freshDir(name);
-    const CommandResult r = runRowsim("sweep " + sweep + " -j 2 --quiet --out " + out.string());
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return out;
-  };
   const char* was = std::getenv("ROWSIM_CACHE_DIR");
   const std::string saved = was != nullptr ? was : "";
   ::setenv("ROWSIM_CACHE_DIR", "", 1);
-  const auto none = sweepInto("sweep_no_cache");
+  const auto none = sweepShortFieldSeeds("sweep_no_cache");
   ::setenv("ROWSIM_CACHE_DIR", cache.c_str(), 1);
-  const auto cold = sweepInto("sweep_cold_cache");
+  const auto cold = sweepShortFieldSeeds("sweep_cold_cache");
   std::size_t entries = 0;
   for (const auto& entry : std::filesystem::directory_iterator(cache / "meshes")) {
     EXPECT_EQ(entry.path().extension(), ".mesh") << entry.path();
     ++entries;
   }
   EXPECT_EQ(entries, 2u);  // the bonnet and the leaflet
-  const auto warm = sweepInto("sweep_warm_cache");
+  const auto warm = sweepShortFieldSeeds("sweep_warm_cache");
   if (was != nullptr) {
     ::setenv("ROWSIM_CACHE_DIR", saved.c_str(), 1);
   } else {
@@ -310,13 +323,8 @@ TEST(Cli, ASweepWritesTheSameBytesWithAndWithoutTheMeshCache) {
   }
   int cases = 0;
   for (const auto& entry : std::filesystem::directory_iterator(none / "cases")) {
-    const std::filesystem::path name = entry.path().filename();
-    for (const char* file : {"trace.csv", "faces.csv", "stations.csv", "psd.csv"}) {
-      const std::string bytes = readFile(none / "cases" / name / file);
-      EXPECT_FALSE(bytes.empty()) << name << "/" << file;
-      EXPECT_EQ(bytes, readFile(cold / "cases" / name / file)) << name << "/" << file;
-      EXPECT_EQ(bytes, readFile(warm / "cases" / name / file)) << name << "/" << file;
-    }
+    expectSameCaseTables(none, cold, entry.path().filename());
+    expectSameCaseTables(none, warm, entry.path().filename());
     ++cases;
   }
   EXPECT_EQ(cases, 3);
@@ -326,25 +334,15 @@ TEST(Cli, ASweepWritesTheSameBytesWithAndWithoutTheMeshCache) {
 // skip the exec and the libraries' loading; ROWSIM_CASE_START=exec has each
 // exec rowsim as before. Either way every case writes the same bytes.
 TEST(Cli, ASweepsCasesWriteTheSameBytesForkedOrExeced) {
-  const std::string sweep = std::string(SCENARIO_TEST_DIR) + "/short_field_seeds.yaml";
-  const auto sweepInto = [&](const std::string& name, const char* start) {
-    const auto out = freshDir(name);
-    ::setenv("ROWSIM_CASE_START", start, 1);
-    const CommandResult r = runRowsim("sweep " + sweep + " -j 2 --quiet --out " + out.string());
-    ::unsetenv("ROWSIM_CASE_START");
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return out;
-  };
-  const auto forked = sweepInto("sweep_forked_cases", "fork");
-  const auto execed = sweepInto("sweep_execed_cases", "exec");
+  ::setenv("ROWSIM_CASE_START", "fork", 1);
+  const auto forked = sweepShortFieldSeeds("sweep_forked_cases");
+  ::setenv("ROWSIM_CASE_START", "exec", 1);
+  const auto execed = sweepShortFieldSeeds("sweep_execed_cases");
+  ::unsetenv("ROWSIM_CASE_START");
   int cases = 0;
   for (const auto& entry : std::filesystem::directory_iterator(forked / "cases")) {
     const std::filesystem::path name = entry.path().filename();
-    for (const char* file : {"trace.csv", "faces.csv", "stations.csv", "psd.csv"}) {
-      const std::string bytes = readFile(forked / "cases" / name / file);
-      EXPECT_FALSE(bytes.empty()) << name << "/" << file;
-      EXPECT_EQ(bytes, readFile(execed / "cases" / name / file)) << name << "/" << file;
-    }
+    expectSameCaseTables(forked, execed, name);
     nlohmann::json a = readJson(forked / "cases" / name / "summary.json");
     nlohmann::json b = readJson(execed / "cases" / name / "summary.json");
     for (nlohmann::json* summary : {&a, &b}) {

@@ -87,15 +87,18 @@ pid_t launch(const std::filesystem::path& exe, const Case& c, const std::filesys
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  // With rowsim's malloc tunables in place: the case starts once.
-  std::vector<std::string> environment = environmentForRowsimChild();
-  std::vector<char*> envp;
-  for (auto& e : environment) envp.push_back(e.data());
-  envp.push_back(nullptr);
   const bool forked_copy = startsAsForkedCopy();
+  // An exec'd case: with rowsim's malloc tunables in place, so it starts
+  // once. A forked copy inherits this process's environment and tunables.
+  std::vector<std::string> environment;
+  std::vector<char*> envp;
   if (forked_copy) {
     std::cout.flush();
     std::fflush(nullptr);  // nothing buffered is written twice
+  } else {
+    environment = environmentForRowsimChild();
+    for (auto& e : environment) envp.push_back(e.data());
+    envp.push_back(nullptr);
   }
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
