@@ -10,14 +10,19 @@ namespace rowsim::plot {
 namespace {
 
 constexpr const char* kProgram = "gnuplot";
+// gnuplot reads a script on its standard input a byte at a time (a
+// system call each: 0.2 s for a figure's 150 kB), but a script file it
+// names through stdio's buffer: so it is given its standard input as one.
+constexpr const char* kScriptFromStandardInput = "/dev/stdin";
 
 }  // namespace
 
 bool gnuplotAvailable() { return findExecutable(kProgram).has_value(); }
 
 GnuplotRun runGnuplot(const std::string& script) {
-  ChildProcess gnuplot({kProgram}, ChildOutputs{ChildOutputs::Stdout::kDiscard,
-                                                ChildOutputs::Stderr::kKeepTail, ""});
+  ChildProcess gnuplot(
+      {kProgram, kScriptFromStandardInput},
+      ChildOutputs{ChildOutputs::Stdout::kDiscard, ChildOutputs::Stderr::kKeepTail, ""});
   // kClosed means gnuplot stopped reading (it exited): its status says why.
   gnuplot.writeAll(reinterpret_cast<const std::uint8_t*>(script.data()), script.size(),
                    Deadline::max());
