@@ -44,6 +44,7 @@ target_link_libraries(rowsim_app_pipeline PUBLIC rowsim_app_files rowsim_run row
 # Slurm job arrays over a case plan (docs/cluster.md).
 add_library(rowsim_app_engines
   engines/case_runner.cpp
+  engines/case_inputs.cpp
   engines/case_plan.cpp
   engines/case_engine.cpp
   engines/slurm_engine.cpp

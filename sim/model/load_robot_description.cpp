@@ -1,9 +1,12 @@
-// loadRobotDescription(): file -> XML check -> urdfdom -> RobotDescription.
+// loadRobotDescription(): file -> XML check -> urdfdom -> RobotDescription,
+// kept while its files hold what they held.
 
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "sim/core/input_error.hpp"
@@ -48,14 +51,8 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return joined;
 }
 
-}  // namespace
-
-RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
+RobotDescription readRobotDescription(const std::filesystem::path& source,
                                       const PackagePath& package_path) {
-  if (urdf_file.empty()) {
-    throw InputError(std::string("<empty file name>"), "expected the path of a URDF robot model");
-  }
-  const std::filesystem::path source = std::filesystem::absolute(urdf_file).lexically_normal();
   const std::string xml = readUrdfText(source);
   requireWellFormedXml(xml, source);
 
@@ -74,6 +71,72 @@ RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
                     (errors.empty() ? std::string("urdfdom gave no reason") : joinLines(errors)));
   }
   return toRobotDescription(*model, source, package_path);
+}
+
+// What a model was read from: its URDF's text and every mesh file's
+// content, in the order the model names them; none where a file cannot be
+// read.
+std::optional<std::vector<std::string>> modelFileContents(const RobotDescription& robot) {
+  std::vector<std::string> contents;
+  const auto add = [&contents](const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) return false;
+    contents.push_back(text.str());
+    return true;
+  };
+  if (!add(robot.source)) return std::nullopt;
+  for (const Link& link : robot.links) {
+    for (const auto* shapes : {&link.visuals, &link.collisions}) {
+      for (const Shape& shape : *shapes) {
+        if (shape.kind == Shape::Kind::Mesh && !add(shape.mesh_file)) return std::nullopt;
+      }
+    }
+  }
+  return contents;
+}
+
+// The models this process has read, each with what it was read from: a
+// study reads its cases' models before it forks them (readCaseInputs), and
+// each forked case takes a copy where its URDF and meshes hold the same
+// bytes, instead of parsing the URDF and loading its meshes again.
+struct ReadModel {
+  std::filesystem::path source;  // absolute
+  PackagePath package_path;
+  std::vector<std::string> contents;  // modelFileContents
+  RobotDescription robot;
+};
+
+std::mutex read_models_guard;
+std::vector<ReadModel>& readModels() {
+  static std::vector<ReadModel> read;
+  return read;
+}
+
+}  // namespace
+
+RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
+                                      const PackagePath& package_path) {
+  if (urdf_file.empty()) {
+    throw InputError(std::string("<empty file name>"), "expected the path of a URDF robot model");
+  }
+  const std::filesystem::path source = std::filesystem::absolute(urdf_file).lexically_normal();
+  {
+    const std::lock_guard<std::mutex> lock(read_models_guard);
+    for (const ReadModel& read : readModels()) {
+      if (read.source == source && read.package_path == package_path &&
+          modelFileContents(read.robot) == read.contents) {
+        return read.robot;
+      }
+    }
+  }
+  RobotDescription robot = readRobotDescription(source, package_path);
+  std::optional<std::vector<std::string>> contents = modelFileContents(robot);
+  if (!contents) return robot;  // a file went while it was read: nothing to keep
+  const std::lock_guard<std::mutex> lock(read_models_guard);
+  readModels().push_back({source, package_path, std::move(*contents), robot});
+  return robot;
 }
 
 }  // namespace rowsim::model

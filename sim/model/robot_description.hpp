@@ -100,7 +100,8 @@ using PackagePath = std::vector<std::filesystem::path>;
 // malformed XML (with line and column), anything urdfdom rejects or reports
 // as an error (its messages included), a missing or unloadable mesh file
 // (with the link), a mass that is not positive, an inertia that no rigid body
-// can have.
+// can have. A model this process read before, on the same package path, is
+// copied instead where its URDF and its mesh files hold the same bytes.
 RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
                                       const PackagePath& package_path = {});
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -682,7 +683,9 @@ YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& wh
   return root;
 }
 
-Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::path& origin) {
+namespace {
+
+Scenario readScenarioFile(const std::filesystem::path& file, const std::filesystem::path& origin) {
   const YAML::Node root = readYamlFile(file, "scenario");
   Scenario s;
   s.name = (origin.empty() ? file : origin).stem().string();
@@ -697,6 +700,51 @@ Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::
     }
   }
   validateScenario(s);
+  return s;
+}
+
+// The scenario files this process has read, each with its text: a study
+// reads its cases' files before it forks them (readCaseInputs), and each
+// forked case takes a copy where its file holds the same text instead of
+// parsing the YAML again (about a millisecond a case).
+struct ReadScenario {
+  std::filesystem::path file;    // absolute
+  std::filesystem::path origin;  // absolute, or empty
+  std::string text;
+  Scenario scenario;
+};
+
+std::mutex read_scenarios_guard;
+std::vector<ReadScenario>& readScenarios() {
+  static std::vector<ReadScenario> read;
+  return read;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::path& origin) {
+  std::string text;
+  try {
+    text = readInputFile(file, "a scenario file (YAML)");
+  } catch (const InputError&) {
+    return readScenarioFile(file, origin);  // which says why it cannot be read
+  }
+  const std::filesystem::path absolute_file = std::filesystem::absolute(file);
+  const std::filesystem::path absolute_origin =
+      origin.empty() ? origin : std::filesystem::absolute(origin);
+  {
+    const std::lock_guard<std::mutex> lock(read_scenarios_guard);
+    for (const ReadScenario& read : readScenarios()) {
+      if (read.file == absolute_file && read.origin == absolute_origin && read.text == text) {
+        Scenario s = read.scenario;
+        validateScenario(s);  // the files it names may have changed
+        return s;
+      }
+    }
+  }
+  Scenario s = readScenarioFile(file, origin);
+  const std::lock_guard<std::mutex> lock(read_scenarios_guard);
+  readScenarios().push_back({absolute_file, absolute_origin, std::move(text), s});
   return s;
 }
 

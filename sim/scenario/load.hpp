@@ -19,7 +19,9 @@ Scenario defaultScenario();
 
 // `origin`: the file `file` is a copy of (a sweep's snapshot of its base):
 // the scenario is named after it, its relative paths resolve from its
-// folder and the summary names it. Empty: `file` itself.
+// folder and the summary names it. Empty: `file` itself. A file this
+// process read before, holding the same text, is not parsed again: its
+// scenario is copied, and validated again.
 Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::path& origin = {});
 
 // A YAML file's root node; InputError for a missing, unreadable, empty or

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 
 #include "sim/core/input_error.hpp"
 #include "sim/model/robot_description.hpp"
@@ -100,6 +101,28 @@ TEST_F(LoadRobotDescription, ConvertsShapesColoursAndPoses) {
 
   ASSERT_EQ(base.collisions.size(), 1u);
   EXPECT_DOUBLE_EQ(base.collisions[0].radius_m, 0.7);
+}
+
+// A model read again is taken from memory only while its URDF and its
+// meshes hold the same bytes: a mesh broken since, to the same length, fails
+// the load again.
+TEST_F(LoadRobotDescription, AModelReadAgainIsReadAgainWhereAFileOfItChanged) {
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  write("meshes/part.obj", triangle);
+  const fs::path file = writeRobot(R"(<link name="base">)" + std::string(kPlainInertial) +
+                                   R"(<visual><geometry><mesh filename="meshes/part.obj"/>
+                                      </geometry></visual></link>)");
+  EXPECT_EQ(loadRobotDescription(file).name, "test");
+  EXPECT_EQ(loadRobotDescription(file).name, "test");
+  write("meshes/part.obj", std::string(triangle.size(), 'x'));
+  EXPECT_THAT(loadError(file), HasSubstr("does not load"));
+  write("meshes/part.obj", triangle);
+  EXPECT_EQ(loadRobotDescription(file).name, "test");
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("name=\"test\""), 11, "name=\"tEst\"");
+  write("robot.urdf", text);
+  EXPECT_EQ(loadRobotDescription(file).name, "tEst");
 }
 
 TEST_F(LoadRobotDescription, ExpressesInertiaInTheLinkFrame) {

@@ -91,6 +91,25 @@ TEST_F(ScenarioFile, LoadsAValidFile) {
   EXPECT_EQ(s.sensor.mirror_rpm, Scenario{}.sensor.mirror_rpm);
 }
 
+// A file read again is taken from memory only while it holds the same
+// text: rewritten within the same instant, to the same length, it is read
+// anew; what it names beyond itself is checked again each time.
+TEST_F(ScenarioFile, AFileReadAgainIsParsedAgainOnlyWhenItsTextChanged) {
+  const fs::path file = write("again.yaml", "tractor: {speed_m_s: 1.5}\n");
+  EXPECT_NEAR(loadScenario(file).tractor.speed_m_s, 1.5, kExact);
+  EXPECT_NEAR(loadScenario(file).tractor.speed_m_s, 1.5, kExact);
+  write("again.yaml", "tractor: {speed_m_s: 2.5}\n");
+  EXPECT_NEAR(loadScenario(file).tractor.speed_m_s, 2.5, kExact);
+  EXPECT_THAT(loadError("tractor: {speed_m_s: 8.5}\n", "again.yaml"),
+              HasSubstr("tractor.speed_m_s"));
+
+  const fs::path line = write("line.csv", "x_m,y_m\n0,0\n10,0\n20,0\n30,0\n");
+  const fs::path with_line = write("with_line.yaml", "field: {line_csv: " + line.string() + "}\n");
+  EXPECT_NO_THROW(loadScenario(with_line));
+  fs::remove(line);
+  EXPECT_THROW(loadScenario(with_line), InputError);
+}
+
 TEST_F(ScenarioFile, NestedAndDottedKeysAreTheSame) {
   const Scenario nested = loadScenario(write("nested.yaml", "tractor: {speed_m_s: 1.5}\n"));
   const Scenario dotted = loadScenario(write("dotted.yaml", "tractor.speed_m_s: 1.5\n"));

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/app/engines/case_inputs.hpp"
 #include "sim/app/files/output_folder.hpp"
 #include "sim/app/pipeline/run_pipeline.hpp"
 #include "sim/os/forked_copy.hpp"
@@ -222,6 +223,7 @@ int caseThreads(int jobs) { return jobs > 1 ? 1 : defaultRunThreads(); }
 std::vector<CaseResult> runCases(const std::vector<Case>& cases, int jobs, int threads,
                                  bool quiet) {
   const std::filesystem::path exe = selfExecutable();
+  if (startsAsForkedCopy()) readCaseInputs(cases);
   std::vector<CaseResult> results(cases.size());
   std::map<pid_t, std::size_t> running;
   CaseEndings endings;
