@@ -6,7 +6,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <iostream>
+#include <string>
 
 #include "sim/app/commands/bench_command.hpp"
 #include "sim/app/commands/model_check_command.hpp"
@@ -61,6 +63,32 @@ int main(int argc, char** argv) {
 
 namespace {
 
+// Runs a parsed command: every command's bad input and runtime errors end
+// here, one line on stderr (an InputError names the file, key and what is
+// expected), exit 2. A signal ends here too, after the partial output has
+// been removed.
+int runGuarded(const std::string& command_name, const std::function<int()>& command) {
+  rowsim::installInterruptHandlers();
+  rowsim::installFaultReporters();
+  try {
+    return command();
+  } catch (const rowsim::Interrupted& e) {
+    std::cerr << "rowsim " << command_name << ": " << e.what()
+              << "; stopped, its partial output removed, nothing written\n";
+    return e.exitCode();
+  } catch (const rowsim::InputError& e) {
+    std::cerr << "rowsim: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "rowsim: error: " << e.what() << "\n";
+  }
+  return 2;
+}
+
+int parseFailure(const CLI::App& app, const CLI::ParseError& e) {
+  const int code = app.exit(e);
+  return code == 0 ? 0 : 2;
+}
+
 int runCommandLine(int argc, char** argv, Entry entry) {
   if (entry == Entry::kProgram) rowsim::startWithMallocTunables(argc, argv);
   CLI::App app(
@@ -72,6 +100,16 @@ int runCommandLine(int argc, char** argv, Entry entry) {
 
   rowsim::app::RunRequest run;
   rowsim::app::addRunCommand(app, run);
+  if (entry == Entry::kForkedCase) {
+    // A study's case is always `rowsim run ...`: the other commands' options
+    // are not built (a millisecond a case).
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return parseFailure(app, e);
+    }
+    return runGuarded("run", [&run] { return rowsim::app::runCommand(run); });
+  }
   rowsim::app::SweepRequest sweep;
   rowsim::app::addSweepCommand(app, sweep);
   rowsim::app::SweepCaseRequest sweep_case;
@@ -95,17 +133,11 @@ int runCommandLine(int argc, char** argv, Entry entry) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return parseFailure(app, e);
   }
-  rowsim::installInterruptHandlers();
-  rowsim::installFaultReporters();
   CLI::App* const command = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
   const std::string command_name = command ? command->get_name() : "run";
-  // Every command's bad input and runtime errors end here: one line on
-  // stderr (an InputError names the file, key and what is expected), exit 2.
-  // A signal ends here too, after the partial output has been removed.
-  try {
+  return runGuarded(command_name, [&]() -> int {
     if (app.got_subcommand("sweep")) return rowsim::app::sweepCommand(sweep);
     if (app.got_subcommand("sweep-case")) return rowsim::app::sweepCaseCommand(sweep_case);
     if (app.got_subcommand("tune")) return rowsim::app::tuneCommand(tune);
@@ -124,16 +156,7 @@ int runCommandLine(int argc, char** argv, Entry entry) {
     }
     // `rowsim` alone, like `rowsim run`, runs the built-in default scenario.
     return rowsim::app::runCommand(run);
-  } catch (const rowsim::Interrupted& e) {
-    std::cerr << "rowsim " << command_name << ": " << e.what()
-              << "; stopped, its partial output removed, nothing written\n";
-    return e.exitCode();
-  } catch (const rowsim::InputError& e) {
-    std::cerr << "rowsim: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "rowsim: error: " << e.what() << "\n";
-  }
-  return 2;
+  });
 }
 
 }  // namespace
