@@ -100,3 +100,9 @@ add_executable(rowsim main.cpp)
 target_link_libraries(rowsim PRIVATE rowsim_app)
 add_dependencies(rowsim rowguide-host)
 set_target_properties(rowsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Its own symbols bound at start (the libraries' too after the second
+# start, malloc_tunables.hpp): a study's cases are forked copies of it
+# (case_runner.hpp), and lazy binding made each copy look up, and write
+# into its copy-on-write tables, every function the study itself had not
+# called; the start pays under 0.5 ms more.
+target_link_options(rowsim PRIVATE LINKER:-z,now)

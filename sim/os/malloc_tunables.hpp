@@ -16,7 +16,11 @@
 // never wins back), never under a debugger or tracer, valgrind or the
 // dynamic loader run as a program (they must run rowsim as it is), and a
 // case a sweep, validate or tune starts is started with the tunables
-// already in place (environmentForRowsimChild), so it starts once.
+// already in place (environmentForRowsimChild), so it starts once. The
+// second start also binds every library's symbols at once (LD_BIND_NOW,
+// 0.5 ms): a study's forked cases then find them bound, where each would
+// otherwise look up, and copy the tables of, every function the study had
+// not called itself.
 
 #include <optional>
 #include <string>
@@ -49,9 +53,9 @@ std::string cannotStartAgain();
 // can: replaces this process by the same program, the same arguments, with
 // tunablesToStartWith(...) in GLIBC_TUNABLES (if that fails, carries on
 // untuned). After that start, or in a child started with
-// environmentForRowsimChild(): restores the caller's GLIBC_TUNABLES for
-// the children. Does nothing in a sanitizer build, whose allocator is not
-// glibc's.
+// environmentForRowsimChild(): restores the caller's GLIBC_TUNABLES (and,
+// after the second start, LD_BIND_NOW) for the children. Does nothing in a
+// sanitizer build, whose allocator is not glibc's.
 void startWithMallocTunables(int argc, char** argv);
 
 // The environment ("NAME=value" strings) for a rowsim child of this

@@ -444,30 +444,39 @@ TEST(Cli, BenchStartupReportsEachGoalAndLeavesNothingBehind) {
   EXPECT_EQ(benchScratchFolders(), before) << "a rowsim-bench-* folder was left behind";
 }
 
-// Runs the short field run with GLIBC_TUNABLES set to `caller` (unset for
-// nullptr) and an exec: controller that first writes down what it was
-// given: rowsim's summary says which malloc tunables it ran with; the
-// controller's file, what its child saw.
+// Runs the short field run with GLIBC_TUNABLES set to `caller` and
+// LD_BIND_NOW to `caller_bind_now` (unset for nullptr) and an exec:
+// controller that first writes down what it was given: rowsim's summary
+// says which malloc tunables it ran with; the controller's file, what its
+// child saw of both and of rowsim's marks.
 struct TunablesSeen {
   std::string by_rowsim;
   std::string by_child;
 };
-TunablesSeen runWithCallerTunables(const std::string& name, const char* caller) {
+TunablesSeen runWithCallerTunables(const std::string& name, const char* caller,
+                                   const char* caller_bind_now = nullptr) {
   const auto out = freshDir(name);
   const std::filesystem::path seen = out.string() + "_child_env.txt";
   const std::string client =
       std::string(ROWSIM_SOURCE_DIR) + "/controller/clients/python/rowguide_client.py";
   const std::string controller = "'exec:sh -c \"printenv GLIBC_TUNABLES > " + seen.string() +
                                  "; printenv ROWSIM_CALLER_GLIBC_TUNABLES >> " + seen.string() +
+                                 "; printenv LD_BIND_NOW >> " + seen.string() +
+                                 "; printenv ROWSIM_CALLER_LD_BIND_NOW >> " + seen.string() +
                                  "; exec python3 " + client + "\"'";
-  if (caller != nullptr) {
-    ::setenv("GLIBC_TUNABLES", caller, 1);
-  } else {
-    ::unsetenv("GLIBC_TUNABLES");
-  }
+  const auto set = [](const char* name, const char* value) {
+    if (value != nullptr) {
+      ::setenv(name, value, 1);
+    } else {
+      ::unsetenv(name);
+    }
+  };
+  set("GLIBC_TUNABLES", caller);
+  set("LD_BIND_NOW", caller_bind_now);
   const CommandResult r =
       runRowsim(kShortRun + " --no-report --controller " + controller + " --out " + out.string());
   ::unsetenv("GLIBC_TUNABLES");
+  ::unsetenv("LD_BIND_NOW");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   if (r.exit_code != 0) return {};
   return {readJson(out / "summary.json")["malloc_tunables"].get<std::string>(), readFile(seen)};
@@ -475,7 +484,7 @@ TunablesSeen runWithCallerTunables(const std::string& name, const char* caller) 
 
 TEST(Cli, RowsimRunsWithItsMallocTunablesAndItsChildrenWithTheCallers) {
   const TunablesSeen unset = runWithCallerTunables("tunables_unset", nullptr);
-  const TunablesSeen other = runWithCallerTunables("tunables_other", "glibc.rtld.nns=4");
+  const TunablesSeen other = runWithCallerTunables("tunables_other", "glibc.rtld.nns=4", "yes");
   const TunablesSeen own = runWithCallerTunables("tunables_own", "glibc.malloc.arena_max=2");
 #ifdef ROWSIM_SANITIZED
   // The sanitizers' allocator is not glibc's: rowsim starts once, as it is.
@@ -486,9 +495,9 @@ TEST(Cli, RowsimRunsWithItsMallocTunablesAndItsChildrenWithTheCallers) {
   EXPECT_EQ(own.by_rowsim, "glibc.malloc.arena_max=2");
 #endif
   // A child gets the environment rowsim was given, and nothing of rowsim's
-  // second start.
+  // second start (whose LD_BIND_NOW binds rowsim's libraries at once).
   EXPECT_EQ(unset.by_child, "");
-  EXPECT_EQ(other.by_child, "glibc.rtld.nns=4\n");
+  EXPECT_EQ(other.by_child, "glibc.rtld.nns=4\nyes\n");
   EXPECT_EQ(own.by_child, "glibc.malloc.arena_max=2\n");
 }
 
