@@ -51,9 +51,9 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return joined;
 }
 
-RobotDescription readRobotDescription(const std::filesystem::path& source,
-                                      const PackagePath& package_path) {
-  const std::string xml = readUrdfText(source);
+// The model in `xml`, the text of the URDF file `source`.
+RobotDescription parseRobotDescription(const std::string& xml, const std::filesystem::path& source,
+                                       const PackagePath& package_path) {
   requireWellFormedXml(xml, source);
 
   urdf::ModelInterfaceSharedPtr model;
@@ -73,10 +73,9 @@ RobotDescription readRobotDescription(const std::filesystem::path& source,
   return toRobotDescription(*model, source, package_path);
 }
 
-// What a model was read from: its URDF's text and every mesh file's
-// content, in the order the model names them; none where a file cannot be
-// read.
-std::optional<std::vector<std::string>> modelFileContents(const RobotDescription& robot) {
+// Every mesh file's content, in the order the model names them; none where
+// a file cannot be read.
+std::optional<std::vector<std::string>> meshContents(const RobotDescription& robot) {
   std::vector<std::string> contents;
   const auto add = [&contents](const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -86,7 +85,6 @@ std::optional<std::vector<std::string>> modelFileContents(const RobotDescription
     contents.push_back(text.str());
     return true;
   };
-  if (!add(robot.source)) return std::nullopt;
   for (const Link& link : robot.links) {
     for (const auto* shapes : {&link.visuals, &link.collisions}) {
       for (const Shape& shape : *shapes) {
@@ -104,7 +102,8 @@ std::optional<std::vector<std::string>> modelFileContents(const RobotDescription
 struct ReadModel {
   std::filesystem::path source;  // absolute
   PackagePath package_path;
-  std::vector<std::string> contents;  // modelFileContents
+  std::string urdf_text;
+  std::vector<std::string> mesh_contents;  // meshContents
   RobotDescription robot;
 };
 
@@ -122,20 +121,21 @@ RobotDescription loadRobotDescription(const std::filesystem::path& urdf_file,
     throw InputError(std::string("<empty file name>"), "expected the path of a URDF robot model");
   }
   const std::filesystem::path source = std::filesystem::absolute(urdf_file).lexically_normal();
+  std::string xml = readUrdfText(source);
   {
     const std::lock_guard<std::mutex> lock(read_models_guard);
     for (const ReadModel& read : readModels()) {
-      if (read.source == source && read.package_path == package_path &&
-          modelFileContents(read.robot) == read.contents) {
+      if (read.source == source && read.package_path == package_path && read.urdf_text == xml &&
+          meshContents(read.robot) == read.mesh_contents) {
         return read.robot;
       }
     }
   }
-  RobotDescription robot = readRobotDescription(source, package_path);
-  std::optional<std::vector<std::string>> contents = modelFileContents(robot);
-  if (!contents) return robot;  // a file went while it was read: nothing to keep
+  RobotDescription robot = parseRobotDescription(xml, source, package_path);
+  std::optional<std::vector<std::string>> meshes = meshContents(robot);
+  if (!meshes) return robot;  // a mesh went while it was read: nothing to keep
   const std::lock_guard<std::mutex> lock(read_models_guard);
-  readModels().push_back({source, package_path, std::move(*contents), robot});
+  readModels().push_back({source, package_path, std::move(xml), std::move(*meshes), robot});
   return robot;
 }
 

@@ -646,10 +646,9 @@ std::optional<int> lineOfSecondDocument(const std::string& text) {
   return starts.lines.size() > 1 ? starts.lines[1] : 1;
 }
 
-}  // namespace
-
-YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
-  const std::string text = readInputFile(file, "a " + what + " file (YAML)");
+// `text`, the content of `file`, as readYamlFile reads it.
+YAML::Node parseYamlText(const std::string& text, const std::filesystem::path& file,
+                         const std::string& what) {
   const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
   if (text.size() >= 2 &&
       ((byte(0) == 0xFF && byte(1) == 0xFE) || (byte(0) == 0xFE && byte(1) == 0xFF))) {
@@ -683,10 +682,18 @@ YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& wh
   return root;
 }
 
+}  // namespace
+
+YAML::Node readYamlFile(const std::filesystem::path& file, const std::string& what) {
+  return parseYamlText(readInputFile(file, "a " + what + " file (YAML)"), file, what);
+}
+
 namespace {
 
-Scenario readScenarioFile(const std::filesystem::path& file, const std::filesystem::path& origin) {
-  const YAML::Node root = readYamlFile(file, "scenario");
+// The scenario in `text`, the content of `file`.
+Scenario parseScenario(const std::string& text, const std::filesystem::path& file,
+                       const std::filesystem::path& origin) {
+  const YAML::Node root = parseYamlText(text, file, "scenario");
   Scenario s;
   s.name = (origin.empty() ? file : origin).stem().string();
   s.source = std::filesystem::absolute(origin.empty() ? file : origin);
@@ -723,12 +730,7 @@ std::vector<ReadScenario>& readScenarios() {
 }  // namespace
 
 Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::path& origin) {
-  std::string text;
-  try {
-    text = readInputFile(file, "a scenario file (YAML)");
-  } catch (const InputError&) {
-    return readScenarioFile(file, origin);  // which says why it cannot be read
-  }
+  std::string text = readInputFile(file, "a scenario file (YAML)");
   const std::filesystem::path absolute_file = std::filesystem::absolute(file);
   const std::filesystem::path absolute_origin =
       origin.empty() ? origin : std::filesystem::absolute(origin);
@@ -742,7 +744,7 @@ Scenario loadScenario(const std::filesystem::path& file, const std::filesystem::
       }
     }
   }
-  Scenario s = readScenarioFile(file, origin);
+  Scenario s = parseScenario(text, file, origin);
   const std::lock_guard<std::mutex> lock(read_scenarios_guard);
   readScenarios().push_back({absolute_file, absolute_origin, std::move(text), s});
   return s;
