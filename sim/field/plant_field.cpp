@@ -57,6 +57,7 @@ void checkSpec(const PlantFieldSpec& spec) {
   requireThat(static_cast<std::size_t>(spec.stage) < kSoybeanStageNames.size(),
               "PlantFieldSpec.stage", "one of SoybeanStage", static_cast<double>(spec.stage));
   requireFraction("PlantFieldSpec.stage_spread", spec.stage_spread);
+  requireNonNegative("PlantFieldSpec.leaf_scatter_share", spec.leaf_scatter_share);
   requireNonNegative("PlantFieldSpec.weeds_per_m2", spec.weeds_per_m2);
   requireThat(
       spec.weeds_per_m2 * (spec.x_end_m - spec.x_begin_m) * weedStripWidth_m(spec) <= kMaxPlants,
@@ -151,7 +152,7 @@ std::vector<Plant> PlantGenerator::plantsIn(
       const int trifoliates = drawUnfoldedTrifoliates(spec.stage, spec.stage_spread, rng);
       const PlantShape shape =
           sampleSoybeanShape(trifoliates, spec.height_m * size, spec.leaf_width_m * size,
-                             leaflet_L_, leaflet_length_m_, rng, normal);
+                             leaflet_L_, leaflet_length_m_, spec.leaf_scatter_share, rng, normal);
       plants.push_back(placePlant(shape, leaflet_L_, leaflet_length_m_,
                                   pointBesideLine(spec.line, x_m, offset_m), ground_z_m));
       plants.back().row_offset_m = row_offset_m;
@@ -219,7 +220,7 @@ void PlantGenerator::surveyedPlantsIn(double x_begin_m, double x_end_m,
     const PlantShape shape =
         sampleSoybeanShape(trifoliates, size * (it->height_m > 0.0 ? it->height_m : spec_.height_m),
                            size * (it->leaf_width_m > 0.0 ? it->leaf_width_m : spec_.leaf_width_m),
-                           leaflet_L_, leaflet_length_m_, rng, normal);
+                           leaflet_L_, leaflet_length_m_, spec_.leaf_scatter_share, rng, normal);
     plants.push_back(placePlant(shape, leaflet_L_, leaflet_length_m_,
                                 Eigen::Vector2d(it->x_m, it->y_m), ground_z_m));
     // The row it stands in: the nearest of the spec's rows to its offset.

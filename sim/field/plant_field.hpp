@@ -51,6 +51,10 @@ struct PlantFieldSpec {
   SoybeanStage stage = SoybeanStage::kV1;  // the field's vegetative stage
   double stage_spread =
       0.4;  // share of plants a stage behind or ahead of it, half each [1, within [0, 1]]
+  // The leaves' own scatter of size and angle within a plant, as a share of
+  // a field-grown seedling's (sampleSoybeanShape) [1, >= 0]: 1 in a field,
+  // 0 for a replica made as the nominal plant of its stage.
+  double leaf_scatter_share = 1.0;
 
   // Weeds, scattered uniformly over the strip between the outermost rows
   // (none with a single row) except within weed_row_clearance_m of any row

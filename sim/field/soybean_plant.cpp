@@ -73,8 +73,10 @@ constexpr double kEpicotylShortAtVC = 0.6;
 constexpr double kInternode_m = 0.020;
 constexpr double kEmergingInternode = 0.2;  // share of full length under the emerging leaf
 
-// Scatter between plants of one stage and leaves of one plant: these are
-// the usual spreads of field-grown seedlings, not measurements.
+// Scatter between the leaves of one plant: the usual spreads of
+// field-grown seedlings, not measurements. LeafScatter scales them all by
+// one share (1: a field's seedling; 0: the nominal plant of its stage, as a
+// replica is made).
 constexpr double kLeafSizeSpread = 0.10;     // per leaf (petiole and leaflets together)
 constexpr double kLeafletSizeSpread = 0.05;  // per leaflet, on top
 constexpr double kInternodeSpread = 0.15;    // per stem segment
@@ -86,13 +88,29 @@ constexpr double kLeafletAzimuthSd_rad = 10.0 * kRadPerDeg;
 constexpr double kMinPitch_rad = -20.0 * kRadPerDeg;  // a blade may droop below the horizontal
 constexpr double kMaxPitch_rad = 85.0 * kRadPerDeg;
 
-double pitchAbout(double mean_rad, std::mt19937_64& rng, StandardNormal& normal) {
-  return std::clamp(mean_rad + kPitchSd_rad * normal(rng), kMinPitch_rad, kMaxPitch_rad);
+// The per-leaf spreads of one plant, each the field seedling's times `share`.
+struct LeafScatter {
+  explicit LeafScatter(double share)
+      : leaf_size(share * kLeafSizeSpread),
+        leaflet_size(share * kLeafletSizeSpread),
+        internode(share * kInternodeSpread),
+        pitch_rad(share * kPitchSd_rad),
+        roll_rad(share * kRollSd_rad),
+        opposite_rad(share * kOppositeSd_rad),
+        alternate_rad(share * kAlternateSd_rad),
+        leaflet_azimuth_rad(share * kLeafletAzimuthSd_rad) {}
+  double leaf_size, leaflet_size, internode;  // relative standard deviations [1]
+  double pitch_rad, roll_rad, opposite_rad, alternate_rad, leaflet_azimuth_rad;  // SDs [rad]
+};
+
+double pitchAbout(double mean_rad, const LeafScatter& scatter, std::mt19937_64& rng,
+                  StandardNormal& normal) {
+  return std::clamp(mean_rad + scatter.pitch_rad * normal(rng), kMinPitch_rad, kMaxPitch_rad);
 }
 
 // A leaf of one blade, its petiole and blade along one direction.
 LeafShape simpleLeaf(double azimuth_rad, double pitch_rad, double petiole_m, double length_m,
-                     std::mt19937_64& rng, StandardNormal& normal) {
+                     const LeafScatter& scatter, std::mt19937_64& rng, StandardNormal& normal) {
   LeafShape leaf;
   leaf.azimuth_rad = azimuth_rad;
   leaf.pitch_rad = pitch_rad;
@@ -100,7 +118,7 @@ LeafShape simpleLeaf(double azimuth_rad, double pitch_rad, double petiole_m, dou
   LeafletShape blade;
   blade.azimuth_rad = azimuth_rad;
   blade.pitch_rad = pitch_rad;
-  blade.roll_rad = kRollSd_rad * normal(rng);
+  blade.roll_rad = scatter.roll_rad * normal(rng);
   blade.length_m = length_m;
   leaf.leaflets.push_back(blade);
   return leaf;
@@ -108,15 +126,16 @@ LeafShape simpleLeaf(double azimuth_rad, double pitch_rad, double petiole_m, dou
 
 // Trifoliate at node `node` (1 = first), `age` leaf intervals after it
 // unfolded (-1: still emerging).
-LeafShape trifoliate(int node, int age, double azimuth_rad, std::mt19937_64& rng,
-                     StandardNormal& normal) {
+LeafShape trifoliate(int node, int age, double azimuth_rad, const LeafScatter& scatter,
+                     std::mt19937_64& rng, StandardNormal& normal) {
   const bool emerging = age < 0;
   const double size = (emerging ? kEmergingSize : kSizeByAge[std::min(age, 2)]) *
-                      meanOneLogNormal(rng, normal, kLeafSizeSpread);
+                      meanOneLogNormal(rng, normal, scatter.leaf_size);
   LeafShape leaf;
   leaf.azimuth_rad = azimuth_rad;
-  leaf.pitch_rad = pitchAbout(
-      emerging ? kEmergingPitch_rad : kPetiolePitchByAge_rad[std::min(age, 2)], rng, normal);
+  leaf.pitch_rad =
+      pitchAbout(emerging ? kEmergingPitch_rad : kPetiolePitchByAge_rad[std::min(age, 2)], scatter,
+                 rng, normal);
   leaf.petiole_length_m = size * kPetiole_m * (1.0 + kPetioleGrowthPerNode * (node - 1));
   const double terminal_m = size * kTerminalLength_m * (1.0 + kTerminalGrowthPerNode * (node - 1));
   const double blade_pitch_rad =
@@ -125,11 +144,12 @@ LeafShape trifoliate(int node, int age, double azimuth_rad, std::mt19937_64& rng
   for (const double side : {0.0, 1.0, -1.0}) {  // terminal, left lateral, right lateral
     const bool terminal = side == 0.0;
     LeafletShape leaflet;
-    leaflet.azimuth_rad = azimuth_rad + side * spread_rad + kLeafletAzimuthSd_rad * normal(rng);
-    leaflet.pitch_rad = pitchAbout(blade_pitch_rad, rng, normal);
-    leaflet.roll_rad = kRollSd_rad * normal(rng);
+    leaflet.azimuth_rad =
+        azimuth_rad + side * spread_rad + scatter.leaflet_azimuth_rad * normal(rng);
+    leaflet.pitch_rad = pitchAbout(blade_pitch_rad, scatter, rng, normal);
+    leaflet.roll_rad = scatter.roll_rad * normal(rng);
     leaflet.length_m = (terminal ? 1.0 : kLateralSize) * terminal_m *
-                       meanOneLogNormal(rng, normal, kLeafletSizeSpread);
+                       meanOneLogNormal(rng, normal, scatter.leaflet_size);
     leaflet.petiolule_length_m =
         (terminal ? kTerminalPetiolule : kLateralPetiolule) * leaflet.length_m;
     leaf.leaflets.push_back(leaflet);
@@ -149,13 +169,15 @@ int drawUnfoldedTrifoliates(SoybeanStage stage, double stage_spread, std::mt1993
 
 PlantShape sampleSoybeanShape(int trifoliates, double height_m, double canopy_span_m,
                               const geometry::TriangleMesh& leaflet_L, double leaflet_length_m,
-                              std::mt19937_64& rng, StandardNormal& normal) {
+                              double leaf_scatter_share, std::mt19937_64& rng,
+                              StandardNormal& normal) {
   if (trifoliates < -1 || trifoliates > kMaxUnfoldedTrifoliates) {
     throw std::invalid_argument("sampleSoybeanShape: unfolded trifoliates " +
                                 std::to_string(trifoliates) + " outside [-1, " +
                                 std::to_string(kMaxUnfoldedTrifoliates) + "]");
   }
   const bool ve = trifoliates < 0;
+  const LeafScatter scatter(leaf_scatter_share);
   const double pair_azimuth_rad = 2.0 * kPi * uniform01(rng);
   PlantShape shape;
   shape.height_m = height_m;
@@ -163,24 +185,25 @@ PlantShape sampleSoybeanShape(int trifoliates, double height_m, double canopy_sp
 
   // Node heights, nominal [m], one per leaf; made fractions of the top node's at the end.
   std::vector<double> node_heights_m;
-  const double cotyledon_node_m = kHypocotyl_m * meanOneLogNormal(rng, normal, kInternodeSpread);
+  const double cotyledon_node_m = kHypocotyl_m * meanOneLogNormal(rng, normal, scatter.internode);
   const double epicotyl_share = ve                 ? kEpicotylShortAtVE
                                 : trifoliates == 0 ? kEpicotylShortAtVC
                                                    : 1.0;
   const double unifoliate_node_m =
       cotyledon_node_m +
-      epicotyl_share * kEpicotyl_m * meanOneLogNormal(rng, normal, kInternodeSpread);
+      epicotyl_share * kEpicotyl_m * meanOneLogNormal(rng, normal, scatter.internode);
 
   if (trifoliates < kCotyledonsShedAt) {
     const double pitch_rad = ve ? kCotyledonPitchOpening_rad : kCotyledonPitchOpen_rad;
     for (const double side : {-1.0, 1.0}) {
       // One draw per statement: the order of a call's arguments is the compiler's.
       const double azimuth_rad =
-          pair_azimuth_rad + side * 0.5 * kPi + kOppositeSd_rad * normal(rng);
-      const double leaf_pitch_rad = pitchAbout(pitch_rad, rng, normal);
-      const double length_m = kCotyledonLength_m * meanOneLogNormal(rng, normal, kLeafSizeSpread);
+          pair_azimuth_rad + side * 0.5 * kPi + scatter.opposite_rad * normal(rng);
+      const double leaf_pitch_rad = pitchAbout(pitch_rad, scatter, rng, normal);
+      const double length_m = kCotyledonLength_m * meanOneLogNormal(rng, normal, scatter.leaf_size);
       node_heights_m.push_back(cotyledon_node_m);
-      shape.leaves.push_back(simpleLeaf(azimuth_rad, leaf_pitch_rad, 0.0, length_m, rng, normal));
+      shape.leaves.push_back(
+          simpleLeaf(azimuth_rad, leaf_pitch_rad, 0.0, length_m, scatter, rng, normal));
     }
   }
   const double unifoliate_size = ve                 ? kUnifoliateFoldedSize
@@ -190,12 +213,12 @@ PlantShape sampleSoybeanShape(int trifoliates, double height_m, double canopy_sp
                                       : trifoliates == 0 ? kUnifoliateYoungPitch_rad
                                                          : kUnifoliatePitch_rad;
   for (int side = 0; side < 2; ++side) {
-    const double size = unifoliate_size * meanOneLogNormal(rng, normal, kLeafSizeSpread);
-    const double azimuth_rad = pair_azimuth_rad + side * kPi + kOppositeSd_rad * normal(rng);
-    const double pitch_rad = pitchAbout(unifoliate_pitch_rad, rng, normal);
+    const double size = unifoliate_size * meanOneLogNormal(rng, normal, scatter.leaf_size);
+    const double azimuth_rad = pair_azimuth_rad + side * kPi + scatter.opposite_rad * normal(rng);
+    const double pitch_rad = pitchAbout(unifoliate_pitch_rad, scatter, rng, normal);
     node_heights_m.push_back(unifoliate_node_m);
     shape.leaves.push_back(simpleLeaf(azimuth_rad, pitch_rad, size * kUnifoliatePetiole_m,
-                                      size * kUnifoliateLength_m, rng, normal));
+                                      size * kUnifoliateLength_m, scatter, rng, normal));
   }
 
   // The unfolded trifoliates and the one emerging above them (none at VE):
@@ -203,14 +226,14 @@ PlantShape sampleSoybeanShape(int trifoliates, double height_m, double canopy_sp
   // about half a turn from the one below (alternate).
   double node_m = unifoliate_node_m;
   const double first_side = uniform01(rng) < 0.5 ? -0.5 : 0.5;
-  double azimuth_rad = pair_azimuth_rad + first_side * kPi + kAlternateSd_rad * normal(rng);
+  double azimuth_rad = pair_azimuth_rad + first_side * kPi + scatter.alternate_rad * normal(rng);
   for (int node = 1; !ve && node <= trifoliates + 1; ++node) {
     const int age = trifoliates - node;  // -1: emerging
     const double internode_share = age < 0 ? kEmergingInternode : kSizeByAge[std::min(age, 2)];
-    node_m += internode_share * kInternode_m * meanOneLogNormal(rng, normal, kInternodeSpread);
+    node_m += internode_share * kInternode_m * meanOneLogNormal(rng, normal, scatter.internode);
     node_heights_m.push_back(node_m);
-    shape.leaves.push_back(trifoliate(node, age, azimuth_rad, rng, normal));
-    azimuth_rad += kPi + kAlternateSd_rad * normal(rng);
+    shape.leaves.push_back(trifoliate(node, age, azimuth_rad, scatter, rng, normal));
+    azimuth_rad += kPi + scatter.alternate_rad * normal(rng);
   }
 
   for (std::size_t i = 0; i < shape.leaves.size(); ++i)

@@ -26,10 +26,14 @@ int drawUnfoldedTrifoliates(SoybeanStage stage, double stage_spread, std::mt1993
 // highest leaf point is at height_m [m, > 0] above the foot and its canopy,
 // seen from above, spans canopy_span_m [m, > 0] tip to tip (canopySpan_m
 // with this leaflet template); the stage, with per-leaf draws of size and
-// angle, gives the structure within that size. Throws std::invalid_argument
-// for a count out of range.
+// angle, gives the structure within that size. leaf_scatter_share [1, >= 0]
+// scales those draws' spreads: 1 a field-grown seedling's, 0 none (the
+// nominal plant of the stage; the draws are still made, so a plant's other
+// draws do not move with it). Throws std::invalid_argument for a count out
+// of range.
 PlantShape sampleSoybeanShape(int trifoliates, double height_m, double canopy_span_m,
                               const geometry::TriangleMesh& leaflet_L, double leaflet_length_m,
-                              std::mt19937_64& rng, StandardNormal& normal);
+                              double leaf_scatter_share, std::mt19937_64& rng,
+                              StandardNormal& normal);
 
 }  // namespace rowsim::field

@@ -157,8 +157,9 @@ class RigStage final : public Stage, public StageRecorder {
   // table, made by the field's plant model from the field.* plant keys
   // (its height, leaf span, stage and leaflet mesh; no scatter, no size
   // variation, no stage spread: a replica is the nominal plant of its
-  // stage), its stem at the board's origin, under the scan line. In the
-  // board's frame [m].
+  // stage, and its leaves scatter in size and angle only as
+  // rig.crop_model_leaf_scatter says, none by default), its stem at the
+  // board's origin, under the scan line. In the board's frame [m].
   geometry::TriangleMesh cropModel(const world::Rect& board) const {
     geometry::TriangleMesh mesh = world::vModelBoard({}, 0.0, 0.0, board);
     field::PlantFieldSpec spec;
@@ -174,6 +175,7 @@ class RigStage final : public Stage, public StageRecorder {
     spec.size_variation = 0.0;
     spec.stage = s_.field.plant_stage;
     spec.stage_spread = 0.0;
+    spec.leaf_scatter_share = s_.rig.crop_model_leaf_scatter;
     spec.leaflet_mesh = s_.resolve(s_.field.leaflet_mesh);
     const field::PlantGenerator replica(spec, streamSeed(s_.sim.seed, Stream::kPlants));
     for (field::Plant plant : replica.plantsIn(-1.0, 1.0, [](double, double) { return 0.0; })) {

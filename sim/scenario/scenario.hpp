@@ -193,6 +193,10 @@ struct RigParams {
   std::string trajectory_csv;             // trajectory: CSV (t_s, target_y_m)
   double v_model_width_mm = 60;           // V-model opening [mm]
   double v_model_depth_mm = 70;           // V-model depth [mm]
+  // The crop model's leaves' scatter of size and angle, as a share of a
+  // field-grown seedling's [-]: 0 a replica made as the nominal plant of
+  // its stage, 1 a seedling potted from the field.
+  double crop_model_leaf_scatter = 0;
 };
 
 // Offscreen rendering, when asked for.

@@ -249,6 +249,9 @@ std::vector<KeySpec> makeKeys() {
                  "trajectory: CSV t_s, target_y_m"),
       ROWSIM_KEY("rig.v_model_width_mm", rig.v_model_width_mm, "mm", 10, 300, "V-model opening"),
       ROWSIM_KEY("rig.v_model_depth_mm", rig.v_model_depth_mm, "mm", 5, 200, "V-model depth"),
+      ROWSIM_KEY("rig.crop_model_leaf_scatter", rig.crop_model_leaf_scatter, "-", 0, 2,
+                 "crop model's leaf-to-leaf scatter of size and angle, share of a field "
+                 "seedling's: 0 a made replica (the stage's nominal plant), 1 a potted seedling"),
 
       ROWSIM_KEY("render.enabled", render.enabled, "-", 0, 0, "render video and stills"),
       ROWSIM_CHOICE("render.camera", render.camera,

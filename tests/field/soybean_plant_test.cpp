@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -15,9 +16,10 @@ namespace {
 const std::filesystem::path kLeafletFile =
     std::filesystem::path(ROWSIM_MODELS_DIR) / "plants/soybean_leaflet.obj";
 
-constexpr double kHeight_m = 0.060;  // the thesis's plants: about 60 mm tall,
-constexpr double kSpan_m = 0.100;    // leaves about 100 mm across
-constexpr int kPlants = 400;         // per stage: enough for the statistics below
+constexpr double kHeight_m = 0.060;     // the thesis's plants: about 60 mm tall,
+constexpr double kSpan_m = 0.100;       // leaves about 100 mm across
+constexpr int kPlants = 400;            // per stage: enough for the statistics below
+constexpr double kFieldSeedling = 1.0;  // leaf scatter share: a field-grown seedling's
 
 double wrapped_rad(double angle_rad) { return std::remainder(angle_rad, 2.0 * kPi); }
 
@@ -33,8 +35,8 @@ class SoybeanPlantTest : public ::testing::Test {
   const double leaflet_length_m_ = geometry::bounds(leaflet_L_).max().x();
 
   PlantShape sample(int trifoliates, std::mt19937_64& rng, StandardNormal& normal) const {
-    return sampleSoybeanShape(trifoliates, kHeight_m, kSpan_m, leaflet_L_, leaflet_length_m_, rng,
-                              normal);
+    return sampleSoybeanShape(trifoliates, kHeight_m, kSpan_m, leaflet_L_, leaflet_length_m_,
+                              kFieldSeedling, rng, normal);
   }
 };
 
@@ -101,8 +103,8 @@ TEST_F(SoybeanPlantTest, AnEmergedSeedlingIsTallerThanItIsWide) {
     const PlantShape wide = sample(-1, rng, normal);
     EXPECT_GT(geometry::bounds(buildPlantMesh(wide, leaflet_L_, leaflet_length_m_)).max().z(),
               kHeight_m);
-    const PlantShape own =
-        sampleSoybeanShape(-1, kHeight_m, 0.040, leaflet_L_, leaflet_length_m_, rng, normal);
+    const PlantShape own = sampleSoybeanShape(-1, kHeight_m, 0.040, leaflet_L_, leaflet_length_m_,
+                                              kFieldSeedling, rng, normal);
     EXPECT_NEAR(canopySpan_m(own, leaflet_L_, leaflet_length_m_), 0.040, 1e-12);
     const double top_m =
         geometry::bounds(buildPlantMesh(own, leaflet_L_, leaflet_length_m_)).max().z();
@@ -184,6 +186,54 @@ TEST_F(SoybeanPlantTest, SameDrawsSameShape) {
     EXPECT_EQ(a.vertices_m, b.vertices_m);
     EXPECT_EQ(a.triangles, b.triangles);
   }
+}
+
+TEST_F(SoybeanPlantTest, AReplicaWithoutLeafScatterIsTheNominalPlantOfItsStage) {
+  // V1, leaf scatter 0: every leaf at its stage's nominal size and angle
+  // (soybean_plant.cpp), by hand from the nominal figures: cotyledon node
+  // 30 mm, unifoliate node 30 + 25 = 55 mm, the first trifoliate (age 0)
+  // 0.55 x 20 = 11 mm above it, the emerging one 0.2 x 20 = 4 mm above that
+  // (top node 70 mm); unifoliate blades 50 mm on 15 mm petioles; the first
+  // trifoliate's terminal leaflet 0.55 x 55 mm, its laterals 0.85 of that.
+  // All lengths are then scaled together to the span, so only ratios are
+  // checked. 1e-12: rounding of millimetre-sized products.
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    std::mt19937_64 rng(seed);
+    StandardNormal normal;
+    const PlantShape shape =
+        sampleSoybeanShape(1, kHeight_m, kSpan_m, leaflet_L_, leaflet_length_m_, 0.0, rng, normal);
+    ASSERT_EQ(shape.leaves.size(), 6u);  // 2 cotyledons, 2 unifoliates, 2 trifoliates
+    const LeafShape& left = shape.leaves[2];
+    const LeafShape& right = shape.leaves[3];
+    EXPECT_NEAR(std::abs(wrapped_rad(right.azimuth_rad - left.azimuth_rad)), kPi, 1e-12);
+    for (const LeafShape* unifoliate : {&left, &right}) {
+      EXPECT_NEAR(unifoliate->pitch_rad, 15.0 * kRadPerDeg, 1e-12);
+      EXPECT_NEAR(unifoliate->leaflets[0].roll_rad, 0.0, 1e-12);
+      EXPECT_NEAR(unifoliate->node_fraction, 55.0 / 70.0, 1e-12);
+      EXPECT_NEAR(unifoliate->leaflets[0].length_m / unifoliate->petiole_length_m, 50.0 / 15.0,
+                  1e-12);
+    }
+    EXPECT_NEAR(left.leaflets[0].length_m, right.leaflets[0].length_m, 1e-12);
+    const LeafShape& first = shape.leaves[4];
+    EXPECT_NEAR(first.node_fraction, 66.0 / 70.0, 1e-12);
+    EXPECT_NEAR(std::abs(wrapped_rad(first.azimuth_rad - left.azimuth_rad)), 0.5 * kPi, 1e-12);
+    EXPECT_NEAR(first.leaflets[0].length_m / left.leaflets[0].length_m, 0.55 * 55.0 / 50.0, 1e-12);
+    EXPECT_NEAR(first.leaflets[1].length_m, 0.85 * first.leaflets[0].length_m, 1e-12);
+    EXPECT_NEAR(first.leaflets[2].length_m, first.leaflets[1].length_m, 1e-12);
+  }
+}
+
+TEST_F(SoybeanPlantTest, TheLeafScatterShareLeavesThePlantsOtherDrawsWhereTheyWere) {
+  // The draws are made whatever the share, so what is drawn after a plant
+  // (the next plant of a field) is the same with and without its scatter.
+  std::mt19937_64 rng_nominal(5), rng_seedling(5);
+  StandardNormal normal_nominal, normal_seedling;
+  sampleSoybeanShape(2, kHeight_m, kSpan_m, leaflet_L_, leaflet_length_m_, 0.0, rng_nominal,
+                     normal_nominal);
+  sampleSoybeanShape(2, kHeight_m, kSpan_m, leaflet_L_, leaflet_length_m_, kFieldSeedling,
+                     rng_seedling, normal_seedling);
+  EXPECT_EQ(normal_nominal(rng_nominal), normal_seedling(rng_seedling));
+  EXPECT_EQ(rng_nominal(), rng_seedling());
 }
 
 TEST(DrawUnfoldedTrifoliates, SpreadsAStageEitherSide) {
