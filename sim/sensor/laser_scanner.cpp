@@ -55,7 +55,11 @@ LaserScanner::LaserScanner(const LaserParams& params, std::uint64_t seed)
       samples_per_face_(static_cast<std::size_t>(
                             std::ceil(params.sample_rate_hz * faceDuration_s(params.mirror))) +
                         1),
-      noise_rng_(seed) {
+      noise_rng_(seed),
+      // The face in use at t = 0 is swept whole only if its window had not
+      // opened yet; otherwise the sensor starts with its next face.
+      first_whole_face_(faceAt(params.mirror, 0.0) +
+                        (beamAngle_rad(params.mirror, 0.0) < -params.half_angle_rad ? 0 : 1)) {
   current_.face = faceAt(params_.mirror, 0.0);
   current_.t_end_s = faceEnd_s(params_.mirror, current_.face);
   current_.samples.reserve(samples_per_face_);
@@ -140,7 +144,7 @@ void LaserScanner::sweep(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS
   auto closeFacesBefore = [&](double t_s) {
     while (current_.t_end_s <= t_s) {
       const std::int64_t next = current_.face + 1;
-      ended_.push_back(std::move(current_));
+      if (current_.face >= first_whole_face_) ended_.push_back(std::move(current_));
       current_ = Scan{};
       current_.face = next;
       current_.t_end_s = faceEnd_s(params_.mirror, next);
@@ -151,6 +155,7 @@ void LaserScanner::sweep(double t0_s, double t1_s, const Eigen::Isometry3d& X_WS
   for (std::int64_t i = first; i <= last; ++i) {
     const double t_s = static_cast<double>(i) / rate;
     closeFacesBefore(t_s);
+    if (current_.face < first_whole_face_) continue;  // a face begun before the sensor started
     if (std::abs(beamAngle_rad(params_.mirror, t_s)) > params_.half_angle_rad) {
       continue;  // inside the housing
     }

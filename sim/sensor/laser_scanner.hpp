@@ -4,7 +4,8 @@
 // sample's own time, from the mirror's reflection point along the reflected
 // beam, with the sensor pose interpolated to that time, so a scan is skewed
 // by the machine's motion as in the real sensor. The samples of one face
-// form one scan, handed over when the face's sweep ends.
+// form one scan, handed over when the face's sweep ends; the first scan is
+// the first face whose window opens after the sensor starts (t = 0).
 //
 // The scanner knows nothing of Bullet: it asks its rays of a RaySource.
 // A sample's ray may be answered later (the world may cast it on a thread
@@ -117,6 +118,10 @@ class LaserScanner {
   std::size_t samples_per_face_;  // the most samples a face can take [-]
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  // The first face whose whole window lies after t = 0 [-]: one whose beam
+  // had entered the window when the sensor started would frame only part
+  // of the target, so it is neither sampled nor handed over.
+  std::int64_t first_whole_face_;
   // Completes the samples asked, oldest first, up to those of `face`:
   // their range noise is drawn in the order the samples were taken, so a
   // scan does not depend on when its answers were read.

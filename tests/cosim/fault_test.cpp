@@ -56,7 +56,7 @@ constexpr const char* kSegfaultEnd = "the process was killed by signal 11 (Segme
 #endif
 
 std::vector<Fault> faults() {
-  const std::string face3 = "at face 3 (t = 0.244474 s): ";
+  const std::string face3 = "at face 3 (t = 0.315902 s): ";
   return {
       {"plugin_segfault",
        "isolate:" + plugin("segfault"),

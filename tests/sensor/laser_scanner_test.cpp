@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim/run/part_params.hpp"
@@ -173,11 +174,16 @@ TEST(LaserScanner, RaysThatHitNothingAreInvalid) {
 }
 
 TEST(LaserScanner, FacesCloseInOrderAtTheirFaceEnd) {
-  for (const double phase_rad : {0.0, 0.77}) {
+  // The first face handed over: at phase 0 the beam starts face 0 at -60
+  // deg, before the +-28 deg window, so face 0 is swept whole; at 0.77 rad
+  // it stands at 2 (0.77 - pi / 6) = 28.2 deg, past the window, so face 0
+  // is not swept and face 1 comes first.
+  for (const auto& [phase_rad, first_face] : {std::pair{0.0, 0}, std::pair{0.77, 1}}) {
     LaserParams p = noiselessLaser();
     p.mirror.phase_rad = phase_rad;
     LaserScanner scanner(p, 1);
-    std::int64_t expected_face = faceAt(p.mirror, 0.0);
+    ASSERT_EQ(faceAt(p.mirror, 0.0), 0);
+    std::int64_t expected_face = first_face;
     int scans_seen = 0;
     const int steps = 1000;  // 1 s: 14 faces
     for (int i = 0; i < steps; ++i) {
@@ -203,6 +209,30 @@ TEST(LaserScanner, FacesCloseInOrderAtTheirFaceEnd) {
     EXPECT_NEAR(scans_seen, 14, kOneFace) << "phase " << phase_rad;
     EXPECT_EQ(scanner.current().face, expected_face);
   }
+}
+
+TEST(LaserScanner, AFaceBegunBeforeTheSensorStartedIsNotHandedOver) {
+  // Phase pi / 6, half a face: at t = 0 the beam points straight down, in
+  // the middle of face 0's +-28 deg window. That face would frame only the
+  // right half of the ground, so the first scan is face 1, swept whole:
+  // its window, +-14 deg of the face's turn at 140 rpm (14.66 rad/s),
+  // lasts 2 x 0.2443 / 14.66 = 33.3 ms, 66 or 67 samples at 2 kHz, from
+  // -28 deg to +28 deg.
+  LaserParams p = noiselessLaser();
+  p.mirror.phase_rad = kPi / 6.0;
+  LaserScanner scanner(p, 1);
+  ASSERT_EQ(faceAt(p.mirror, 0.0), 0);
+  ASSERT_NEAR(beamAngle_rad(p.mirror, 0.0), 0.0, 1e-12);
+  const std::vector<Scan> scans = runStanding(scanner, 0.2);
+  ASSERT_FALSE(scans.empty());
+  EXPECT_EQ(scans.front().face, 1);
+  const std::vector<ScanSample>& samples = scans.front().samples;
+  ASSERT_GE(samples.size(), 66u);
+  EXPECT_LE(samples.size(), 67u);
+  const double sample_step_rad = 2.0 * p.mirror.speed_rad_s / p.sample_rate_hz;  // beam turn
+  EXPECT_NEAR(samples.front().angle_rad, -p.half_angle_rad, sample_step_rad);
+  EXPECT_NEAR(samples.back().angle_rad, p.half_angle_rad, sample_step_rad);
+  for (const Scan& scan : scans) EXPECT_GE(scan.samples.size(), 66u) << "face " << scan.face;
 }
 
 TEST(LaserScanner, OneLongAdvanceGivesTheSameScansAsManyShortOnes) {
