@@ -2,18 +2,17 @@
 # the folders before it: files <- pipeline <- engines <- studies <- commands
 # <- main.cpp (the subcommand table).
 
-# The version summaries record: git describe where the source is a clone.
+# The version summaries record: git describe where the source is a clone,
+# worked out at every build (files/version_header.cmake), so a build tree
+# configured at one commit and built at another names the one it built.
 find_package(Git QUIET)
-set(ROWSIM_VERSION_STRING "${PROJECT_VERSION}")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-                  OUTPUT_VARIABLE rowsim_git OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(rowsim_git)
-    set(ROWSIM_VERSION_STRING "${PROJECT_VERSION}+${rowsim_git}")
-  endif()
-endif()
-# The tests check `rowsim --version` against it.
-set(ROWSIM_VERSION_STRING "${ROWSIM_VERSION_STRING}" CACHE INTERNAL "the version rowsim reports")
+set(rowsim_version_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(rowsim_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DOUT=${rowsim_version_dir}/rowsim_version.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/files/version_header.cmake
+  BYPRODUCTS ${rowsim_version_dir}/rowsim_version.hpp
+  VERBATIM)
 
 # files/: what rowsim writes and reads of its own: the atomic output folder,
 # the spec-file reader (sweep and tune files by key table), --set overrides
@@ -26,7 +25,8 @@ add_library(rowsim_app_files
 )
 target_link_libraries(rowsim_app_files PUBLIC rowsim_scenario rowsim_core yaml-cpp
                                               nlohmann_json::nlohmann_json)
-target_compile_definitions(rowsim_app_files PRIVATE ROWSIM_VERSION="${ROWSIM_VERSION_STRING}")
+add_dependencies(rowsim_app_files rowsim_version_header)
+target_include_directories(rowsim_app_files PRIVATE ${rowsim_version_dir})
 
 # pipeline/: one run from a scenario to its output folder: simulate, check
 # the expectations, write the files, show progress; a plugin's run watched

@@ -21,10 +21,11 @@ add_test(NAME app.RowsimDoesNotLoadOsMesaAtStart
 set_tests_properties(app.RowsimDoesNotLoadOsMesaAtStart PROPERTIES LABELS unit)
 
 # `rowsim --version` prints the version summary.json records (rowsim_version),
-# and only that, exit 0.
+# and only that, exit 0: the source's version as it is now.
+find_package(Git QUIET)
 add_test(NAME app.VersionIsWhatSummariesRecord
-         COMMAND sh -c "test \"$($1 --version)\" = \"$2\"" sh $<TARGET_FILE:rowsim>
-                 ${ROWSIM_VERSION_STRING})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_is_described.sh $<TARGET_FILE:rowsim>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} "${GIT_EXECUTABLE}")
 set_tests_properties(app.VersionIsWhatSummariesRecord PROPERTIES LABELS unit)
 
 # Debuggers, tracers and the loader run rowsim as it is: a short command

@@ -1,8 +1,6 @@
 #include "sim/app/files/version.hpp"
 
-#ifndef ROWSIM_VERSION
-#error "ROWSIM_VERSION must be defined by the build"
-#endif
+#include "rowsim_version.hpp"  // generated at build time: ROWSIM_VERSION
 
 namespace rowsim::app {
 
